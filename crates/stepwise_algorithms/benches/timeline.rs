@@ -1,0 +1,197 @@
+//! Timeline budgets for a long Bresenham line, printed as figures (run with `cargo xtask bench` or
+//! `cargo bench -p stepwise_algorithms`):
+//!
+//! - run to the end through the Timeline (every step recorded, keyframes kept) against a plain loop
+//!   of the script's algorithm writing the same pixels into a Vec: the ratio (target <= 3);
+//! - seeks to random steps, each followed by reading the step's narration and variables: median and
+//!   maximum (target <= 1 ms);
+//! - peak heap memory while the timeline is built and held (target <= 64 MB).
+//!
+//! Times are the best of several runs, and the ratio compares runs made in the same process, so that
+//! a busy machine shifts both sides alike.
+
+#![allow(
+    unsafe_code,
+    reason = "a counting global allocator is the only way to measure peak heap use"
+)]
+#![allow(
+    clippy::print_stdout,
+    reason = "a benchmark reports its figures on stdout"
+)]
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::hint::black_box;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+use stepwise_algorithms::raster::{LineInput, Pixel, bresenham::BresenhamStepper};
+use stepwise_core::Timeline;
+
+/// Counts live heap bytes and remembers the peak.
+struct CountingAllocator;
+
+static LIVE: AtomicUsize = AtomicUsize::new(0);
+static PEAK: AtomicUsize = AtomicUsize::new(0);
+
+// SAFETY: every call is forwarded unchanged to the system allocator; only counters are added.
+unsafe impl GlobalAlloc for CountingAllocator {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        // SAFETY: same contract as the caller's.
+        let pointer = unsafe { System.alloc(layout) };
+        if !pointer.is_null() {
+            let live = LIVE.fetch_add(layout.size(), Ordering::Relaxed) + layout.size();
+            PEAK.fetch_max(live, Ordering::Relaxed);
+        }
+        pointer
+    }
+
+    unsafe fn dealloc(&self, pointer: *mut u8, layout: Layout) {
+        // SAFETY: same contract as the caller's.
+        unsafe { System.dealloc(pointer, layout) };
+        LIVE.fetch_sub(layout.size(), Ordering::Relaxed);
+    }
+
+    unsafe fn realloc(&self, pointer: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        // SAFETY: same contract as the caller's.
+        let moved = unsafe { System.realloc(pointer, layout, new_size) };
+        if !moved.is_null() {
+            LIVE.fetch_sub(layout.size(), Ordering::Relaxed);
+            let live = LIVE.fetch_add(new_size, Ordering::Relaxed) + new_size;
+            PEAK.fetch_max(live, Ordering::Relaxed);
+        }
+        moved
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: CountingAllocator = CountingAllocator;
+
+const TO: [i64; 2] = [1_000_000, 377_777];
+const RUNS: usize = 5;
+const SEEKS: usize = 2000;
+
+/// The script's first-octant loop, no steps, no records: the baseline.
+fn plain_loop(x1: i32, y1: i32) -> Vec<Pixel> {
+    let (dx, dy) = (x1, y1);
+    let (mut d, east, north_east) = (2 * dy - dx, 2 * dy, 2 * (dy - dx));
+    let (mut x, mut y) = (0, 0);
+    let mut pixels = Vec::with_capacity(usize::try_from(dx).unwrap_or(0) + 1);
+    pixels.push([x, y]);
+    while x < x1 {
+        if d <= 0 {
+            d += east;
+        } else {
+            d += north_east;
+            y += 1;
+        }
+        x += 1;
+        pixels.push([x, y]);
+    }
+    pixels
+}
+
+fn best_of<T>(runs: usize, mut f: impl FnMut() -> T) -> (Duration, T) {
+    let mut best = Duration::MAX;
+    let mut last = None;
+    for _ in 0..runs {
+        let start = Instant::now();
+        let value = black_box(f());
+        best = best.min(start.elapsed());
+        last = Some(value);
+    }
+    (best, last.expect("at least one run"))
+}
+
+fn build() -> Timeline<BresenhamStepper> {
+    let input = LineInput {
+        from: [0, 0],
+        to: TO,
+    };
+    Timeline::new(BresenhamStepper::new(&input)).expect("within the step limit")
+}
+
+/// A small deterministic generator for the seek targets.
+fn lcg(state: &mut u64) -> u64 {
+    *state = state
+        .wrapping_mul(6_364_136_223_846_793_005)
+        .wrapping_add(1_442_695_040_888_963_407);
+    *state >> 33
+}
+
+fn max_rss_kib() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|line| line.starts_with("VmHWM:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
+}
+
+fn main() {
+    println!(
+        "Bresenham line (0, 0) -> ({}, {}), {} pixels",
+        TO[0],
+        TO[1],
+        TO[0] + 1
+    );
+
+    let (plain_time, plain_pixels) = best_of(RUNS, || plain_loop(TO[0] as i32, TO[1] as i32));
+    drop(plain_pixels);
+
+    let (timeline_time, timeline) = best_of(RUNS, build);
+    let ratio = timeline_time.as_secs_f64() / plain_time.as_secs_f64();
+    assert_eq!(
+        timeline.all_items(),
+        plain_loop(TO[0] as i32, TO[1] as i32),
+        "same pixels"
+    );
+    println!(
+        "run to end: plain loop {:.2} ms, timeline {:.2} ms ({} steps, {} milestones)",
+        plain_time.as_secs_f64() * 1e3,
+        timeline_time.as_secs_f64() * 1e3,
+        timeline.total_steps(),
+        timeline.milestones().len()
+    );
+    println!("run-to-end ratio timeline / plain: {ratio:.2} (target <= 3)");
+    drop(timeline);
+
+    LIVE.store(0, Ordering::Relaxed);
+    let baseline = LIVE.load(Ordering::Relaxed);
+    PEAK.store(baseline, Ordering::Relaxed);
+    let before = LIVE.load(Ordering::Relaxed);
+    let mut timeline = build();
+    let held = LIVE.load(Ordering::Relaxed).saturating_sub(before);
+
+    let total = timeline.total_steps();
+    let mut state = 0x5eed_u64;
+    let mut times = Vec::with_capacity(SEEKS);
+    for _ in 0..SEEKS {
+        let target = usize::try_from(lcg(&mut state)).unwrap_or(0) % (total + 1);
+        let start = Instant::now();
+        timeline.seek(target);
+        let info = black_box(timeline.info());
+        times.push(start.elapsed());
+        assert_eq!(timeline.step_index(), target);
+        drop(info);
+    }
+    times.sort();
+    let median = times[times.len() / 2];
+    let max = times[times.len() - 1];
+    println!(
+        "seek + narration at {SEEKS} random steps: median {:.1} us, max {:.1} us (target <= 1000 us)",
+        median.as_secs_f64() * 1e6,
+        max.as_secs_f64() * 1e6
+    );
+    let peak = PEAK.load(Ordering::Relaxed).saturating_sub(before);
+    println!(
+        "memory: timeline holds {:.1} MB, peak heap while building and seeking {:.1} MB (target <= 64 MB)",
+        held as f64 / 1e6,
+        peak as f64 / 1e6
+    );
+    if let Some(kib) = max_rss_kib() {
+        println!(
+            "process peak resident set (VmHWM, whole benchmark): {:.1} MB",
+            kib as f64 / 1024.0
+        );
+    }
+    black_box(timeline);
+    let ok = ratio <= 3.0 && max.as_secs_f64() <= 1e-3 && peak <= 64_000_000;
+    println!("budgets: {}", if ok { "met" } else { "NOT met" });
+}

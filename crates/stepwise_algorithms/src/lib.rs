@@ -1,0 +1,39 @@
+//! The lecture script's algorithms as Stepwise steppers, one module per chapter and one file per
+//! algorithm.
+//!
+//! Every algorithm implements [`stepwise_core::AlgorithmSpec`]; [`registry`] lists them all in the
+//! order of the script, which is the order the CLI prints and the app's sidebar shows.
+//!
+//! ```
+//! let ids: Vec<&str> = stepwise_algorithms::registry().iter().map(|a| a.meta().id).collect();
+//! assert!(ids.contains(&"line.bresenham"));
+//!
+//! let bresenham = stepwise_algorithms::find("line.bresenham").expect("registered");
+//! let mut run = bresenham.start_text(r#"{"from": [0, 0], "to": [5, 2]}"#).expect("valid input");
+//! run.seek(run.total_steps());
+//! assert_eq!(
+//!     run.output()["pixels"],
+//!     serde_json::json!([[0, 0], [1, 0], [2, 1], [3, 1], [4, 2], [5, 2]])
+//! );
+//! ```
+
+pub mod raster;
+
+use stepwise_core::{Algorithm, Registered};
+
+/// Every algorithm, in the order of the lecture script.
+pub fn registry() -> Vec<Box<dyn Algorithm>> {
+    vec![
+        Registered::<raster::dda::Dda>::boxed(),
+        Registered::<raster::bresenham::Bresenham>::boxed(),
+        Registered::<raster::midpoint_circle::MidpointCircle>::boxed(),
+        Registered::<raster::midpoint_ellipse::MidpointEllipse>::boxed(),
+    ]
+}
+
+/// The registered algorithm with this id.
+pub fn find(id: &str) -> Option<Box<dyn Algorithm>> {
+    registry()
+        .into_iter()
+        .find(|algorithm| algorithm.meta().id == id)
+}

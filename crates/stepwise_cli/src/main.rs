@@ -1,0 +1,345 @@
+//! `stepwise`: run Stepwise's algorithms headlessly.
+//!
+//! ```text
+//! stepwise list
+//! stepwise describe line.bresenham
+//! stepwise run line.bresenham --input '{"from": [0, 0], "to": [5, 2]}' --step 7 --events
+//! stepwise export circle.midpoint --input '{"center": [0, 0], "radius": 6}' --out circle.gif
+//! ```
+//!
+//! Output is JSON on stdout. Bad input (malformed JSON, a missing or mistyped field, a value out of
+//! range, an unknown algorithm, a step beyond the run) exits with code 2 and one line on stderr that
+//! names the problem; other failures (an unwritable file) exit with code 1.
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use anyhow::Context as _;
+use clap::{Parser, Subcommand, ValueEnum};
+use stepwise_core::{Algorithm, Palette, Run};
+use stepwise_render::{RenderOptions, render_gif, render_png, render_svg};
+
+/// Steps through the classic computer-graphics algorithms of the lecture script, headlessly.
+#[derive(Debug, Parser)]
+#[command(name = "stepwise", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// One line per algorithm: `<id>\t<title>`.
+    List,
+    /// The algorithm's section, example input and pseudocode, as JSON.
+    Describe {
+        /// Algorithm id, e.g. `line.bresenham`.
+        id: String,
+    },
+    /// Runs an algorithm and prints the state at a step (default: the end) as JSON.
+    Run {
+        /// Algorithm id.
+        id: String,
+        /// The input as JSON (see `describe` for an example).
+        #[arg(long)]
+        input: String,
+        /// The step to report; 0 is before the first step.
+        #[arg(long, allow_hyphen_values = true)]
+        step: Option<usize>,
+        /// Also print every step's line, milestone, narration and variables up to the reported step.
+        #[arg(long)]
+        events: bool,
+    },
+    /// Draws the state at a step as PNG or SVG, or the milestones up to it as an animated GIF.
+    Export {
+        /// Algorithm id.
+        id: String,
+        /// The input as JSON.
+        #[arg(long)]
+        input: String,
+        /// The step to draw (GIF: the last frame); default: the end.
+        #[arg(long, allow_hyphen_values = true)]
+        step: Option<usize>,
+        /// GIF only: the first frame's step (default 0).
+        #[arg(long, default_value_t = 0)]
+        from_step: usize,
+        /// GIF only: one frame per step instead of one per milestone.
+        #[arg(long)]
+        every_step: bool,
+        /// GIF only: milliseconds per frame.
+        #[arg(long, default_value_t = 400)]
+        frame_ms: u32,
+        /// Picture pixels per grid cell.
+        #[arg(long, default_value_t = 24.0)]
+        scale: f64,
+        /// Colour theme.
+        #[arg(long, value_enum, default_value_t = Theme::Light)]
+        theme: Theme,
+        /// The file to write; its extension (.png, .svg, .gif) picks the format.
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Theme {
+    Light,
+    Dark,
+}
+
+/// Most frames a GIF export draws.
+const MAX_GIF_FRAMES: usize = 2000;
+
+/// A failure with its exit code: 2 for anything the user can fix in the command line.
+enum Failure {
+    Usage(String),
+    Other(anyhow::Error),
+}
+
+impl From<anyhow::Error> for Failure {
+    fn from(error: anyhow::Error) -> Self {
+        Self::Other(error)
+    }
+}
+
+fn usage(message: impl Into<String>) -> Failure {
+    Failure::Usage(message.into())
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(error) if !error.use_stderr() => {
+            // --help and --version print to stdout and succeed.
+            let _ = error.print();
+            return ExitCode::SUCCESS;
+        }
+        Err(error) => {
+            // clap explains at length; the contract is one line, so keep its first and point to --help.
+            let text = error.to_string();
+            let first = text.lines().next().unwrap_or("invalid arguments");
+            eprintln!("{first} (see `stepwise --help`)");
+            return ExitCode::from(2);
+        }
+    };
+    match execute(cli.command) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Usage(message)) => {
+            eprintln!("error: {message}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Other(error)) => {
+            eprintln!("error: {error:#}");
+            ExitCode::from(1)
+        }
+    }
+}
+
+fn execute(command: Command) -> Result<(), Failure> {
+    match command {
+        Command::List => {
+            let mut lines = String::new();
+            for algorithm in stepwise_algorithms::registry() {
+                let meta = algorithm.meta();
+                lines.push_str(meta.id);
+                lines.push('\t');
+                lines.push_str(meta.title);
+                lines.push('\n');
+            }
+            write_stdout(&lines)
+        }
+        Command::Describe { id } => {
+            let algorithm = find(&id)?;
+            let meta = algorithm.meta();
+            print_json(&serde_json::json!({
+                "id": meta.id,
+                "title": meta.title,
+                "section": meta.section,
+                "chapter": meta.chapter,
+                "example_input": algorithm.example_input(),
+                "listing": algorithm.listing().lines,
+            }))
+        }
+        Command::Run {
+            id,
+            input,
+            step,
+            events,
+        } => {
+            let mut run = start(&id, &input)?;
+            let step = seek(run.as_mut(), step)?;
+            let mut report = serde_json::json!({
+                "algorithm": run.meta().id,
+                "input": run.input(),
+                "total_steps": run.total_steps(),
+                "step": step,
+                "finished": step == run.total_steps(),
+                "output": run.output(),
+            });
+            if events {
+                let mut records = run.events();
+                records.truncate(step);
+                report["events"] = serde_json::to_value(records).context("serializing events")?;
+            }
+            print_json(&report)
+        }
+        Command::Export {
+            id,
+            input,
+            step,
+            from_step,
+            every_step,
+            frame_ms,
+            scale,
+            theme,
+            out,
+        } => {
+            if !(scale.is_finite() && (1.0..=256.0).contains(&scale)) {
+                return Err(usage(format!("--scale {scale}: must be between 1 and 256")));
+            }
+            let options = RenderOptions {
+                scale,
+                palette: match theme {
+                    Theme::Light => Palette::LIGHT,
+                    Theme::Dark => Palette::DARK,
+                },
+                caption: true,
+            };
+            let mut run = start(&id, &input)?;
+            let step = seek(run.as_mut(), step)?;
+            export(
+                run.as_mut(),
+                step,
+                from_step,
+                every_step,
+                frame_ms,
+                &options,
+                &out,
+            )
+        }
+    }
+}
+
+fn find(id: &str) -> Result<Box<dyn Algorithm>, Failure> {
+    stepwise_algorithms::find(id).ok_or_else(|| {
+        let known: Vec<&str> = stepwise_algorithms::registry()
+            .iter()
+            .map(|a| a.meta().id)
+            .collect();
+        usage(format!(
+            "unknown algorithm `{id}`; known: {}",
+            known.join(", ")
+        ))
+    })
+}
+
+fn start(id: &str, input: &str) -> Result<Box<dyn Run>, Failure> {
+    find(id)?
+        .start_text(input)
+        .map_err(|error| usage(format!("{id}: {error}")))
+}
+
+/// Moves the run to `step` (default: the end), refusing steps beyond the run.
+fn seek(run: &mut dyn Run, step: Option<usize>) -> Result<usize, Failure> {
+    let total = run.total_steps();
+    let step = step.unwrap_or(total);
+    if step > total {
+        return Err(usage(format!(
+            "--step {step}: the run has only {total} steps"
+        )));
+    }
+    run.seek(step);
+    Ok(step)
+}
+
+fn print_json(value: &serde_json::Value) -> Result<(), Failure> {
+    let mut text = serde_json::to_string(value).context("serializing the result")?;
+    text.push('\n');
+    write_stdout(&text)
+}
+
+/// Writes to stdout; a reader that stops early (`| head`) ends the output quietly.
+fn write_stdout(text: &str) -> Result<(), Failure> {
+    use std::io::Write as _;
+    let mut stdout = std::io::stdout().lock();
+    match stdout
+        .write_all(text.as_bytes())
+        .and_then(|()| stdout.flush())
+    {
+        Err(error) if error.kind() != std::io::ErrorKind::BrokenPipe => Err(Failure::Other(
+            anyhow::Error::new(error).context("writing to stdout"),
+        )),
+        _ => Ok(()),
+    }
+}
+
+fn export(
+    run: &mut dyn Run,
+    step: usize,
+    from_step: usize,
+    every_step: bool,
+    frame_ms: u32,
+    options: &RenderOptions,
+    out: &Path,
+) -> Result<(), Failure> {
+    let extension = out
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase)
+        .unwrap_or_default();
+    let bytes = match extension.as_str() {
+        "png" => render_png(&run.scene(), options).map_err(|e| usage(e.to_string()))?,
+        "svg" => render_svg(&run.scene(), options)
+            .map_err(|e| usage(e.to_string()))?
+            .into_bytes(),
+        "gif" => {
+            if from_step > step {
+                return Err(usage(format!(
+                    "--from-step {from_step} is after --step {step}"
+                )));
+            }
+            let frames = gif_frames(run, from_step, step, every_step);
+            if frames.len() > MAX_GIF_FRAMES {
+                return Err(usage(format!(
+                    "the animation would have {} frames, over the limit of {MAX_GIF_FRAMES}; \
+                     choose a shorter range with --from-step and --step",
+                    frames.len()
+                )));
+            }
+            let scenes: Vec<_> = frames
+                .into_iter()
+                .map(|frame| {
+                    run.seek(frame);
+                    run.scene()
+                })
+                .collect();
+            render_gif(&scenes, options, frame_ms).map_err(|e| usage(e.to_string()))?
+        }
+        _ => {
+            return Err(usage(format!(
+                "--out {}: the file name must end in .png, .svg or .gif",
+                out.display()
+            )));
+        }
+    };
+    std::fs::write(out, bytes).with_context(|| format!("writing {}", out.display()))?;
+    Ok(())
+}
+
+/// The steps drawn as GIF frames: the first, every milestone (or step) in between, and the last.
+fn gif_frames(run: &dyn Run, from_step: usize, to_step: usize, every_step: bool) -> Vec<usize> {
+    let mut frames = vec![from_step];
+    if every_step {
+        frames.extend(from_step + 1..=to_step);
+    } else {
+        frames.extend(
+            run.milestones()
+                .in_range(from_step + 1, to_step)
+                .map(|(step, _)| step),
+        );
+        if frames.last() != Some(&to_step) {
+            frames.push(to_step);
+        }
+    }
+    frames
+}

@@ -1,0 +1,422 @@
+//! The `stepwise` binary's contract: list, describe, run, export, and exit code 2 with one line on
+//! stderr for every kind of bad input.
+
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn stepwise(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_stepwise"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn json(output: &Output) -> Value {
+    assert!(
+        output.status.success(),
+        "failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    serde_json::from_slice(&output.stdout).expect("stdout is JSON")
+}
+
+const IDS: [&str; 4] = [
+    "line.dda",
+    "line.bresenham",
+    "circle.midpoint",
+    "ellipse.midpoint",
+];
+
+#[test]
+fn list_shows_every_algorithm_with_its_title() {
+    let output = stepwise(&["list"]);
+    assert!(output.status.success());
+    let text = String::from_utf8(output.stdout).expect("utf-8");
+    let ids: Vec<&str> = text
+        .lines()
+        .map(|line| line.split('\t').next().unwrap_or(""))
+        .collect();
+    assert_eq!(ids, IDS);
+    assert!(
+        text.lines()
+            .all(|line| line.split('\t').nth(1).is_some_and(|t| !t.is_empty()))
+    );
+}
+
+#[test]
+fn describe_gives_section_example_and_listing() {
+    let sections = ["6.1.1", "6.1.2", "6.2", "6.3"];
+    for (id, section) in IDS.iter().zip(sections) {
+        let description = json(&stepwise(&["describe", id]));
+        assert_eq!(description["id"], *id);
+        assert_eq!(description["section"], section);
+        assert!(description["title"].as_str().is_some_and(|t| !t.is_empty()));
+        assert!(
+            description["listing"]
+                .as_array()
+                .is_some_and(|lines| lines.len() >= 5)
+        );
+        // The example input runs as given.
+        let input = description["example_input"].to_string();
+        let report = json(&stepwise(&["run", id, "--input", &input]));
+        assert_eq!(report["finished"], true);
+    }
+}
+
+#[test]
+fn run_reports_the_scripts_first_octant_line() {
+    let report = json(&stepwise(&[
+        "run",
+        "line.bresenham",
+        "--input",
+        r#"{"from": [0, 0], "to": [5, 2]}"#,
+    ]));
+    assert_eq!(report["algorithm"], "line.bresenham");
+    assert_eq!(report["input"]["to"], serde_json::json!([5, 2]));
+    assert_eq!(report["step"], report["total_steps"]);
+    assert_eq!(report["finished"], true);
+    assert_eq!(
+        report["output"]["pixels"],
+        serde_json::json!([[0, 0], [1, 0], [2, 1], [3, 1], [4, 2], [5, 2]])
+    );
+    assert!(report.get("events").is_none());
+}
+
+/// Outputs at increasing steps are prefixes of the final one, and `step` is what was asked for.
+#[test]
+fn every_step_reports_a_prefix_of_the_final_output() {
+    let inputs = [
+        ("line.dda", r#"{"from": [3, -2], "to": [-4, 6]}"#),
+        ("line.bresenham", r#"{"from": [0, 0], "to": [-7, 3]}"#),
+        (
+            "circle.midpoint",
+            r#"{"center": [2, 2], "radius": 4, "variant": "integer"}"#,
+        ),
+        ("ellipse.midpoint", r#"{"center": [0, 0], "a": 5, "b": 2}"#),
+    ];
+    for (id, input) in inputs {
+        let last = json(&stepwise(&["run", id, "--input", input]));
+        let total = last["total_steps"].as_u64().expect("a count");
+        let final_pixels = last["output"]["pixels"].as_array().expect("pixels").clone();
+        let mut previous_len = 0;
+        for step in 0..=total {
+            let report = json(&stepwise(&[
+                "run",
+                id,
+                "--input",
+                input,
+                "--step",
+                &step.to_string(),
+            ]));
+            assert_eq!(report["step"], step, "{id}");
+            assert_eq!(report["finished"], step == total, "{id}");
+            let pixels = report["output"]["pixels"].as_array().expect("pixels");
+            assert!(
+                pixels.len() >= previous_len,
+                "{id} step {step}: output shrank"
+            );
+            assert_eq!(
+                pixels[..],
+                final_pixels[..pixels.len()],
+                "{id} step {step}: not a prefix"
+            );
+            previous_len = pixels.len();
+        }
+        assert_eq!(previous_len, final_pixels.len());
+    }
+}
+
+#[test]
+fn events_describe_each_step_up_to_the_reported_one() {
+    let report = json(&stepwise(&[
+        "run",
+        "line.bresenham",
+        "--input",
+        r#"{"from": [0, 0], "to": [5, 2]}"#,
+        "--step",
+        "6",
+        "--events",
+    ]));
+    let events = report["events"].as_array().expect("events");
+    assert_eq!(events.len(), 6);
+    let init = &events[2];
+    assert_eq!(init["line"], 2);
+    assert_eq!(init["variables"]["d"], -1);
+    assert_eq!(init["variables"]["incE"], 4);
+    assert_eq!(init["variables"]["incNE"], -6);
+    assert_eq!(
+        events[3]["milestone"], 1,
+        "writing the start pixel is a milestone"
+    );
+    let decision = &events[5];
+    assert_eq!(decision["line"], 5, "d = -1 <= 0 chooses E");
+    assert!(
+        decision["narration"]
+            .as_str()
+            .is_some_and(|n| n.contains("choose E"))
+    );
+    assert_eq!(decision["changed"], serde_json::json!(["d"]));
+}
+
+#[test]
+fn circle_output_is_distinct_pixels() {
+    let report = json(&stepwise(&[
+        "run",
+        "circle.midpoint",
+        "--input",
+        r#"{"center": [0, 0], "radius": 0}"#,
+    ]));
+    assert_eq!(report["output"]["pixels"], serde_json::json!([[0, 0]]));
+    let report = json(&stepwise(&[
+        "run",
+        "ellipse.midpoint",
+        "--input",
+        r#"{"center": [1, 1], "a": 3, "b": 0}"#,
+    ]));
+    assert_eq!(
+        report["output"]["pixels"],
+        serde_json::json!([[1, 1], [2, 1], [0, 1], [3, 1], [-1, 1], [4, 1], [-2, 1]])
+    );
+}
+
+/// Bad command lines and a word the message must contain.
+const BAD_INPUTS: &[(&[&str], &str)] = &[
+    (
+        &["run", "line.dda", "--input", r#"{"from": [0, 0]}"#],
+        "`to`",
+    ),
+    (
+        &[
+            "run",
+            "line.bresenham",
+            "--input",
+            r#"{"from": "x", "to": [1, 1]}"#,
+        ],
+        "`from`",
+    ),
+    (
+        &[
+            "run",
+            "line.bresenham",
+            "--input",
+            r#"{"from": [0.5, 0], "to": [1, 1]}"#,
+        ],
+        "`from[0]`",
+    ),
+    (
+        &[
+            "run",
+            "line.bresenham",
+            "--input",
+            r#"{"from": [0, 0], "to": [1, 2000000]}"#,
+        ],
+        "`to[1]`",
+    ),
+    (
+        &[
+            "run",
+            "line.bresenham",
+            "--input",
+            r#"{"from": [0, 0], "to": [1, 1], "colour": 3}"#,
+        ],
+        "`colour`",
+    ),
+    (
+        &[
+            "run",
+            "circle.midpoint",
+            "--input",
+            r#"{"center": [0, 0], "radius": -3}"#,
+        ],
+        "`radius`",
+    ),
+    (
+        &[
+            "run",
+            "circle.midpoint",
+            "--input",
+            r#"{"center": [0, 0], "radius": 2000000}"#,
+        ],
+        "`radius`",
+    ),
+    (
+        &[
+            "run",
+            "circle.midpoint",
+            "--input",
+            r#"{"center": [0, 0], "radius": 3, "variant": "fast"}"#,
+        ],
+        "`variant`",
+    ),
+    (
+        &[
+            "run",
+            "ellipse.midpoint",
+            "--input",
+            r#"{"center": [0, 0], "a": 3, "b": -1}"#,
+        ],
+        "`b`",
+    ),
+    (
+        &[
+            "run",
+            "ellipse.midpoint",
+            "--input",
+            r#"{"center": [0, 0], "a": 3.5, "b": 1}"#,
+        ],
+        "`a`",
+    ),
+    (
+        &[
+            "run",
+            "line.dda",
+            "--input",
+            r#"{"from": [0, 0], "to": [1, 1]"#,
+        ],
+        "malformed JSON",
+    ),
+    (&["run", "line.dda", "--input", "[1, 2]"], "`input`"),
+    (&["run", "line.warp", "--input", "{}"], "unknown algorithm"),
+    (&["describe", "line.warp"], "unknown algorithm"),
+    (
+        &[
+            "run",
+            "line.dda",
+            "--input",
+            r#"{"from": [0, 0], "to": [1, 1]}"#,
+            "--step",
+            "99",
+        ],
+        "--step",
+    ),
+    (
+        &[
+            "run",
+            "line.dda",
+            "--input",
+            r#"{"from": [0, 0], "to": [1, 1]}"#,
+            "--step",
+            "-1",
+        ],
+        "--step",
+    ),
+    (
+        &[
+            "export",
+            "line.dda",
+            "--input",
+            r#"{"from": [0, 0], "to": [1, 1]}"#,
+            "--out",
+            "x.bmp",
+        ],
+        ".png",
+    ),
+    (
+        &[
+            "export",
+            "line.dda",
+            "--input",
+            r#"{"from": [0, 0], "to": [1, 1]}"#,
+            "--scale",
+            "0",
+            "--out",
+            "x.png",
+        ],
+        "--scale",
+    ),
+    (
+        &[
+            "export",
+            "line.dda",
+            "--input",
+            r#"{"from": [0, 0], "to": [100000, 1]}"#,
+            "--out",
+            "x.png",
+        ],
+        "pixels",
+    ),
+];
+
+/// Each bad input exits with 2 and one line on stderr naming the field or the problem.
+#[test]
+fn bad_input_exits_2_with_a_one_line_message() {
+    for (args, needle) in BAD_INPUTS {
+        let output = stepwise(args);
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(
+            stderr.contains(needle),
+            "{args:?}: {stderr:?} lacks {needle:?}"
+        );
+        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+        let first_line = stderr.lines().next().unwrap_or("");
+        assert!(
+            stderr.lines().count() <= 2 && !first_line.is_empty(),
+            "{args:?}: {stderr}"
+        );
+        assert!(output.stdout.is_empty(), "{args:?}: printed to stdout");
+    }
+}
+
+#[test]
+fn export_writes_png_svg_and_gif_that_decode() {
+    let dir = std::env::temp_dir().join(format!("stepwise-cli-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let input = r#"{"center": [0, 0], "radius": 5, "variant": "integer"}"#;
+    for extension in ["png", "svg", "gif"] {
+        let out = dir.join(format!("circle.{extension}"));
+        let out_text = out.to_str().expect("utf-8 path");
+        let output = stepwise(&[
+            "export",
+            "circle.midpoint",
+            "--input",
+            input,
+            "--step",
+            "12",
+            "--scale",
+            "16",
+            "--out",
+            out_text,
+        ]);
+        assert!(
+            output.status.success(),
+            "{}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        let bytes = std::fs::read(&out).expect("written");
+        match extension {
+            "png" => {
+                let picture = image::load_from_memory(&bytes).expect("a PNG").to_rgba8();
+                assert!(picture.width() > 100 && picture.height() > 100);
+                let first = picture.get_pixel(0, 0);
+                assert!(picture.pixels().any(|p| p != first), "not blank");
+            }
+            "svg" => {
+                let text = String::from_utf8(bytes).expect("utf-8");
+                let document = roxmltree::Document::parse(&text).expect("well-formed SVG");
+                assert_eq!(document.root_element().tag_name().name(), "svg");
+                assert!(
+                    document
+                        .descendants()
+                        .filter(|n| n.has_tag_name("rect"))
+                        .count()
+                        > 10
+                );
+            }
+            _ => {
+                let decoder = image::codecs::gif::GifDecoder::new(std::io::Cursor::new(bytes))
+                    .expect("a GIF");
+                let frames = image::AnimationDecoder::into_frames(decoder)
+                    .collect_frames()
+                    .expect("frames decode");
+                assert!(
+                    frames.len() >= 3,
+                    "one frame per milestone: {}",
+                    frames.len()
+                );
+            }
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

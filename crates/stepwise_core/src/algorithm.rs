@@ -1,0 +1,304 @@
+//! Algorithms as registry entries: typed specs and their object-safe faces.
+
+use std::marker::PhantomData;
+
+use serde::Serialize;
+use serde::de::DeserializeOwned;
+
+use crate::{
+    InputError, Listing, Milestones, Scene, StepEvent, StepInfo, Stepper, Timeline, VarValue,
+};
+
+/// What the registry, the CLI and the app know about an algorithm before running it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Meta {
+    /// Stable identifier used on the command line and in share links, e.g. `line.bresenham`.
+    pub id: &'static str,
+    /// Human-readable title.
+    pub title: &'static str,
+    /// The lecture script's section, e.g. `6.1.2`.
+    pub section: &'static str,
+    /// The script's chapter title, for grouping in the sidebar.
+    pub chapter: &'static str,
+}
+
+/// A typed algorithm: its input, its stepper, its listing and how its items become output.
+///
+/// Implement this once per algorithm and register `Registered::<MyAlgorithm>::boxed()`.
+pub trait AlgorithmSpec: Send + Sync + 'static {
+    /// The input as JSON sees it (`#[serde(deny_unknown_fields)]` keeps typos from going unnoticed).
+    type Input: Serialize + DeserializeOwned + Clone + 'static;
+    /// The state machine.
+    type Stepper: Stepper + 'static;
+
+    /// Identity and section.
+    const META: Meta;
+
+    /// An input that shows the algorithm well; `describe` prints it and the app opens with it.
+    fn example_input() -> Self::Input;
+
+    /// The pseudocode the stepper's events index into; it may depend on the input (a variant can
+    /// change lines), and `describe` shows the one for the example input.
+    fn listing(input: &Self::Input) -> Listing;
+
+    /// Validates the input (naming the field at fault) and builds the stepper at step 0.
+    fn stepper(input: &Self::Input) -> Result<Self::Stepper, InputError>;
+
+    /// The result as of the items written so far. Outputs for growing prefixes of the items must be
+    /// prefixes of the final output.
+    fn output(input: &Self::Input, items: &[<Self::Stepper as Stepper>::Item])
+    -> serde_json::Value;
+}
+
+/// One step of a run as the CLI's `--events` prints it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EventRecord {
+    /// The step's index (1-based: the state after this many steps).
+    pub step: usize,
+    /// Listing line executed.
+    pub line: u16,
+    /// Milestone level: 0 line, 1 write, 2 phase.
+    pub milestone: u8,
+    /// What the step did.
+    pub narration: String,
+    /// All variables after the step, in listing order.
+    pub variables: serde_json::Map<String, serde_json::Value>,
+    /// Names of the variables the step changed.
+    pub changed: Vec<&'static str>,
+}
+
+/// A registry entry: an algorithm behind a trait object.
+pub trait Algorithm: Send + Sync {
+    /// Identity and section.
+    fn meta(&self) -> Meta;
+    /// The pseudocode.
+    fn listing(&self) -> Listing;
+    /// The example input as JSON.
+    fn example_input(&self) -> serde_json::Value;
+    /// Parses JSON text and starts a run.
+    fn start_text(&self, text: &str) -> Result<Box<dyn Run>, InputError> {
+        let value: serde_json::Value =
+            serde_json::from_str(text).map_err(|error| InputError::Syntax(error.to_string()))?;
+        self.start(&value)
+    }
+    /// Starts a run from a JSON value, which must be an object of the algorithm's input fields.
+    fn start(&self, input: &serde_json::Value) -> Result<Box<dyn Run>, InputError>;
+}
+
+/// A run of an algorithm behind a trait object: a [`Timeline`] with its input.
+pub trait Run {
+    /// Identity of the algorithm.
+    fn meta(&self) -> Meta;
+    /// The pseudocode.
+    fn listing(&self) -> Listing;
+    /// The validated input, as JSON.
+    fn input(&self) -> serde_json::Value;
+    /// Steps in the whole run.
+    fn total_steps(&self) -> usize;
+    /// The current step.
+    fn step_index(&self) -> usize;
+    /// Moves to a step (clamped to the run).
+    fn seek(&mut self, step_index: usize);
+    /// The event of the step that led to the current state.
+    fn event(&self) -> Option<StepEvent>;
+    /// Narration and variables now.
+    fn info(&self) -> StepInfo;
+    /// The picture now, captioned with the narration.
+    fn scene(&self) -> Scene;
+    /// The result as of the current step.
+    fn output(&self) -> serde_json::Value;
+    /// Milestone steps of the whole run.
+    fn milestones(&self) -> &Milestones;
+    /// The first milestone after the current step.
+    fn next_milestone(&self) -> Option<usize>;
+    /// The last milestone before the current step, or 0.
+    fn previous_milestone(&self) -> usize;
+    /// Every step of the run, described (from a fresh replay; the cursor does not move).
+    fn events(&self) -> Vec<EventRecord>;
+}
+
+/// Turns an [`AlgorithmSpec`] into a registry entry.
+pub struct Registered<T>(PhantomData<fn() -> T>);
+
+impl<T: AlgorithmSpec> Registered<T> {
+    /// The entry, boxed for a `Vec<Box<dyn Algorithm>>`.
+    pub fn boxed() -> Box<dyn Algorithm> {
+        Box::new(Self(PhantomData))
+    }
+
+    /// Starts a typed run, validating the input.
+    pub fn run(input: T::Input) -> Result<TypedRun<T>, InputError> {
+        let stepper = T::stepper(&input)?;
+        Ok(TypedRun {
+            timeline: Timeline::new(stepper)?,
+            input,
+        })
+    }
+}
+
+impl<T: AlgorithmSpec> Algorithm for Registered<T> {
+    fn meta(&self) -> Meta {
+        T::META
+    }
+
+    fn listing(&self) -> Listing {
+        T::listing(&T::example_input())
+    }
+
+    fn example_input(&self) -> serde_json::Value {
+        serde_json::to_value(T::example_input()).unwrap_or_default()
+    }
+
+    fn start(&self, input: &serde_json::Value) -> Result<Box<dyn Run>, InputError> {
+        if !input.is_object() {
+            return Err(InputError::field(
+                "input",
+                "must be a JSON object such as the example input",
+            ));
+        }
+        let input: T::Input = serde_path_to_error::deserialize(input).map_err(input_error)?;
+        Ok(Box::new(Self::run(input)?))
+    }
+}
+
+/// Maps a serde error with its path to an [`InputError`] that names the field.
+fn input_error(error: serde_path_to_error::Error<serde_json::Error>) -> InputError {
+    let path = error.path().to_string();
+    let inner = error.into_inner();
+    if inner.is_syntax() || inner.is_eof() {
+        return InputError::Syntax(inner.to_string());
+    }
+    let mut problem = inner.to_string();
+    // serde_json appends the position; the field path already says where.
+    if let Some(at) = problem.rfind(" at line ") {
+        problem.truncate(at);
+    }
+    let problem = problem
+        .replace("expected i64", "expected an integer")
+        .replace("expected i32", "expected an integer")
+        .replace("expected f64", "expected a number");
+    let parent = if path == "." { None } else { Some(path) };
+    // "missing field `from`" names a field one level below the path serde reports.
+    if let Some(name) = problem
+        .strip_prefix("missing field `")
+        .and_then(|rest| rest.strip_suffix('`'))
+    {
+        let field = parent.map_or_else(|| name.to_owned(), |p| format!("{p}.{name}"));
+        return InputError::field(field, "is missing");
+    }
+    InputError::field(parent.unwrap_or_else(|| "input".to_owned()), problem)
+}
+
+/// A typed run: the input and the timeline of its stepper.
+pub struct TypedRun<T: AlgorithmSpec> {
+    input: T::Input,
+    timeline: Timeline<T::Stepper>,
+}
+
+impl<T: AlgorithmSpec> TypedRun<T> {
+    /// The timeline, for code that knows the algorithm's types.
+    pub fn timeline(&self) -> &Timeline<T::Stepper> {
+        &self.timeline
+    }
+
+    /// The timeline, mutable.
+    pub fn timeline_mut(&mut self) -> &mut Timeline<T::Stepper> {
+        &mut self.timeline
+    }
+
+    /// The typed input.
+    pub fn typed_input(&self) -> &T::Input {
+        &self.input
+    }
+}
+
+impl<T: AlgorithmSpec> Run for TypedRun<T> {
+    fn meta(&self) -> Meta {
+        T::META
+    }
+
+    fn listing(&self) -> Listing {
+        T::listing(&self.input)
+    }
+
+    fn input(&self) -> serde_json::Value {
+        serde_json::to_value(&self.input).unwrap_or_default()
+    }
+
+    fn total_steps(&self) -> usize {
+        self.timeline.total_steps()
+    }
+
+    fn step_index(&self) -> usize {
+        self.timeline.step_index()
+    }
+
+    fn seek(&mut self, step_index: usize) {
+        self.timeline.seek(step_index);
+    }
+
+    fn event(&self) -> Option<StepEvent> {
+        self.timeline.event()
+    }
+
+    fn info(&self) -> StepInfo {
+        self.timeline.info()
+    }
+
+    fn scene(&self) -> Scene {
+        let mut scene = self.timeline.scene();
+        scene.caption = self.timeline.info().narration;
+        scene
+    }
+
+    fn output(&self) -> serde_json::Value {
+        T::output(&self.input, self.timeline.items())
+    }
+
+    fn milestones(&self) -> &Milestones {
+        self.timeline.milestones()
+    }
+
+    fn next_milestone(&self) -> Option<usize> {
+        self.timeline.next_milestone()
+    }
+
+    fn previous_milestone(&self) -> usize {
+        self.timeline.previous_milestone()
+    }
+
+    fn events(&self) -> Vec<EventRecord> {
+        let mut stepper = self.timeline.initial().clone();
+        let mut before = stepper.info();
+        let mut scratch = Vec::new();
+        let mut records = Vec::with_capacity(self.timeline.total_steps());
+        while let Some(event) = stepper.step(&mut scratch) {
+            scratch.clear();
+            let mut info = stepper.info();
+            info.mark_changed_since(&before);
+            records.push(EventRecord {
+                step: records.len() + 1,
+                line: event.line,
+                milestone: event.milestone.level(),
+                narration: info.narration.clone(),
+                variables: info
+                    .vars
+                    .iter()
+                    .map(|var| (var.name.to_owned(), var_json(&var.value)))
+                    .collect(),
+                changed: info
+                    .vars
+                    .iter()
+                    .filter(|var| var.changed)
+                    .map(|var| var.name)
+                    .collect(),
+            });
+            before = info;
+        }
+        records
+    }
+}
+
+fn var_json(value: &VarValue) -> serde_json::Value {
+    serde_json::to_value(value).unwrap_or_default()
+}

@@ -1,0 +1,181 @@
+//! What one step did.
+
+use serde::Serialize;
+
+/// How much a step matters for navigation: the player's "next milestone" skips to the next step whose
+/// level is at least [`Milestone::Write`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Milestone {
+    /// One line of pseudocode executed, nothing written.
+    Line = 0,
+    /// Something written to the output (a pixel, a span, a clipped edge).
+    Write = 1,
+    /// A phase of the algorithm begins or ends (a region switch, the end of the run).
+    Phase = 2,
+}
+
+impl Milestone {
+    /// The level as a small number (0, 1, 2), as printed by the CLI.
+    pub const fn level(self) -> u8 {
+        self as u8
+    }
+}
+
+/// The compact record a [`crate::Stepper`] returns from every step: which line ran and how important
+/// the step is. Everything wordier is computed on demand by [`crate::Stepper::info`], so a run to the
+/// end does no formatting.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StepEvent {
+    /// Index into the algorithm's [`crate::Listing`] of the line executed.
+    pub line: u16,
+    /// The step's milestone level.
+    pub milestone: Milestone,
+}
+
+impl StepEvent {
+    /// A step that executed `line` at level `milestone`.
+    pub const fn new(line: u16, milestone: Milestone) -> Self {
+        Self { line, milestone }
+    }
+}
+
+/// A variable's value as shown in the variables table and printed by the CLI.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum VarValue {
+    /// An integer.
+    Int(i64),
+    /// A real number.
+    Real(f64),
+    /// A truth value.
+    Bool(bool),
+    /// Anything else, already formatted (a point, a choice such as `E`).
+    Text(String),
+}
+
+impl std::fmt::Display for VarValue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Int(v) => write!(f, "{v}"),
+            Self::Real(v) => write!(f, "{}", format_real(*v)),
+            Self::Bool(v) => write!(f, "{v}"),
+            Self::Text(v) => f.write_str(v),
+        }
+    }
+}
+
+/// Formats a real number compactly: integers without a fraction, others with up to four decimals.
+pub(crate) fn format_real(value: f64) -> String {
+    if value.fract() == 0.0 && value.abs() < 1e15 {
+        format!("{value:.0}")
+    } else {
+        let text = format!("{value:.4}");
+        text.trim_end_matches('0').trim_end_matches('.').to_owned()
+    }
+}
+
+impl From<i64> for VarValue {
+    fn from(v: i64) -> Self {
+        Self::Int(v)
+    }
+}
+impl From<i32> for VarValue {
+    fn from(v: i32) -> Self {
+        Self::Int(i64::from(v))
+    }
+}
+impl From<f64> for VarValue {
+    fn from(v: f64) -> Self {
+        Self::Real(v)
+    }
+}
+impl From<bool> for VarValue {
+    fn from(v: bool) -> Self {
+        Self::Bool(v)
+    }
+}
+impl From<&str> for VarValue {
+    fn from(v: &str) -> Self {
+        Self::Text(v.to_owned())
+    }
+}
+impl From<String> for VarValue {
+    fn from(v: String) -> Self {
+        Self::Text(v)
+    }
+}
+
+/// One row of the variables table.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Var {
+    /// The variable's name as in the listing (`d`, `incNE`, `x`).
+    pub name: &'static str,
+    /// Its value after the step.
+    pub value: VarValue,
+    /// Whether the step changed it (filled in by the [`crate::Timeline`]).
+    pub changed: bool,
+}
+
+/// The wordy description of the state after a step: narration and variables.
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct StepInfo {
+    /// One sentence saying what the step did and why, e.g. `d = -3 <= 0, so choose E`.
+    pub narration: String,
+    /// The algorithm's variables in listing order.
+    pub vars: Vec<Var>,
+}
+
+impl StepInfo {
+    /// Info with a narration and no variables yet.
+    pub fn new(narration: impl Into<String>) -> Self {
+        Self {
+            narration: narration.into(),
+            vars: Vec::new(),
+        }
+    }
+
+    /// Adds a variable (builder style).
+    #[must_use]
+    pub fn var(mut self, name: &'static str, value: impl Into<VarValue>) -> Self {
+        self.vars.push(Var {
+            name,
+            value: value.into(),
+            changed: false,
+        });
+        self
+    }
+
+    /// Marks every variable whose value differs from the same-named one in `before` (or that
+    /// `before` lacks) as changed.
+    pub fn mark_changed_since(&mut self, before: &Self) {
+        for var in &mut self.vars {
+            var.changed = before
+                .vars
+                .iter()
+                .find(|old| old.name == var.name)
+                .is_none_or(|old| old.value != var.value);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn reals_print_compactly() {
+        assert_eq!(format_real(-3.0), "-3");
+        assert_eq!(format_real(1.25), "1.25");
+        assert_eq!(format_real(0.1 + 0.2), "0.3");
+    }
+
+    #[test]
+    fn changed_marks_follow_values() {
+        let before = StepInfo::new("a").var("d", 1).var("x", 0);
+        let mut after = StepInfo::new("b").var("d", 3).var("x", 0).var("y", 2);
+        after.mark_changed_since(&before);
+        let changed: Vec<bool> = after.vars.iter().map(|v| v.changed).collect();
+        assert_eq!(changed, [true, false, true]);
+    }
+}

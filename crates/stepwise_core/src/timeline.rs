@@ -1,0 +1,339 @@
+//! A stepper's whole run, with random access to every step.
+
+use crate::{InputError, Milestones, StepEvent, StepInfo, Stepper};
+
+/// Steps between two keyframes unless a timeline is built with another interval.
+pub const DEFAULT_KEYFRAME_INTERVAL: usize = 256;
+
+/// Longest run a timeline accepts unless built with another limit. A Bresenham line across the whole
+/// coordinate range (2^21 pixels, three steps per pixel) stays well below it.
+pub const DEFAULT_MAX_STEPS: usize = 1 << 25;
+
+/// The stepper's state at a step that is a multiple of the keyframe interval.
+#[derive(Clone)]
+struct Keyframe<S> {
+    stepper: S,
+    items_len: usize,
+}
+
+/// A stepper's run from start to finish, with a cursor that can move to any step.
+///
+/// Building a timeline runs the stepper to the end once, keeping a clone of it every
+/// `keyframe_interval` steps, the log of items written, and the steps that are milestones. Seeking
+/// restores the nearest keyframe at or before the target and replays the rest, so any seek replays at
+/// most `keyframe_interval` steps; moving forward by a few steps replays only those.
+///
+/// Step `0` is the state before anything ran; step `k` is the state after `k` calls to
+/// [`Stepper::step`]. [`Timeline::total_steps`] is the last valid step.
+pub struct Timeline<S: Stepper> {
+    keyframes: Vec<Keyframe<S>>,
+    keyframe_interval: usize,
+    items: Vec<S::Item>,
+    /// Which steps (1-based: the step that produced state `k`) are milestones.
+    milestones: Milestones,
+    total_steps: usize,
+    cursor: Cursor<S>,
+}
+
+/// The state at the timeline's current step.
+#[derive(Clone)]
+struct Cursor<S> {
+    stepper: S,
+    /// The state one step earlier, kept to mark changed variables.
+    previous: Option<S>,
+    step_index: usize,
+    items_len: usize,
+    event: Option<StepEvent>,
+}
+
+impl<S: Stepper> Timeline<S> {
+    /// Runs `stepper` to the end with the default keyframe interval and step limit.
+    pub fn new(stepper: S) -> Result<Self, InputError> {
+        Self::with_limits(stepper, DEFAULT_KEYFRAME_INTERVAL, DEFAULT_MAX_STEPS)
+    }
+
+    /// Runs `stepper` to the end, keeping a keyframe every `keyframe_interval` steps (at least 1), and
+    /// refuses runs longer than `max_steps`.
+    pub fn with_limits(
+        stepper: S,
+        keyframe_interval: usize,
+        max_steps: usize,
+    ) -> Result<Self, InputError> {
+        let keyframe_interval = keyframe_interval.max(1);
+        let mut items = Vec::with_capacity(stepper.items_hint());
+        let mut keyframes = vec![Keyframe {
+            stepper: stepper.clone(),
+            items_len: 0,
+        }];
+        let mut milestones = Milestones::default();
+        let mut running = stepper.clone();
+        let mut total_steps = 0;
+        loop {
+            // One keyframe interval at a time, and never more than one step past the limit.
+            let budget = keyframe_interval.min(max_steps + 1 - total_steps);
+            milestones.reserve_through(total_steps + budget);
+            let ran = running.run(&mut items, budget, &mut |level| {
+                total_steps += 1;
+                milestones.mark(total_steps, level);
+            });
+            if total_steps > max_steps {
+                return Err(InputError::TooManySteps { limit: max_steps });
+            }
+            if ran < budget {
+                break;
+            }
+            if total_steps % keyframe_interval == 0 {
+                keyframes.push(Keyframe {
+                    stepper: running.clone(),
+                    items_len: items.len(),
+                });
+            }
+        }
+        milestones.finish(total_steps);
+        Ok(Self {
+            keyframes,
+            keyframe_interval,
+            items,
+            milestones,
+            total_steps,
+            cursor: Cursor {
+                stepper,
+                previous: None,
+                step_index: 0,
+                items_len: 0,
+                event: None,
+            },
+        })
+    }
+
+    /// The number of steps in the whole run; valid step indices are `0..=total_steps()`.
+    pub fn total_steps(&self) -> usize {
+        self.total_steps
+    }
+
+    /// The current step index.
+    pub fn step_index(&self) -> usize {
+        self.cursor.step_index
+    }
+
+    /// Whether the cursor is at the last step.
+    pub fn is_finished(&self) -> bool {
+        self.cursor.step_index == self.total_steps
+    }
+
+    /// Moves the cursor to `step_index`, clamped to `0..=total_steps()`. Replays at most one
+    /// keyframe interval of steps.
+    pub fn seek(&mut self, step_index: usize) {
+        let target = step_index.min(self.total_steps);
+        let here = self.cursor.step_index;
+        if target == here {
+            return;
+        }
+        let Some(first) = self.keyframes.first() else {
+            return;
+        };
+        if target == 0 {
+            self.cursor = Cursor {
+                stepper: first.stepper.clone(),
+                previous: None,
+                step_index: 0,
+                items_len: 0,
+                event: None,
+            };
+            return;
+        }
+        // The keyframe strictly before the target, so that at least one step is replayed and the
+        // event and previous state of the target are known.
+        let keyframe_index = (target - 1) / self.keyframe_interval;
+        let keyframe_step = keyframe_index * self.keyframe_interval;
+        let replay_from_cursor = keyframe_step <= here && here < target;
+        if !replay_from_cursor {
+            let Some(keyframe) = self.keyframes.get(keyframe_index) else {
+                return;
+            };
+            self.cursor = Cursor {
+                stepper: keyframe.stepper.clone(),
+                previous: None,
+                step_index: keyframe_step,
+                items_len: keyframe.items_len,
+                event: None,
+            };
+        }
+        let mut scratch = Vec::new();
+        while self.cursor.step_index < target {
+            if self.cursor.step_index + 1 == target {
+                self.cursor.previous = Some(self.cursor.stepper.clone());
+            }
+            scratch.clear();
+            let Some(event) = self.cursor.stepper.step(&mut scratch) else {
+                break;
+            };
+            self.cursor.step_index += 1;
+            self.cursor.items_len += scratch.len();
+            self.cursor.event = Some(event);
+        }
+    }
+
+    /// Moves one step forward; returns whether it moved.
+    pub fn step_forward(&mut self) -> bool {
+        let before = self.cursor.step_index;
+        self.seek(before + 1);
+        self.cursor.step_index != before
+    }
+
+    /// Moves one step back; returns whether it moved.
+    pub fn step_back(&mut self) -> bool {
+        let before = self.cursor.step_index;
+        self.seek(before.saturating_sub(1));
+        self.cursor.step_index != before
+    }
+
+    /// The event of the step that produced the current state (`None` at step 0).
+    pub fn event(&self) -> Option<StepEvent> {
+        self.cursor.event
+    }
+
+    /// The stepper at step 0.
+    pub fn initial(&self) -> &S {
+        // The first keyframe is pushed before the run and never removed.
+        &self.keyframes[0].stepper
+    }
+
+    /// The stepper in its current state.
+    pub fn stepper(&self) -> &S {
+        &self.cursor.stepper
+    }
+
+    /// Narration and variables of the current state, with the variables the last step changed marked.
+    pub fn info(&self) -> StepInfo {
+        let mut info = self.cursor.stepper.info();
+        if let Some(previous) = &self.cursor.previous {
+            info.mark_changed_since(&previous.info());
+        }
+        info
+    }
+
+    /// Items written up to the current step, in order.
+    pub fn items(&self) -> &[S::Item] {
+        &self.items[..self.cursor.items_len]
+    }
+
+    /// Items written by the whole run.
+    pub fn all_items(&self) -> &[S::Item] {
+        &self.items
+    }
+
+    /// The scene at the current step.
+    pub fn scene(&self) -> crate::Scene {
+        self.cursor.stepper.scene(self.items())
+    }
+
+    /// The milestone steps of the whole run.
+    pub fn milestones(&self) -> &Milestones {
+        &self.milestones
+    }
+
+    /// The first milestone step after the current one, if any.
+    pub fn next_milestone(&self) -> Option<usize> {
+        self.milestones.next_after(self.cursor.step_index)
+    }
+
+    /// The last milestone step before the current one, or step 0.
+    pub fn previous_milestone(&self) -> usize {
+        self.milestones
+            .previous_before(self.cursor.step_index)
+            .unwrap_or(0)
+    }
+
+    /// Bytes held by the keyframes, the item log and the milestone list (not counting heap data
+    /// owned by a stepper), for memory budgets.
+    pub fn approximate_bytes(&self) -> usize {
+        self.keyframes.capacity() * size_of::<Keyframe<S>>()
+            + self.items.capacity() * size_of::<S::Item>()
+            + self.milestones.heap_bytes()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Milestone, Scene};
+
+    /// Writes `0..n`, every third step a milestone, narrating its counter.
+    #[derive(Clone)]
+    struct Counter {
+        at: usize,
+        n: usize,
+    }
+
+    impl Stepper for Counter {
+        type Item = usize;
+        fn step(&mut self, out: &mut Vec<usize>) -> Option<StepEvent> {
+            if self.at == self.n {
+                return None;
+            }
+            self.at += 1;
+            if self.at.is_multiple_of(3) {
+                out.push(self.at);
+                Some(StepEvent::new(1, Milestone::Write))
+            } else {
+                Some(StepEvent::new(0, Milestone::Line))
+            }
+        }
+        fn info(&self) -> StepInfo {
+            StepInfo::new(format!("at {}", self.at)).var("at", self.at as i64)
+        }
+        fn scene(&self, _items: &[usize]) -> Scene {
+            Scene::default()
+        }
+    }
+
+    fn timeline(n: usize, interval: usize) -> Timeline<Counter> {
+        Timeline::with_limits(Counter { at: 0, n }, interval, 10_000).expect("small run")
+    }
+
+    #[test]
+    fn every_seek_matches_a_fresh_replay() {
+        for interval in [1, 2, 5, 7, 64] {
+            let mut t = timeline(40, interval);
+            assert_eq!(t.total_steps(), 40);
+            for target in [0, 40, 3, 17, 16, 15, 33, 34, 1, 0, 39, 40, 41, 7] {
+                t.seek(target);
+                let expected = target.min(40);
+                assert_eq!(t.step_index(), expected);
+                assert_eq!(t.stepper().at, expected);
+                assert_eq!(t.items().len(), expected / 3);
+                assert_eq!(t.event().is_some(), expected > 0);
+                if expected > 0 {
+                    let line = u16::from(expected.is_multiple_of(3));
+                    assert_eq!(t.event().map(|e| e.line), Some(line));
+                    assert!(t.info().vars[0].changed);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn stepping_and_milestones() {
+        let mut t = timeline(10, 4);
+        assert!(!t.step_back());
+        assert_eq!(t.next_milestone(), Some(3));
+        t.seek(3);
+        assert_eq!(t.next_milestone(), Some(6));
+        assert_eq!(t.previous_milestone(), 0);
+        t.seek(7);
+        assert_eq!(t.previous_milestone(), 6);
+        assert!(t.step_forward());
+        assert_eq!(t.step_index(), 8);
+        t.seek(10);
+        assert!(t.is_finished());
+        assert!(!t.step_forward());
+        assert_eq!(t.next_milestone(), None);
+    }
+
+    #[test]
+    fn too_long_runs_are_refused() {
+        let error = Timeline::with_limits(Counter { at: 0, n: 100 }, 8, 99).err();
+        assert_eq!(error, Some(InputError::TooManySteps { limit: 99 }));
+    }
+}

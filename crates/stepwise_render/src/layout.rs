@@ -1,0 +1,175 @@
+//! Where the world lands in the picture: shared by the raster and SVG writers.
+
+use stepwise_core::{DVec2, Palette, Scene};
+
+use crate::RenderError;
+
+/// The largest side of a picture, in pixels.
+pub const MAX_SIDE: u32 = 8192;
+
+/// How to draw a scene.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RenderOptions {
+    /// Picture pixels per world unit (one grid cell).
+    pub scale: f64,
+    /// Colours.
+    pub palette: Palette,
+    /// Whether to print the scene's caption under the picture.
+    pub caption: bool,
+}
+
+impl Default for RenderOptions {
+    fn default() -> Self {
+        Self {
+            scale: 24.0,
+            palette: Palette::LIGHT,
+            caption: true,
+        }
+    }
+}
+
+/// The picture's geometry for one scene.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Layout {
+    /// Picture width in pixels.
+    pub width: u32,
+    /// Picture height in pixels.
+    pub height: u32,
+    /// Picture pixels per world unit.
+    pub scale: f64,
+    /// Top-left corner of the world view in picture pixels.
+    pub origin: DVec2,
+    /// World point at the view's top-left corner.
+    pub world_top_left: DVec2,
+    /// Font size of labels, in pixels.
+    pub font_px: f64,
+    /// Caption lines, already wrapped, with the baseline of the first.
+    pub caption_lines: Vec<String>,
+    /// Baseline of the first caption line.
+    pub caption_top: f64,
+}
+
+impl Layout {
+    /// Lays out `scene` with `options`, refusing pictures over [`MAX_SIDE`].
+    pub fn new(scene: &Scene, options: &RenderOptions) -> Result<Self, RenderError> {
+        let scale = options.scale.clamp(1.0, 256.0);
+        let font_px = (scale * 0.5).clamp(11.0, 18.0);
+        let margin_left = font_px * 4.0;
+        let margin = font_px * 1.5;
+        let size = scene.view.size() * scale;
+        let view_w = size.x.max(1.0);
+        let view_h = size.y.max(1.0);
+        let width_f = (view_w + margin_left + margin).ceil().max(160.0);
+        let mut caption_lines = Vec::new();
+        let caption_font = font_px.max(14.0);
+        if options.caption && !scene.caption.is_empty() {
+            let chars_per_line = ((width_f - 2.0 * margin) / (caption_font * 0.6))
+                .floor()
+                .max(10.0) as usize;
+            caption_lines = wrap(&scene.caption, chars_per_line);
+        }
+        let caption_h = caption_lines.len() as f64 * caption_font * 1.35;
+        let grid_labels_h = font_px * 1.8;
+        let height_f = (margin + view_h + grid_labels_h + caption_h + margin * 0.5).ceil();
+        if width_f > f64::from(MAX_SIDE) || height_f > f64::from(MAX_SIDE) {
+            return Err(RenderError::TooLarge {
+                width: width_f as u64,
+                height: height_f as u64,
+                limit: MAX_SIDE,
+            });
+        }
+        Ok(Self {
+            width: width_f as u32,
+            height: height_f as u32,
+            scale,
+            origin: DVec2::new(margin_left, margin),
+            world_top_left: DVec2::new(scene.view.min.x, scene.view.max.y),
+            font_px,
+            caption_top: margin + view_h + grid_labels_h + caption_font,
+            caption_lines,
+        })
+    }
+
+    /// Picture position of a world point (y flips: the world's y grows upwards).
+    pub fn to_picture(&self, world: DVec2) -> DVec2 {
+        DVec2::new(
+            self.origin.x + (world.x - self.world_top_left.x) * self.scale,
+            self.origin.y + (self.world_top_left.y - world.y) * self.scale,
+        )
+    }
+
+    /// Font size of the caption.
+    pub fn caption_font_px(&self) -> f64 {
+        self.font_px.max(14.0)
+    }
+
+    /// Every how many cells a coordinate label fits along an axis.
+    pub fn label_every(&self) -> i64 {
+        let min_gap = self.font_px * 3.2;
+        let mut every = 1_i64;
+        while (every as f64) * self.scale < min_gap {
+            every = match every {
+                1 => 2,
+                2 => 5,
+                n => n * 2,
+            };
+        }
+        every
+    }
+
+    /// Whether grid lines are far enough apart to draw.
+    pub fn draws_grid_lines(&self) -> bool {
+        self.scale >= 4.0
+    }
+}
+
+/// Greedy word wrap at `width` characters.
+fn wrap(text: &str, width: usize) -> Vec<String> {
+    let mut lines = Vec::new();
+    let mut line = String::new();
+    for word in text.split_whitespace() {
+        if !line.is_empty() && line.chars().count() + 1 + word.chars().count() > width {
+            lines.push(std::mem::take(&mut line));
+        }
+        if !line.is_empty() {
+            line.push(' ');
+        }
+        line.push_str(word);
+    }
+    if !line.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
+/// Geometry of an arrowhead at `to`, pointing from `from`: the two back corners.
+pub(crate) fn arrowhead(from: DVec2, to: DVec2, length: f64) -> Option<(DVec2, DVec2)> {
+    let direction = (to - from).try_normalize()?;
+    let back = to - direction * length;
+    let side = direction.perp() * length * 0.45;
+    Some((back + side, back - side))
+}
+
+/// The stroke width for shapes, in picture pixels.
+pub(crate) fn stroke_px(scale: f64) -> f64 {
+    (scale * 0.08).clamp(1.5, 4.0)
+}
+
+/// The radius of a point's dot, in picture pixels.
+pub(crate) fn dot_px(scale: f64) -> f64 {
+    (scale * 0.14).clamp(2.5, 7.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn wrapping_keeps_words_whole() {
+        assert_eq!(
+            wrap("d = -3 <= 0 so choose E", 10),
+            ["d = -3 <=", "0 so", "choose E"]
+        );
+        assert!(wrap("", 10).is_empty());
+    }
+}

@@ -1,0 +1,362 @@
+//! The tiny-skia backend: Scene -> Pixmap -> PNG, and frames -> GIF.
+
+use image::{Delay, Frame, RgbaImage, codecs::gif::GifEncoder};
+use stepwise_core::{Anchor, DVec2, Palette, Rgba, Role, Scene, Shape};
+use tiny_skia::{
+    Color, FillRule, LineCap, Paint, PathBuilder, Pixmap, PremultipliedColorU8, Rect, Stroke,
+    StrokeDash, Transform,
+};
+
+use crate::layout::{arrowhead, dot_px, stroke_px};
+use crate::text::TextPainter;
+use crate::{Layout, RenderError, RenderOptions};
+
+/// Draws `scene` into a new pixmap.
+pub fn render_pixmap(scene: &Scene, options: &RenderOptions) -> Result<Pixmap, RenderError> {
+    let layout = Layout::new(scene, options)?;
+    let mut pixmap = Pixmap::new(layout.width, layout.height).ok_or(RenderError::TooLarge {
+        width: u64::from(layout.width),
+        height: u64::from(layout.height),
+        limit: crate::layout::MAX_SIDE,
+    })?;
+    let mut canvas = Canvas {
+        pixmap: &mut pixmap,
+        layout: &layout,
+        palette: options.palette,
+        text: TextPainter::new(),
+    };
+    canvas.pixmap.fill(color(options.palette.background));
+    for shape in &scene.shapes {
+        canvas.shape(shape);
+    }
+    for (i, line) in layout.caption_lines.iter().enumerate() {
+        let y = layout.caption_top + i as f64 * layout.caption_font_px() * 1.35;
+        canvas.text(
+            line,
+            DVec2::new(layout.origin.x * 0.25, y),
+            Anchor::Left,
+            layout.caption_font_px(),
+            Role::Label,
+        );
+    }
+    Ok(pixmap)
+}
+
+/// Draws `scene` as PNG bytes.
+pub fn render_png(scene: &Scene, options: &RenderOptions) -> Result<Vec<u8>, RenderError> {
+    render_pixmap(scene, options)?
+        .encode_png()
+        .map_err(|error| RenderError::Encode(error.to_string()))
+}
+
+/// Draws `scene` as a straight-alpha RGBA image (for GIF frames and image comparisons).
+pub fn render_rgba(scene: &Scene, options: &RenderOptions) -> Result<RgbaImage, RenderError> {
+    let pixmap = render_pixmap(scene, options)?;
+    let mut data = Vec::with_capacity(pixmap.data().len());
+    for pixel in pixmap.pixels() {
+        let c = pixel.demultiply();
+        data.extend_from_slice(&[c.red(), c.green(), c.blue(), c.alpha()]);
+    }
+    RgbaImage::from_raw(pixmap.width(), pixmap.height(), data)
+        .ok_or_else(|| RenderError::Encode("pixel buffer has the wrong size".to_owned()))
+}
+
+/// Encodes scenes as an endlessly looping animated GIF, `frame_ms` milliseconds per frame. Frames of
+/// different sizes are drawn at the size of the first, anchored top-left.
+pub fn render_gif(
+    scenes: &[Scene],
+    options: &RenderOptions,
+    frame_ms: u32,
+) -> Result<Vec<u8>, RenderError> {
+    let first = scenes.first().ok_or(RenderError::NoFrames)?;
+    let size = render_rgba(first, options)?.dimensions();
+    let mut bytes = Vec::new();
+    {
+        // Speed 10 of 30: good colours for the few flat colours of a scene, still fast.
+        let mut encoder = GifEncoder::new_with_speed(&mut bytes, 10);
+        encoder
+            .set_repeat(image::codecs::gif::Repeat::Infinite)
+            .map_err(|error| RenderError::Encode(error.to_string()))?;
+        for scene in scenes {
+            let image = render_rgba(scene, options)?;
+            let image = if image.dimensions() == size {
+                image
+            } else {
+                let mut framed =
+                    RgbaImage::from_pixel(size.0, size.1, image::Rgba(options.palette.background));
+                image::imageops::overlay(&mut framed, &image, 0, 0);
+                framed
+            };
+            let frame = Frame::from_parts(image, 0, 0, Delay::from_numer_denom_ms(frame_ms, 1));
+            encoder
+                .encode_frame(frame)
+                .map_err(|error| RenderError::Encode(error.to_string()))?;
+        }
+    }
+    Ok(bytes)
+}
+
+fn color(rgba: Rgba) -> Color {
+    Color::from_rgba8(rgba[0], rgba[1], rgba[2], rgba[3])
+}
+
+fn paint(rgba: Rgba) -> Paint<'static> {
+    let mut paint = Paint::default();
+    paint.set_color(color(rgba));
+    paint.anti_alias = true;
+    paint
+}
+
+struct Canvas<'a> {
+    pixmap: &'a mut Pixmap,
+    layout: &'a Layout,
+    palette: Palette,
+    text: TextPainter,
+}
+
+impl Canvas<'_> {
+    fn shape(&mut self, shape: &Shape) {
+        match shape {
+            Shape::Grid { min, max } => self.grid(*min, *max),
+            Shape::Cells { cells, role } => self.cells(cells, *role),
+            Shape::Segment {
+                from,
+                to,
+                role,
+                dashed,
+            } => {
+                let width = stroke_px(self.layout.scale);
+                self.line(*from, *to, *role, width, *dashed);
+            }
+            Shape::Ellipse {
+                center,
+                radii,
+                role,
+            } => self.ellipse(*center, *radii, *role),
+            Shape::Point { at, label, role } => self.point(*at, label.as_deref(), *role),
+            Shape::Arrow { from, to, role } => self.arrow(*from, *to, *role),
+            Shape::Polygon { points, role } => self.polygon(points, *role),
+            Shape::Text {
+                at,
+                text,
+                anchor,
+                role,
+            } => {
+                let at = self.layout.to_picture(*at);
+                self.text(text, at, *anchor, self.layout.font_px, *role);
+            }
+        }
+    }
+
+    fn stroke_path(&mut self, builder: PathBuilder, rgba: Rgba, width: f64, dashed: bool) {
+        let Some(path) = builder.finish() else {
+            return;
+        };
+        let mut stroke = Stroke {
+            width: width as f32,
+            line_cap: LineCap::Round,
+            ..Stroke::default()
+        };
+        if dashed {
+            let dash = (width * 3.0) as f32;
+            stroke.dash = StrokeDash::new(vec![dash, dash], 0.0);
+        }
+        self.pixmap
+            .stroke_path(&path, &paint(rgba), &stroke, Transform::identity(), None);
+    }
+
+    fn fill_path(&mut self, builder: PathBuilder, rgba: Rgba) {
+        if let Some(path) = builder.finish() {
+            self.pixmap.fill_path(
+                &path,
+                &paint(rgba),
+                FillRule::Winding,
+                Transform::identity(),
+                None,
+            );
+        }
+    }
+
+    fn grid(&mut self, min: [i64; 2], max: [i64; 2]) {
+        let rgba = self.palette.color(Role::Grid);
+        let lo = DVec2::new(min[0] as f64 - 0.5, min[1] as f64 - 0.5);
+        let hi = DVec2::new(max[0] as f64 + 0.5, max[1] as f64 + 0.5);
+        if self.layout.draws_grid_lines() {
+            let mut builder = PathBuilder::new();
+            for x in min[0]..=max[0] + 1 {
+                let x = x as f64 - 0.5;
+                let (a, b) = (
+                    self.layout.to_picture(DVec2::new(x, lo.y)),
+                    self.layout.to_picture(DVec2::new(x, hi.y)),
+                );
+                builder.move_to(a.x as f32, a.y as f32);
+                builder.line_to(b.x as f32, b.y as f32);
+            }
+            for y in min[1]..=max[1] + 1 {
+                let y = y as f64 - 0.5;
+                let (a, b) = (
+                    self.layout.to_picture(DVec2::new(lo.x, y)),
+                    self.layout.to_picture(DVec2::new(hi.x, y)),
+                );
+                builder.move_to(a.x as f32, a.y as f32);
+                builder.line_to(b.x as f32, b.y as f32);
+            }
+            self.stroke_path(builder, rgba, 1.0, false);
+        }
+        let every = self.layout.label_every();
+        let font = self.layout.font_px;
+        for x in (min[0]..=max[0]).filter(|x| x.rem_euclid(every) == 0) {
+            let at = self.layout.to_picture(DVec2::new(x as f64, lo.y)) + DVec2::new(0.0, font);
+            self.text(&x.to_string(), at, Anchor::Center, font * 0.85, Role::Guide);
+        }
+        for y in (min[1]..=max[1]).filter(|y| y.rem_euclid(every) == 0) {
+            let at =
+                self.layout.to_picture(DVec2::new(lo.x, y as f64)) - DVec2::new(font * 0.5, 0.0);
+            self.text(&y.to_string(), at, Anchor::Right, font * 0.85, Role::Guide);
+        }
+    }
+
+    fn cells(&mut self, cells: &[[i64; 2]], role: Role) {
+        let scale = self.layout.scale;
+        // A small gap keeps neighbouring cells apart when they are large enough to show it.
+        let inset = if scale >= 12.0 { 1.5 } else { 0.0 };
+        let mut paint = paint(self.palette.color(role));
+        paint.anti_alias = false;
+        for &[x, y] in cells {
+            let corner = self
+                .layout
+                .to_picture(DVec2::new(x as f64 - 0.5, y as f64 + 0.5));
+            let side = (scale - 2.0 * inset) as f32;
+            if let Some(rect) = Rect::from_xywh(
+                (corner.x + inset) as f32,
+                (corner.y + inset) as f32,
+                side,
+                side,
+            ) {
+                self.pixmap
+                    .fill_rect(rect, &paint, Transform::identity(), None);
+            }
+        }
+    }
+
+    fn line(&mut self, from: DVec2, to: DVec2, role: Role, width: f64, dashed: bool) {
+        let (a, b) = (self.layout.to_picture(from), self.layout.to_picture(to));
+        let mut builder = PathBuilder::new();
+        builder.move_to(a.x as f32, a.y as f32);
+        builder.line_to(b.x as f32, b.y as f32);
+        self.stroke_path(builder, self.palette.color(role), width, dashed);
+    }
+
+    fn ellipse(&mut self, center: DVec2, radii: DVec2, role: Role) {
+        let top_left = self
+            .layout
+            .to_picture(center + DVec2::new(-radii.x, radii.y));
+        let size = radii * 2.0 * self.layout.scale;
+        let width = stroke_px(self.layout.scale);
+        if size.x < 0.5 || size.y < 0.5 {
+            // A degenerate ellipse is a segment (or a point): draw what is left of it.
+            self.line(center - radii, center + radii, role, width, false);
+            return;
+        }
+        let Some(rect) = Rect::from_xywh(
+            top_left.x as f32,
+            top_left.y as f32,
+            size.x as f32,
+            size.y as f32,
+        ) else {
+            return;
+        };
+        let mut builder = PathBuilder::new();
+        builder.push_oval(rect);
+        self.stroke_path(builder, self.palette.color(role), width, false);
+    }
+
+    fn point(&mut self, at: DVec2, label: Option<&str>, role: Role) {
+        let center = self.layout.to_picture(at);
+        let radius = dot_px(self.layout.scale);
+        if let Some(dot) = PathBuilder::from_circle(center.x as f32, center.y as f32, radius as f32)
+        {
+            self.pixmap.fill_path(
+                &dot,
+                &paint(self.palette.color(role)),
+                FillRule::Winding,
+                Transform::identity(),
+                None,
+            );
+        }
+        if let Some(label) = label {
+            let offset = DVec2::new(radius + 3.0, -radius - self.layout.font_px * 0.45);
+            self.text(
+                label,
+                center + offset,
+                Anchor::Left,
+                self.layout.font_px,
+                role,
+            );
+        }
+    }
+
+    fn arrow(&mut self, from: DVec2, to: DVec2, role: Role) {
+        let width = stroke_px(self.layout.scale) * 0.75;
+        self.line(from, to, role, width, false);
+        let (a, b) = (self.layout.to_picture(from), self.layout.to_picture(to));
+        if let Some((left, right)) = arrowhead(a, b, (self.layout.scale * 0.35).clamp(6.0, 14.0)) {
+            let mut builder = PathBuilder::new();
+            builder.move_to(b.x as f32, b.y as f32);
+            builder.line_to(left.x as f32, left.y as f32);
+            builder.line_to(right.x as f32, right.y as f32);
+            builder.close();
+            self.fill_path(builder, self.palette.color(role));
+        }
+    }
+
+    fn polygon(&mut self, points: &[DVec2], role: Role) {
+        let mut builder = PathBuilder::new();
+        for (i, p) in points.iter().enumerate() {
+            let p = self.layout.to_picture(*p);
+            if i == 0 {
+                builder.move_to(p.x as f32, p.y as f32);
+            } else {
+                builder.line_to(p.x as f32, p.y as f32);
+            }
+        }
+        builder.close();
+        let rgba = self.palette.color(role);
+        let fill = [rgba[0], rgba[1], rgba[2], 90];
+        let outline = builder.clone();
+        self.fill_path(builder, fill);
+        self.stroke_path(outline, rgba, stroke_px(self.layout.scale), false);
+    }
+
+    fn text(&mut self, text: &str, at: DVec2, anchor: Anchor, size_px: f64, role: Role) {
+        let rgba = self.palette.color(role);
+        let (width, height) = (
+            i64::from(self.pixmap.width()),
+            i64::from(self.pixmap.height()),
+        );
+        let pixels = self.pixmap.pixels_mut();
+        self.text.draw(text, at, anchor, size_px, |x, y, coverage| {
+            if (0..width).contains(&x) && (0..height).contains(&y) {
+                let index = (y * width + x) as usize;
+                if let Some(pixel) = pixels.get_mut(index) {
+                    *pixel = blend(*pixel, rgba, coverage);
+                }
+            }
+        });
+    }
+}
+
+/// Source-over blending of a straight-alpha colour with `coverage` onto a premultiplied pixel.
+fn blend(dst: PremultipliedColorU8, rgba: Rgba, coverage: f32) -> PremultipliedColorU8 {
+    let alpha = f32::from(rgba[3]) / 255.0 * coverage.clamp(0.0, 1.0);
+    let mix = |src: u8, dst: u8| -> u8 {
+        (f32::from(src) * alpha + f32::from(dst) * (1.0 - alpha))
+            .round()
+            .clamp(0.0, 255.0) as u8
+    };
+    let out_alpha = mix(255, dst.alpha());
+    let red = mix(rgba[0], dst.red()).min(out_alpha);
+    let green = mix(rgba[1], dst.green()).min(out_alpha);
+    let blue = mix(rgba[2], dst.blue()).min(out_alpha);
+    PremultipliedColorU8::from_rgba(red, green, blue, out_alpha).unwrap_or(dst)
+}

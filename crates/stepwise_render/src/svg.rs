@@ -1,0 +1,269 @@
+//! The SVG backend: the same layout as the raster pictures, as text.
+
+use std::fmt::Write as _;
+
+use stepwise_core::{Anchor, DVec2, Palette, Rgba, Role, Scene, Shape};
+
+use crate::layout::{arrowhead, dot_px, stroke_px};
+use crate::text::FONT_FAMILY;
+use crate::{Layout, RenderError, RenderOptions};
+
+/// Writes `scene` as a standalone SVG document with the geometry of the PNG at the same options.
+pub fn render_svg(scene: &Scene, options: &RenderOptions) -> Result<String, RenderError> {
+    let layout = Layout::new(scene, options)?;
+    let mut writer = SvgWriter {
+        out: String::new(),
+        layout: &layout,
+        palette: options.palette,
+    };
+    writer.begin();
+    for shape in &scene.shapes {
+        writer.shape(shape);
+    }
+    for (i, line) in layout.caption_lines.iter().enumerate() {
+        let y = layout.caption_top + i as f64 * layout.caption_font_px() * 1.35;
+        writer.text(
+            line,
+            DVec2::new(layout.origin.x * 0.25, y),
+            Anchor::Left,
+            layout.caption_font_px(),
+            Role::Label,
+        );
+    }
+    writer.out.push_str("</svg>\n");
+    Ok(writer.out)
+}
+
+fn css(rgba: Rgba) -> String {
+    format!("#{:02x}{:02x}{:02x}", rgba[0], rgba[1], rgba[2])
+}
+
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+struct SvgWriter<'a> {
+    out: String,
+    layout: &'a Layout,
+    palette: Palette,
+}
+
+impl SvgWriter<'_> {
+    fn begin(&mut self) {
+        let (w, h) = (self.layout.width, self.layout.height);
+        let _ = writeln!(
+            self.out,
+            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}">"#
+        );
+        let _ = writeln!(
+            self.out,
+            r#"<rect width="{w}" height="{h}" fill="{}"/>"#,
+            css(self.palette.background)
+        );
+    }
+
+    fn shape(&mut self, shape: &Shape) {
+        match shape {
+            Shape::Grid { min, max } => self.grid(*min, *max),
+            Shape::Cells { cells, role } => self.cells(cells, *role),
+            Shape::Segment {
+                from,
+                to,
+                role,
+                dashed,
+            } => {
+                self.line(*from, *to, *role, stroke_px(self.layout.scale), *dashed);
+            }
+            Shape::Ellipse {
+                center,
+                radii,
+                role,
+            } => {
+                let c = self.layout.to_picture(*center);
+                let r = *radii * self.layout.scale;
+                let _ = writeln!(
+                    self.out,
+                    r#"<ellipse cx="{:.2}" cy="{:.2}" rx="{:.2}" ry="{:.2}" fill="none" stroke="{}" stroke-width="{:.2}"/>"#,
+                    c.x,
+                    c.y,
+                    r.x,
+                    r.y,
+                    css(self.palette.color(*role)),
+                    stroke_px(self.layout.scale)
+                );
+            }
+            Shape::Point { at, label, role } => self.point(*at, label.as_deref(), *role),
+            Shape::Arrow { from, to, role } => {
+                self.line(
+                    *from,
+                    *to,
+                    *role,
+                    stroke_px(self.layout.scale) * 0.75,
+                    false,
+                );
+                let (a, b) = (self.layout.to_picture(*from), self.layout.to_picture(*to));
+                if let Some((l, r)) = arrowhead(a, b, (self.layout.scale * 0.35).clamp(6.0, 14.0)) {
+                    let _ = writeln!(
+                        self.out,
+                        r#"<polygon points="{:.2},{:.2} {:.2},{:.2} {:.2},{:.2}" fill="{}"/>"#,
+                        b.x,
+                        b.y,
+                        l.x,
+                        l.y,
+                        r.x,
+                        r.y,
+                        css(self.palette.color(*role))
+                    );
+                }
+            }
+            Shape::Polygon { points, role } => {
+                let list: Vec<String> = points
+                    .iter()
+                    .map(|p| {
+                        let p = self.layout.to_picture(*p);
+                        format!("{:.2},{:.2}", p.x, p.y)
+                    })
+                    .collect();
+                let color = css(self.palette.color(*role));
+                let _ = writeln!(
+                    self.out,
+                    r#"<polygon points="{}" fill="{color}" fill-opacity="0.35" stroke="{color}" stroke-width="{:.2}"/>"#,
+                    list.join(" "),
+                    stroke_px(self.layout.scale)
+                );
+            }
+            Shape::Text {
+                at,
+                text,
+                anchor,
+                role,
+            } => {
+                let at = self.layout.to_picture(*at);
+                self.text(text, at, *anchor, self.layout.font_px, *role);
+            }
+        }
+    }
+
+    fn point(&mut self, at: DVec2, label: Option<&str>, role: Role) {
+        let c = self.layout.to_picture(at);
+        let radius = dot_px(self.layout.scale);
+        let _ = writeln!(
+            self.out,
+            r#"<circle cx="{:.2}" cy="{:.2}" r="{radius:.2}" fill="{}"/>"#,
+            c.x,
+            c.y,
+            css(self.palette.color(role))
+        );
+        if let Some(label) = label {
+            let at = c + DVec2::new(radius + 3.0, -radius - self.layout.font_px * 0.45);
+            // Monospace: the advance is 0.6 em per character.
+            let width = label.chars().count() as f64 * self.layout.font_px * 0.6;
+            let height = self.layout.font_px * 1.2;
+            let _ = writeln!(
+                self.out,
+                r#"<rect x="{:.2}" y="{:.2}" width="{:.2}" height="{height:.2}" fill="{}" fill-opacity="0.78"/>"#,
+                at.x - 2.0,
+                at.y - height / 2.0,
+                width + 4.0,
+                css(self.palette.background)
+            );
+            self.text(label, at, Anchor::Left, self.layout.font_px, role);
+        }
+    }
+
+    fn grid(&mut self, min: [i64; 2], max: [i64; 2]) {
+        let color = css(self.palette.color(Role::Grid));
+        let lo = DVec2::new(min[0] as f64 - 0.5, min[1] as f64 - 0.5);
+        let hi = DVec2::new(max[0] as f64 + 0.5, max[1] as f64 + 0.5);
+        if self.layout.draws_grid_lines() {
+            let mut path = String::new();
+            for x in min[0]..=max[0] + 1 {
+                let x = x as f64 - 0.5;
+                let (a, b) = (
+                    self.layout.to_picture(DVec2::new(x, lo.y)),
+                    self.layout.to_picture(DVec2::new(x, hi.y)),
+                );
+                let _ = write!(path, "M{:.2} {:.2}V{:.2}", a.x, a.y, b.y);
+            }
+            for y in min[1]..=max[1] + 1 {
+                let y = y as f64 - 0.5;
+                let (a, b) = (
+                    self.layout.to_picture(DVec2::new(lo.x, y)),
+                    self.layout.to_picture(DVec2::new(hi.x, y)),
+                );
+                let _ = write!(path, "M{:.2} {:.2}H{:.2}", a.x, a.y, b.x);
+            }
+            let _ = writeln!(
+                self.out,
+                r#"<path d="{path}" stroke="{color}" stroke-width="1" fill="none"/>"#
+            );
+        }
+        let every = self.layout.label_every();
+        let font = self.layout.font_px;
+        for x in (min[0]..=max[0]).filter(|x| x.rem_euclid(every) == 0) {
+            let at = self.layout.to_picture(DVec2::new(x as f64, lo.y)) + DVec2::new(0.0, font);
+            self.text(&x.to_string(), at, Anchor::Center, font * 0.85, Role::Guide);
+        }
+        for y in (min[1]..=max[1]).filter(|y| y.rem_euclid(every) == 0) {
+            let at =
+                self.layout.to_picture(DVec2::new(lo.x, y as f64)) - DVec2::new(font * 0.5, 0.0);
+            self.text(&y.to_string(), at, Anchor::Right, font * 0.85, Role::Guide);
+        }
+    }
+
+    fn cells(&mut self, cells: &[[i64; 2]], role: Role) {
+        let scale = self.layout.scale;
+        let inset = if scale >= 12.0 { 1.5 } else { 0.0 };
+        let side = scale - 2.0 * inset;
+        let _ = writeln!(self.out, r#"<g fill="{}">"#, css(self.palette.color(role)));
+        for &[x, y] in cells {
+            let corner = self
+                .layout
+                .to_picture(DVec2::new(x as f64 - 0.5, y as f64 + 0.5));
+            let _ = writeln!(
+                self.out,
+                r#"<rect x="{:.2}" y="{:.2}" width="{side:.2}" height="{side:.2}"/>"#,
+                corner.x + inset,
+                corner.y + inset
+            );
+        }
+        self.out.push_str("</g>\n");
+    }
+
+    fn line(&mut self, from: DVec2, to: DVec2, role: Role, width: f64, dashed: bool) {
+        let (a, b) = (self.layout.to_picture(from), self.layout.to_picture(to));
+        let dash = if dashed {
+            format!(r#" stroke-dasharray="{0:.2} {0:.2}""#, width * 3.0)
+        } else {
+            String::new()
+        };
+        let _ = writeln!(
+            self.out,
+            r#"<line x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="{}" stroke-width="{width:.2}" stroke-linecap="round"{dash}/>"#,
+            a.x,
+            a.y,
+            b.x,
+            b.y,
+            css(self.palette.color(role))
+        );
+    }
+
+    fn text(&mut self, text: &str, at: DVec2, anchor: Anchor, size_px: f64, role: Role) {
+        let anchor = match anchor {
+            Anchor::Left => "start",
+            Anchor::Center => "middle",
+            Anchor::Right => "end",
+        };
+        let _ = writeln!(
+            self.out,
+            r#"<text x="{:.2}" y="{:.2}" font-family="{FONT_FAMILY}" font-size="{size_px:.1}" fill="{}" text-anchor="{anchor}" dominant-baseline="central">{}</text>"#,
+            at.x,
+            at.y,
+            css(self.palette.color(role)),
+            escape(text)
+        );
+    }
+}

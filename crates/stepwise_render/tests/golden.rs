@@ -1,0 +1,161 @@
+//! Golden pictures: every algorithm's scene at chosen steps, rendered by tiny-skia and compared with
+//! the PNGs in `tests/golden/` at the repository root.
+//!
+//! Run with `STEPWISE_BLESS=1` to (re)write the goldens after an intended change, then look at them.
+
+use std::path::PathBuf;
+
+use stepwise_core::{DVec2, Palette, Role, Scene, Shape, WorldRect};
+use stepwise_render::{RenderOptions, compare_images, render_rgba};
+
+/// Per-channel difference tolerated: anti-aliasing noise, far below any palette change.
+const TOLERANCE: u8 = 2;
+
+/// (golden name, algorithm id, input, step)
+const CASES: &[(&str, &str, &str, usize)] = &[
+    (
+        "dda-decision",
+        "line.dda",
+        r#"{"from": [0, 0], "to": [9, 4]}"#,
+        16,
+    ),
+    (
+        "dda-steep",
+        "line.dda",
+        r#"{"from": [2, 9], "to": [-1, -3]}"#,
+        25,
+    ),
+    (
+        "bresenham-choose-ne",
+        "line.bresenham",
+        r#"{"from": [0, 0], "to": [11, 4]}"#,
+        9,
+    ),
+    (
+        "bresenham-octant-6",
+        "line.bresenham",
+        r#"{"from": [3, 4], "to": [-2, -7]}"#,
+        20,
+    ),
+    (
+        "bresenham-end",
+        "line.bresenham",
+        r#"{"from": [0, 0], "to": [11, 4]}"#,
+        1000,
+    ),
+    (
+        "circle-float-decision",
+        "circle.midpoint",
+        r#"{"center": [0, 0], "radius": 8, "variant": "float"}"#,
+        9,
+    ),
+    (
+        "circle-points",
+        "circle.midpoint",
+        r#"{"center": [1, -1], "radius": 6, "variant": "second-order"}"#,
+        10,
+    ),
+    (
+        "ellipse-region-1",
+        "ellipse.midpoint",
+        r#"{"center": [0, 0], "a": 10, "b": 6}"#,
+        14,
+    ),
+    (
+        "ellipse-region-2",
+        "ellipse.midpoint",
+        r#"{"center": [0, 0], "a": 10, "b": 6}"#,
+        45,
+    ),
+    (
+        "ellipse-end-dark",
+        "ellipse.midpoint",
+        r#"{"center": [0, 0], "a": 7, "b": 2}"#,
+        1000,
+    ),
+];
+
+fn golden_dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../tests/golden")
+}
+
+fn scene_at(id: &str, input: &str, step: usize) -> Scene {
+    let algorithm = stepwise_algorithms::find(id).expect("registered algorithm");
+    let mut run = algorithm.start_text(input).expect("valid input");
+    run.seek(step);
+    run.scene()
+}
+
+#[test]
+fn scenes_match_their_goldens() {
+    let bless = std::env::var_os("STEPWISE_BLESS").is_some();
+    let mut failures = Vec::new();
+    for &(name, id, input, step) in CASES {
+        let options = RenderOptions {
+            scale: 20.0,
+            palette: if name.ends_with("dark") {
+                Palette::DARK
+            } else {
+                Palette::LIGHT
+            },
+            caption: true,
+        };
+        let actual = render_rgba(&scene_at(id, input, step), &options).expect("renders");
+        let path = golden_dir().join(format!("{name}.png"));
+        if bless {
+            actual.save(&path).expect("write golden");
+            continue;
+        }
+        let Ok(expected) = image::open(&path) else {
+            failures.push(format!(
+                "{name}: no golden at {}; run with STEPWISE_BLESS=1",
+                path.display()
+            ));
+            continue;
+        };
+        if let Err(mismatch) = compare_images(&expected.to_rgba8(), &actual, TOLERANCE) {
+            let actual_path = golden_dir().join(format!("{name}.actual.png"));
+            let _ = actual.save(&actual_path);
+            failures.push(format!("{name}: {mismatch}; see {}", actual_path.display()));
+        }
+    }
+    assert!(
+        failures.is_empty(),
+        "golden mismatches:\n{}",
+        failures.join("\n")
+    );
+}
+
+#[test]
+fn a_changed_colour_fails_the_comparison() {
+    let scene = |role| {
+        let mut scene = Scene::new(WorldRect::from_corners(
+            DVec2::splat(-1.5),
+            DVec2::splat(1.5),
+        ));
+        scene.push(Shape::Grid {
+            min: [-1, -1],
+            max: [1, 1],
+        });
+        scene.cells(vec![[0, 0]], role);
+        scene
+    };
+    let options = RenderOptions::default();
+    let set = render_rgba(&scene(Role::Set), &options).expect("renders");
+    let same = render_rgba(&scene(Role::Set), &options).expect("renders");
+    let current = render_rgba(&scene(Role::Current), &options).expect("renders");
+    assert_eq!(compare_images(&set, &same, TOLERANCE), Ok(()));
+    assert!(compare_images(&set, &current, TOLERANCE).is_err());
+    // Even a palette entry nudged by a few levels is caught.
+    let mut nudged = Palette::LIGHT;
+    nudged.set[2] -= 4;
+    let slightly = render_rgba(
+        &scene(Role::Set),
+        &RenderOptions {
+            palette: nudged,
+            ..options
+        },
+    )
+    .expect("renders");
+    assert!(compare_images(&set, &slightly, TOLERANCE).is_err());
+}
