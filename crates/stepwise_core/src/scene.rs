@@ -318,6 +318,38 @@ impl Palette {
         label: [235, 235, 240, 255],
     };
 
+    /// High contrast on white, for projectors: black lines, saturated fills, darker grid.
+    pub const LIGHT_HIGH_CONTRAST: Self = Self {
+        background: [255, 255, 255, 255],
+        grid: [150, 155, 165, 255],
+        ideal: [0, 0, 0, 255],
+        set: [20, 70, 160, 255],
+        candidate: [255, 190, 70, 255],
+        current: [0, 25, 80, 255],
+        chosen: [215, 100, 0, 255],
+        midpoint: [190, 0, 100, 255],
+        positive: [0, 90, 170, 255],
+        negative: [200, 70, 0, 255],
+        guide: [70, 70, 80, 255],
+        label: [0, 0, 0, 255],
+    };
+
+    /// High contrast on black, for dark rooms with a projector.
+    pub const DARK_HIGH_CONTRAST: Self = Self {
+        background: [0, 0, 0, 255],
+        grid: [110, 115, 125, 255],
+        ideal: [255, 255, 255, 255],
+        set: [80, 160, 255, 255],
+        candidate: [170, 120, 20, 255],
+        current: [210, 230, 255, 255],
+        chosen: [255, 185, 0, 255],
+        midpoint: [255, 80, 200, 255],
+        positive: [110, 200, 255, 255],
+        negative: [255, 140, 40, 255],
+        guide: [200, 200, 210, 255],
+        label: [255, 255, 255, 255],
+    };
+
     /// The colour of a role.
     pub const fn color(&self, role: Role) -> Rgba {
         match role {

@@ -285,7 +285,7 @@ impl Canvas<'_> {
             );
         }
         if let Some(label) = label {
-            let offset = DVec2::new(radius + 3.0, -radius - self.layout.font_px * 0.45);
+            let offset = DVec2::new((self.layout.scale * 0.5 + 4.0).max(radius + 3.0), 0.0);
             self.text(
                 label,
                 center + offset,

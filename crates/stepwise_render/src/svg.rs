@@ -158,7 +158,7 @@ impl SvgWriter<'_> {
             css(self.palette.color(role))
         );
         if let Some(label) = label {
-            let at = c + DVec2::new(radius + 3.0, -radius - self.layout.font_px * 0.45);
+            let at = c + DVec2::new((self.layout.scale * 0.5 + 4.0).max(radius + 3.0), 0.0);
             // Monospace: the advance is 0.6 em per character.
             let width = label.chars().count() as f64 * self.layout.font_px * 0.6;
             let height = self.layout.font_px * 1.2;

@@ -1,9 +1,19 @@
 //! Developer tasks, run as `cargo xtask <task>`:
 //!
-//! - `test`: formatting, clippy with warnings as errors, and every test of the workspace;
+//! - `test`: every check: formatting, clippy (native and wasm32) with warnings as errors, all cargo
+//!   tests (including the `egui_kittest` UI tests), the web build with its size, the browser
+//!   end-to-end tests in Chromium, and the desktop app's smoke test under Xvfb;
+//! - `web`: the release site in `web/dist/`, printing the wasm's raw and gzip sizes;
+//! - `serve [--port P]`: builds the site and serves it on `http://127.0.0.1:P/` (default 8080);
 //! - `bench`: the timeline benchmark, which prints its figures and the budgets.
 //!
-//! Each task prints the commands it runs, so a failure can be rerun by hand.
+//! Each task prints the commands it runs, so a failure can be rerun by hand. Missing system pieces
+//! (a wasm32 toolchain, Chromium, Xvfb) are installed where the machine allows.
+
+mod checks;
+mod serve;
+mod toolchain;
+mod web;
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -15,9 +25,11 @@ fn main() -> anyhow::Result<()> {
     let root = workspace_root()?;
     match args.first().map(String::as_str) {
         Some("test") => test(&root),
+        Some("web") => web::build(&root).map(|_| ()),
+        Some("serve") => serve_site(&root, &args[1..]),
         Some("bench") => bench(&root),
-        Some(other) => bail!("unknown task `{other}`; tasks: test, bench"),
-        None => bail!("usage: cargo xtask <test|bench>"),
+        Some(other) => bail!("unknown task `{other}`; tasks: test, web, serve, bench"),
+        None => bail!("usage: cargo xtask <test|web|serve|bench>"),
     }
 }
 
@@ -35,9 +47,9 @@ fn cargo() -> Command {
     Command::new(std::env::var_os("CARGO").unwrap_or_else(|| "cargo".into()))
 }
 
-/// Runs a command in `root`, echoing it, and fails if it fails.
-fn run(root: &Path, mut command: Command) -> anyhow::Result<()> {
-    command.current_dir(root);
+/// Runs a command in `dir`, echoing it, and fails if it fails.
+fn run(dir: &Path, mut command: Command) -> anyhow::Result<()> {
+    command.current_dir(dir);
     let shown = format!("{command:?}").replace('"', "");
     eprintln!("xtask: {shown}");
     let status = command
@@ -48,6 +60,14 @@ fn run(root: &Path, mut command: Command) -> anyhow::Result<()> {
     }
     Ok(())
 }
+
+/// The crates that build for the browser.
+const WEB_CRATES: [&str; 4] = [
+    "stepwise_core",
+    "stepwise_algorithms",
+    "stepwise_render",
+    "stepwise_app",
+];
 
 fn test(root: &Path) -> anyhow::Result<()> {
     let mut fmt = cargo();
@@ -65,11 +85,50 @@ fn test(root: &Path) -> anyhow::Result<()> {
     ]);
     run(root, clippy)?;
 
+    let wasm = toolchain::ensure()?;
+    let mut wasm_clippy = wasm.clippy();
+    for krate in WEB_CRATES {
+        wasm_clippy.args(["-p", krate]);
+    }
+    wasm_clippy
+        .args(["--lib", "--target", toolchain::TARGET])
+        .args(&wasm.args)
+        .args(["--target-dir", "target/wasm-clippy", "--", "-D", "warnings"]);
+    run(root, wasm_clippy)?;
+
     let mut tests = cargo();
     tests.args(["test", "--workspace"]);
     run(root, tests)?;
 
+    let sizes = web::build(root)?;
+    if sizes.gzip > 2_000_000 {
+        bail!(
+            "the wasm is {} bytes gzip, over the 2.0 MB budget",
+            sizes.gzip
+        );
+    }
+    checks::browser_tests(root, &web::dist(root))?;
+    checks::native_smoke(root)?;
+
     eprintln!("xtask: all checks passed");
+    Ok(())
+}
+
+fn serve_site(root: &Path, args: &[String]) -> anyhow::Result<()> {
+    let port = match args {
+        [] => 8080,
+        [flag, port] if flag == "--port" => port
+            .parse()
+            .with_context(|| format!("--port {port}: not a port number"))?,
+        _ => bail!("usage: cargo xtask serve [--port P]"),
+    };
+    web::build(root)?;
+    let listener = serve::bind(port)?;
+    println!(
+        "Stepwise is served at http://127.0.0.1:{}/ (add ?nosw to bypass the offline cache); Ctrl+C stops it.",
+        listener.local_addr()?.port()
+    );
+    serve::serve(&listener, &web::dist(root));
     Ok(())
 }
 

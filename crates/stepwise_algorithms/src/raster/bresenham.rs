@@ -28,8 +28,8 @@ const LISTING: Listing = Listing::new(&[
     "d = 2*dy - dx;  incE = 2*dy;  incNE = 2*(dy - dx)",
     "x = x0;  y = y0;  write pixel (x, y)",
     "while x < x1:",
-    "  if d <= 0:  d += incE            -- M above the line: E",
-    "  else:  d += incNE;  y += 1       -- M below the line: NE",
+    "  if d <= 0:  d += incE   -- M above the line: E",
+    "  else:  d += incNE;  y += 1   -- M below the line: NE",
     "  x += 1;  write pixel (x, y)",
 ]);
 

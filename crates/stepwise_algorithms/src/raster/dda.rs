@@ -22,7 +22,7 @@ const LISTING: Listing = Listing::new(&[
     "else:  y drives, m = dx / |dy|   -- roles of x and y swap",
     "n = max(|dx|, |dy|);  x = x0;  y = y0",
     "repeat n + 1 times:",
-    "  write pixel (x, round(y))      -- or (round(x), y) when y drives",
+    "  write pixel (x, round(y))   -- or (round(x), y) when y drives",
     "  step the driving coordinate by 1 towards the end;  add m to the other",
 ]);
 

@@ -53,30 +53,30 @@ pub struct CircleInput {
 
 const FLOAT_LISTING: Listing = Listing::new(&[
     "x = 0;  y = R;  d = 5/4 - R",
-    "CirclePoints(x, y)     -- the 8 mirrored pixels",
+    "CirclePoints(x, y)   -- the 8 mirrored pixels",
     "while y > x:",
-    "  if d < 0:  d += 2*x + 3                -- M inside: E",
-    "  else:  d += 2*(x - y) + 5;  y -= 1     -- M on or outside: SE",
+    "  if d < 0:  d += 2*x + 3   -- M inside: E",
+    "  else:  d += 2*(x - y) + 5;  y -= 1   -- M on or outside: SE",
     "  x += 1",
     "  CirclePoints(x, y)",
 ]);
 
 const INTEGER_LISTING: Listing = Listing::new(&[
-    "x = 0;  y = R;  h = 1 - R              -- h = d - 1/4",
-    "CirclePoints(x, y)     -- the 8 mirrored pixels",
+    "x = 0;  y = R;  h = 1 - R   -- h = d - 1/4",
+    "CirclePoints(x, y)   -- the 8 mirrored pixels",
     "while y > x:",
-    "  if h < 0:  h += 2*x + 3                -- M inside: E",
-    "  else:  h += 2*(x - y) + 5;  y -= 1     -- M on or outside: SE",
+    "  if h < 0:  h += 2*x + 3   -- M inside: E",
+    "  else:  h += 2*(x - y) + 5;  y -= 1   -- M on or outside: SE",
     "  x += 1",
     "  CirclePoints(x, y)",
 ]);
 
 const SECOND_ORDER_LISTING: Listing = Listing::new(&[
     "x = 0;  y = R;  h = 1 - R;  deltaE = 3;  deltaSE = 5 - 2*R",
-    "CirclePoints(x, y)     -- the 8 mirrored pixels",
+    "CirclePoints(x, y)   -- the 8 mirrored pixels",
     "while y > x:",
-    "  if h < 0:  h += deltaE;  deltaE += 2;  deltaSE += 2            -- E",
-    "  else:  h += deltaSE;  deltaE += 2;  deltaSE += 4;  y -= 1      -- SE",
+    "  if h < 0:  h += deltaE;  deltaE += 2;  deltaSE += 2   -- E",
+    "  else:  h += deltaSE;  deltaE += 2;  deltaSE += 4;  y -= 1   -- SE",
     "  x += 1",
     "  CirclePoints(x, y)",
 ]);

@@ -41,20 +41,20 @@ pub struct EllipseInput {
 }
 
 const LISTING: Listing = Listing::new(&[
-    "x = 0;  y = b;  d1 = b^2 - a^2*b + a^2/4        -- F(1, b - 1/2)",
-    "EllipsePoints(x, y)     -- the 4 mirrored pixels",
-    "while a^2*(y - 1/2) > b^2*(x + 1):              -- region 1",
-    "  if d1 < 0:  d1 += b^2*(2x + 3)                   -- E",
+    "x = 0;  y = b;  d1 = b^2 - a^2*b + a^2/4   -- F(1, b - 1/2)",
+    "EllipsePoints(x, y)   -- the 4 mirrored pixels",
+    "while a^2*(y - 1/2) > b^2*(x + 1):   -- region 1",
+    "  if d1 < 0:  d1 += b^2*(2x + 3)   -- E",
     "  else:  d1 += b^2*(2x + 3) + a^2*(2 - 2y);  y -= 1   -- SE",
     "  x += 1",
     "  EllipsePoints(x, y)",
-    "d2 = b^2*(x + 1/2)^2 + a^2*(y - 1)^2 - a^2*b^2    -- region 2",
+    "d2 = b^2*(x + 1/2)^2 + a^2*(y - 1)^2 - a^2*b^2   -- region 2",
     "while y > 0:",
     "  if d2 < 0:  d2 += b^2*(2x + 2) + a^2*(3 - 2y);  x += 1   -- SE",
-    "  else:  d2 += a^2*(3 - 2y)                               -- S",
+    "  else:  d2 += a^2*(3 - 2y)   -- S",
     "  y -= 1",
     "  EllipsePoints(x, y)",
-    "while x < a:      -- flat ellipse: finish along the x axis",
+    "while x < a:   -- flat ellipse: finish along the x axis",
     "  x += 1;  EllipsePoints(x, 0)",
 ]);
 

@@ -1,0 +1,688 @@
+//! The app: sidebar, canvas, listing and variables, player, share links, shortcuts.
+
+use std::time::Duration;
+
+use egui::{Align, Color32, Key, Layout, Modifiers, RichText, Ui};
+use stepwise_core::Run;
+
+use crate::canvas::Canvas;
+use crate::export::Export;
+use crate::link::Link;
+use crate::settings::{SPEED_RANGE, Settings};
+use crate::views::{View, registry};
+
+/// Something the player does; keys, buttons and the browser's page-level key listener all end here.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Command {
+    /// One step forward.
+    Step,
+    /// One step back.
+    Back,
+    /// To the next milestone.
+    NextMilestone,
+    /// To the previous milestone.
+    PreviousMilestone,
+    /// To step 0.
+    Home,
+    /// To the last step.
+    End,
+    /// Start or stop playback.
+    TogglePlay,
+    /// Play faster.
+    Faster,
+    /// Play slower.
+    Slower,
+    /// Presenter mode on or off.
+    TogglePresenter,
+    /// The shortcut overlay on or off.
+    ToggleHelp,
+    /// Close overlays.
+    Escape,
+}
+
+/// The keyboard shortcuts, as the overlay lists them.
+pub const SHORTCUTS: &[(&str, &str)] = &[
+    ("Right, PageDown, Space", "step"),
+    ("Left, PageUp", "step back"),
+    ("Shift+Right / Shift+Left", "next / previous milestone"),
+    ("Home / End", "first / last step"),
+    ("P", "play / pause"),
+    ("+ / -", "faster / slower"),
+    ("F", "presenter mode"),
+    ("?", "this overlay"),
+    ("Esc", "close overlays"),
+];
+
+/// The Stepwise app. [`StepwiseApp::ui`] draws one frame and is what tests drive.
+pub struct StepwiseApp {
+    views: Vec<Box<dyn View>>,
+    selected: usize,
+    canvas: Canvas,
+    /// Persisted preferences.
+    pub settings: Settings,
+    playing: bool,
+    /// Fractional steps owed to playback.
+    play_debt: f64,
+    last_play_time: Option<f64>,
+    filter: String,
+    notice: Option<String>,
+    show_help: bool,
+    export: Export,
+    frames: u64,
+    /// Commands from outside egui's event loop (the browser's page-level key listener).
+    pending: std::sync::mpsc::Receiver<Command>,
+    sender: std::sync::mpsc::Sender<Command>,
+    /// The hash last written to the address bar.
+    written_hash: String,
+}
+
+impl StepwiseApp {
+    /// The app with `settings`, opening `hash` (a share link) if given.
+    pub fn new(settings: Settings, hash: Option<&str>) -> Self {
+        let (sender, pending) = std::sync::mpsc::channel();
+        let mut app = Self {
+            views: registry(),
+            selected: 1, // Bresenham: the algorithm most lectures start with.
+            canvas: Canvas::default(),
+            settings,
+            playing: false,
+            play_debt: 0.0,
+            last_play_time: None,
+            filter: String::new(),
+            notice: None,
+            show_help: false,
+            export: Export::default(),
+            frames: 0,
+            pending,
+            sender,
+            written_hash: String::new(),
+        };
+        if let Some(hash) = hash {
+            app.open_link(hash);
+        }
+        app
+    }
+
+    /// A sender for commands from outside the UI; each send should be followed by a repaint request.
+    pub fn command_sender(&self) -> std::sync::mpsc::Sender<Command> {
+        self.sender.clone()
+    }
+
+    /// Frames drawn so far: tests check that nothing is drawn while nothing changes.
+    pub fn frame_count(&self) -> u64 {
+        self.frames
+    }
+
+    /// The id of the algorithm shown.
+    pub fn selected_id(&self) -> &'static str {
+        self.view().meta().id
+    }
+
+    /// The current step of the shown run (0 when the input is invalid).
+    pub fn step_index(&self) -> usize {
+        self.view().run().map_or(0, Run::step_index)
+    }
+
+    /// Steps in the shown run (0 when the input is invalid).
+    pub fn total_steps(&self) -> usize {
+        self.view().run().map_or(0, Run::total_steps)
+    }
+
+    /// The listing line the last step executed, as displayed (number and text), if any.
+    pub fn highlighted_line(&self) -> Option<String> {
+        let run = self.view().run()?;
+        let line = usize::from(run.event()?.line);
+        run.listing()
+            .lines
+            .get(line)
+            .map(|text| listing_line_text(line, text))
+    }
+
+    /// The message shown in the banner, if any.
+    pub fn notice(&self) -> Option<&str> {
+        self.notice.as_deref()
+    }
+
+    fn view(&self) -> &dyn View {
+        // `selected` always indexes the registry, which is never empty.
+        self.views[self.selected].as_ref()
+    }
+
+    fn view_mut(&mut self) -> &mut dyn View {
+        self.views[self.selected].as_mut()
+    }
+
+    /// The share link of the current state, as a hash.
+    pub fn hash(&self) -> String {
+        Link {
+            id: self.selected_id().to_owned(),
+            params: self.view().link_params(),
+            step: Some(self.step_index()),
+        }
+        .to_hash()
+    }
+
+    /// Opens a share link. A bad link leaves a short message and the default view.
+    pub fn open_link(&mut self, hash: &str) {
+        match self.try_open_link(hash) {
+            Ok(()) => {}
+            Err(message) => {
+                self.notice = Some(format!(
+                    "Could not open the link: {message}. Showing the default view."
+                ));
+                self.selected = 1;
+                self.view_mut().reset_input();
+                if let Some(run) = self.view_mut().run_mut() {
+                    run.seek(0);
+                }
+            }
+        }
+        self.canvas.needs_fit = true;
+    }
+
+    fn try_open_link(&mut self, hash: &str) -> Result<(), String> {
+        let Some(link) = Link::parse(hash)? else {
+            return Ok(());
+        };
+        let index = self
+            .views
+            .iter()
+            .position(|view| view.meta().id == link.id)
+            .ok_or_else(|| format!("there is no algorithm `{}`", link.id))?;
+        self.views[index].apply_link(&link)?;
+        self.selected = index;
+        if let Some(run) = self.view_mut().run_mut() {
+            let total = run.total_steps();
+            let step = link.step.unwrap_or(0);
+            if step > total {
+                run.seek(total);
+                return Err(format!(
+                    "step {step} is past the end ({total}); showing the last step"
+                ));
+            }
+            run.seek(step);
+        }
+        Ok(())
+    }
+
+    /// Carries out a player command.
+    pub fn command(&mut self, command: Command) {
+        match command {
+            Command::TogglePlay => self.toggle_play(),
+            Command::Faster => self.settings.faster(),
+            Command::Slower => self.settings.slower(),
+            Command::TogglePresenter => self.settings.presenter = !self.settings.presenter,
+            Command::ToggleHelp => self.show_help = !self.show_help,
+            Command::Escape => {
+                self.show_help = false;
+                self.export.open = false;
+                self.notice = None;
+            }
+            Command::Step
+            | Command::Back
+            | Command::NextMilestone
+            | Command::PreviousMilestone
+            | Command::Home
+            | Command::End => {
+                if matches!(
+                    command,
+                    Command::Back | Command::Home | Command::PreviousMilestone
+                ) {
+                    self.playing = false;
+                }
+                if let Some(run) = self.view_mut().run_mut() {
+                    let here = run.step_index();
+                    let target = match command {
+                        Command::Step => here + 1,
+                        Command::Back => here.saturating_sub(1),
+                        Command::NextMilestone => run.next_milestone().unwrap_or(run.total_steps()),
+                        Command::PreviousMilestone => run.previous_milestone(),
+                        Command::Home => 0,
+                        _ => run.total_steps(),
+                    };
+                    run.seek(target);
+                }
+            }
+        }
+    }
+
+    fn toggle_play(&mut self) {
+        self.playing = !self.playing;
+        self.last_play_time = None;
+        self.play_debt = 0.0;
+        if self.playing
+            && let Some(run) = self.view_mut().run_mut()
+            && run.step_index() == run.total_steps()
+        {
+            // Playing a finished run starts it over.
+            run.seek(0);
+        }
+    }
+
+    /// Reads the keyboard. PageDown/PageUp (what presenter clickers send) work even while a text
+    /// field has focus; the other keys only when nobody is typing.
+    fn shortcuts(&mut self, ctx: &egui::Context) {
+        let typing = ctx.wants_keyboard_input();
+        let commands = ctx.input_mut(|input| {
+            let mut commands = Vec::new();
+            // Several presses can arrive in one frame (fast typing, a clicker's repeat): each counts.
+            let mut take = |modifiers: Modifiers, key: Key, command: Command| {
+                let presses = input.count_and_consume_key(modifiers, key);
+                commands.extend(std::iter::repeat_n(command, presses));
+            };
+            take(Modifiers::NONE, Key::PageDown, Command::Step);
+            take(Modifiers::NONE, Key::PageUp, Command::Back);
+            if !typing {
+                // Shift combinations first: plain keys ignore extra Shift.
+                take(Modifiers::SHIFT, Key::ArrowRight, Command::NextMilestone);
+                take(Modifiers::SHIFT, Key::ArrowLeft, Command::PreviousMilestone);
+                take(Modifiers::NONE, Key::ArrowRight, Command::Step);
+                take(Modifiers::NONE, Key::Space, Command::Step);
+                take(Modifiers::NONE, Key::ArrowLeft, Command::Back);
+                take(Modifiers::NONE, Key::Home, Command::Home);
+                take(Modifiers::NONE, Key::End, Command::End);
+                take(Modifiers::NONE, Key::P, Command::TogglePlay);
+                take(Modifiers::NONE, Key::Plus, Command::Faster);
+                take(Modifiers::NONE, Key::Equals, Command::Faster);
+                take(Modifiers::NONE, Key::Minus, Command::Slower);
+                take(Modifiers::NONE, Key::F, Command::TogglePresenter);
+                take(Modifiers::NONE, Key::Questionmark, Command::ToggleHelp);
+            }
+            take(Modifiers::NONE, Key::Escape, Command::Escape);
+            commands
+        });
+        for command in commands {
+            self.command(command);
+        }
+    }
+
+    /// Advances playback by the time since the last frame and schedules the next frame.
+    fn play(&mut self, ctx: &egui::Context) {
+        if !self.playing {
+            return;
+        }
+        let now = ctx.input(|i| i.time);
+        let speed = self.settings.speed;
+        if let Some(last) = self.last_play_time {
+            self.play_debt += (now - last) * speed;
+        } else {
+            self.play_debt = 1.0;
+        }
+        self.last_play_time = Some(now);
+        let steps = self.play_debt.floor();
+        self.play_debt -= steps;
+        let mut finished = true;
+        if let Some(run) = self.view_mut().run_mut() {
+            run.seek(run.step_index() + steps as usize);
+            finished = run.step_index() == run.total_steps();
+        }
+        if finished {
+            self.playing = false;
+        } else {
+            ctx.request_repaint_after(Duration::from_secs_f64((1.0 - self.play_debt) / speed));
+        }
+    }
+
+    /// Draws one frame.
+    pub fn ui(&mut self, ctx: &egui::Context) {
+        self.frames += 1;
+        while let Ok(command) = self.pending.try_recv() {
+            self.command(command);
+        }
+        self.settings.apply(ctx);
+        self.shortcuts(ctx);
+        self.play(ctx);
+
+        egui::TopBottomPanel::top("top_bar").show(ctx, |ui| self.top_bar_ui(ui));
+        egui::TopBottomPanel::bottom("player")
+            .resizable(false)
+            .show(ctx, |ui| self.player_ui(ui));
+        if self.settings.show_algorithms {
+            egui::SidePanel::left("algorithms")
+                .resizable(true)
+                .default_width(210.0)
+                .show(ctx, |ui| self.algorithms_ui(ui));
+        }
+        if self.settings.show_details {
+            egui::SidePanel::right("details")
+                .resizable(true)
+                .default_width(470.0)
+                .show(ctx, |ui| self.details_ui(ui));
+        }
+        egui::CentralPanel::default()
+            .frame(egui::Frame::NONE)
+            .show(ctx, |ui| self.canvas_ui(ui));
+
+        if self.show_help {
+            self.help_ui(ctx);
+        }
+        let palette = self.settings.palette();
+        let selected = self.selected;
+        if let Some(run) = self.views[selected].run_mut()
+            && let Some(message) = self.export.window_ui(ctx, run, palette)
+        {
+            self.notice = Some(message);
+        }
+
+        let hash = self.hash();
+        if hash != self.written_hash {
+            crate::platform::replace_hash(&hash);
+            self.written_hash = hash;
+        }
+    }
+
+    fn top_bar_ui(&mut self, ui: &mut Ui) {
+        ui.horizontal_wrapped(|ui| {
+            ui.heading("Stepwise");
+            ui.separator();
+            let meta = self.view().meta();
+            ui.label(RichText::new(format!("{} {}", meta.section, meta.title)).strong());
+            ui.with_layout(Layout::right_to_left(Align::Center), |ui| {
+                if ui
+                    .button("?")
+                    .on_hover_text("Keyboard shortcuts (?)")
+                    .clicked()
+                {
+                    self.show_help = !self.show_help;
+                }
+                let presenter = if self.settings.presenter {
+                    "Presenter: on"
+                } else {
+                    "Presenter: off"
+                };
+                if ui
+                    .button(presenter)
+                    .on_hover_text("Larger, high-contrast display (F)")
+                    .clicked()
+                {
+                    self.settings.presenter = !self.settings.presenter;
+                }
+                let theme = if self.settings.dark {
+                    "Light theme"
+                } else {
+                    "Dark theme"
+                };
+                if ui.button(theme).clicked() {
+                    self.settings.dark = !self.settings.dark;
+                }
+                if ui
+                    .button("Export")
+                    .on_hover_text("PNG, SVG or GIF")
+                    .clicked()
+                {
+                    self.export.open = true;
+                }
+                if ui
+                    .button("Copy link")
+                    .on_hover_text("A link to this algorithm, input and step")
+                    .clicked()
+                {
+                    ui.ctx().copy_text(crate::platform::share_url(&self.hash()));
+                    self.notice = Some("Link copied.".to_owned());
+                }
+                ui.toggle_value(&mut self.settings.show_details, "Listing");
+                ui.toggle_value(&mut self.settings.show_algorithms, "Algorithms");
+            });
+        });
+        if let Some(notice) = self.notice.clone() {
+            ui.horizontal(|ui| {
+                ui.colored_label(Color32::from_rgb(200, 120, 0), notice);
+                if ui.small_button("Dismiss").clicked() {
+                    self.notice = None;
+                }
+            });
+        }
+    }
+
+    fn algorithms_ui(&mut self, ui: &mut Ui) {
+        ui.horizontal(|ui| {
+            let label = ui.label("Filter");
+            ui.add(egui::TextEdit::singleline(&mut self.filter).hint_text("e.g. circle or 6.2"))
+                .labelled_by(label.id);
+        });
+        ui.separator();
+        let filter = self.filter.to_lowercase();
+        let mut chapter = "";
+        let mut choose = None;
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            for (index, view) in self.views.iter().enumerate() {
+                let meta = view.meta();
+                let text = format!("{} {}", meta.section, meta.title);
+                if !filter.is_empty()
+                    && !text.to_lowercase().contains(&filter)
+                    && !meta.id.contains(&filter)
+                {
+                    continue;
+                }
+                if meta.chapter != chapter {
+                    chapter = meta.chapter;
+                    ui.add_space(4.0);
+                    ui.label(RichText::new(chapter).strong());
+                }
+                if ui.selectable_label(index == self.selected, text).clicked() {
+                    choose = Some(index);
+                }
+            }
+        });
+        if let Some(index) = choose
+            && index != self.selected
+        {
+            self.selected = index;
+            self.playing = false;
+            self.canvas.needs_fit = true;
+        }
+    }
+
+    fn details_ui(&mut self, ui: &mut Ui) {
+        egui::ScrollArea::both().show(ui, |ui| {
+            ui.label(RichText::new("Input").strong());
+            let changed = self.view_mut().input_ui(ui);
+            if changed {
+                self.canvas.needs_fit = true;
+            }
+            if ui.small_button("Example input").clicked() {
+                self.view_mut().reset_input();
+                self.canvas.needs_fit = true;
+            }
+            if let Some(error) = self.view().error() {
+                ui.colored_label(Color32::from_rgb(200, 60, 0), error);
+            }
+            let Some(run) = self.view().run() else {
+                return;
+            };
+            ui.separator();
+            let info = run.info();
+            ui.label(RichText::new(&info.narration).size(18.0));
+            ui.separator();
+            let current = run.event().map(|event| usize::from(event.line));
+            listing_ui(ui, run.listing().lines, current);
+            ui.separator();
+            variables_ui(ui, &info.vars);
+        });
+    }
+
+    fn canvas_ui(&mut self, ui: &mut Ui) {
+        let palette = self.settings.palette();
+        let stroke_scale = self.settings.stroke_scale();
+        let handles = self.view().handles();
+        let Some(run) = self.view().run() else {
+            ui.centered_and_justified(|ui| {
+                ui.label("Fix the input on the right to see the algorithm.")
+            });
+            return;
+        };
+        let scene = run.scene();
+        let response = self
+            .canvas
+            .canvas_ui(ui, &scene, &handles, palette, stroke_scale);
+        if let Some((index, world)) = response.dragged {
+            self.view_mut().drag_handle(index, world);
+        }
+    }
+
+    fn player_ui(&mut self, ui: &mut Ui) {
+        let Some((here, total)) = self
+            .view()
+            .run()
+            .map(|run| (run.step_index(), run.total_steps()))
+        else {
+            ui.label("No run: the input is invalid.");
+            return;
+        };
+        let mut commands = Vec::new();
+        ui.add_space(4.0);
+        ui.horizontal(|ui| {
+            let mut button = |ui: &mut Ui, text: &str, hint: &str, command: Command| {
+                if ui.button(text).on_hover_text(hint).clicked() {
+                    commands.push(command);
+                }
+            };
+            button(ui, "Reset", "First step (Home)", Command::Home);
+            button(
+                ui,
+                "Previous milestone",
+                "Shift+Left",
+                Command::PreviousMilestone,
+            );
+            button(ui, "Step back", "Left, PageUp", Command::Back);
+            let play = if self.playing { "Pause" } else { "Play" };
+            button(ui, play, "P", Command::TogglePlay);
+            button(ui, "Step", "Right, PageDown, Space", Command::Step);
+            button(ui, "Next milestone", "Shift+Right", Command::NextMilestone);
+            button(ui, "Run to end", "End", Command::End);
+            ui.separator();
+            ui.label(
+                RichText::new(format!("{here} / {total}"))
+                    .monospace()
+                    .strong(),
+            );
+            ui.separator();
+            ui.add(
+                egui::Slider::new(&mut self.settings.speed, SPEED_RANGE)
+                    .logarithmic(true)
+                    .text("steps/s")
+                    .max_decimals(1),
+            );
+        });
+        let mut scrub = here;
+        ui.spacing_mut().slider_width = (ui.available_width() - 60.0).max(100.0);
+        let slider = ui.add(
+            egui::Slider::new(&mut scrub, 0..=total)
+                .show_value(false)
+                .text("scrub"),
+        );
+        if let Some(run) = self.view().run() {
+            milestone_ticks_ui(ui, slider.rect, run, total);
+        }
+        ui.add_space(4.0);
+        for command in commands {
+            self.command(command);
+        }
+        if scrub != here
+            && let Some(run) = self.view_mut().run_mut()
+        {
+            run.seek(scrub);
+        }
+    }
+
+    fn help_ui(&mut self, ctx: &egui::Context) {
+        let mut open = self.show_help;
+        egui::Window::new("Keyboard shortcuts")
+            .open(&mut open)
+            .collapsible(false)
+            .resizable(false)
+            .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
+            .show(ctx, |ui| {
+                egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
+                    for (keys, action) in SHORTCUTS {
+                        ui.label(RichText::new(*keys).monospace());
+                        ui.label(*action);
+                        ui.end_row();
+                    }
+                });
+            });
+        self.show_help = open && self.show_help;
+    }
+}
+
+/// A listing line as displayed: its 1-based number and its text.
+fn listing_line_text(index: usize, line: &str) -> String {
+    format!("{:>2}  {line}", index + 1)
+}
+
+/// The pseudocode with line numbers, the line the last step executed highlighted.
+fn listing_ui(ui: &mut Ui, lines: &[&str], current: Option<usize>) {
+    let highlight = ui.visuals().selection.bg_fill;
+    for (index, line) in lines.iter().enumerate() {
+        let text = RichText::new(listing_line_text(index, line)).monospace();
+        // Pseudocode must not wrap: indentation carries its structure.
+        if current == Some(index) {
+            let text = text.background_color(highlight).strong();
+            ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Extend))
+                .on_hover_text("the line the last step executed");
+        } else {
+            ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Extend));
+        }
+    }
+}
+
+/// The variables table; values the last step changed are marked.
+fn variables_ui(ui: &mut Ui, vars: &[stepwise_core::Var]) {
+    egui::Grid::new("variables")
+        .striped(true)
+        .num_columns(2)
+        .show(ui, |ui| {
+            for var in vars {
+                ui.label(RichText::new(var.name).monospace());
+                let value = RichText::new(var.value.to_string()).monospace();
+                if var.changed {
+                    ui.label(value.strong().color(ui.visuals().warn_fg_color))
+                        .on_hover_text("changed by the last step");
+                } else {
+                    ui.label(value);
+                }
+                ui.end_row();
+            }
+        });
+}
+
+/// Small ticks under the scrub slider at the milestones (thinned out when there are many).
+fn milestone_ticks_ui(ui: &Ui, rect: egui::Rect, run: &dyn Run, total: usize) {
+    if total == 0 {
+        return;
+    }
+    let painter = ui.painter();
+    let color = ui.visuals().weak_text_color();
+    let width = rect.width().max(1.0);
+    let mut last_x = f32::NEG_INFINITY;
+    for (step, _) in run.milestones().in_range(1, total) {
+        let x = rect.left() + width * step as f32 / total as f32;
+        // At most one tick every 3 points keeps a million milestones cheap.
+        if x - last_x >= 3.0 {
+            painter.line_segment(
+                [
+                    egui::pos2(x, rect.bottom() - 3.0),
+                    egui::pos2(x, rect.bottom() + 2.0),
+                ],
+                egui::Stroke::new(1.0, color),
+            );
+            last_x = x;
+        }
+    }
+}
+
+impl eframe::App for StepwiseApp {
+    fn update(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
+        self.ui(ctx);
+    }
+
+    #[cfg(target_arch = "wasm32")]
+    fn as_any_mut(&mut self) -> Option<&mut dyn std::any::Any> {
+        // The web handle reaches the app through this (frame counter, page-level keys).
+        Some(self)
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(storage, eframe::APP_KEY, &self.settings);
+    }
+}

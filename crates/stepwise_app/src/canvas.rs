@@ -1,0 +1,401 @@
+//! The egui painter backend for scenes, with pan, zoom and drag handles.
+
+use egui::{
+    Align2, Color32, FontId, Pos2, Rect, Sense, Shape as EguiShape, Stroke, Ui, Vec2, pos2, vec2,
+};
+use stepwise_core::{Anchor, DVec2, Palette, Rgba, Role, Scene, Shape, WorldRect};
+
+use crate::views::Handle;
+
+/// Points per cell allowed when zooming.
+const ZOOM_RANGE: std::ops::RangeInclusive<f32> = 0.05..=200.0;
+
+/// What the user did on the canvas this frame.
+#[derive(Debug, Default)]
+pub struct CanvasResponse {
+    /// A handle dragged to a world position.
+    pub dragged: Option<(usize, DVec2)>,
+    /// The world position under the pointer.
+    pub hovered: Option<DVec2>,
+}
+
+/// Pan and zoom of the canvas.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Canvas {
+    /// World point at the centre of the canvas.
+    pub center: DVec2,
+    /// Points per world unit (one pixel cell).
+    pub zoom: f32,
+    /// Set until the first fit, and again when the view should refit (another algorithm).
+    pub needs_fit: bool,
+}
+
+impl Default for Canvas {
+    fn default() -> Self {
+        Self {
+            center: DVec2::ZERO,
+            zoom: 24.0,
+            needs_fit: true,
+        }
+    }
+}
+
+fn color(rgba: Rgba) -> Color32 {
+    Color32::from_rgba_unmultiplied(rgba[0], rgba[1], rgba[2], rgba[3])
+}
+
+impl Canvas {
+    /// Shows `view` whole in `rect`.
+    pub fn fit(&mut self, view: WorldRect, rect: Rect) {
+        let size = view.size().max(DVec2::splat(1.0));
+        let zoom_x = f64::from(rect.width()) / size.x;
+        let zoom_y = f64::from(rect.height()) / size.y;
+        self.zoom =
+            (zoom_x.min(zoom_y) as f32 * 0.95).clamp(*ZOOM_RANGE.start(), *ZOOM_RANGE.end());
+        self.center = (view.min + view.max) * 0.5;
+        self.needs_fit = false;
+    }
+
+    fn to_screen(&self, rect: Rect, world: DVec2) -> Pos2 {
+        let offset = (world - self.center) * f64::from(self.zoom);
+        rect.center() + vec2(offset.x as f32, -offset.y as f32)
+    }
+
+    fn to_world(&self, rect: Rect, screen: Pos2) -> DVec2 {
+        let offset = screen - rect.center();
+        self.center + DVec2::new(f64::from(offset.x), -f64::from(offset.y)) / f64::from(self.zoom)
+    }
+
+    /// Draws `scene` filling the available space, with `handles` to drag.
+    pub fn canvas_ui(
+        &mut self,
+        ui: &mut Ui,
+        scene: &Scene,
+        handles: &[Handle],
+        palette: Palette,
+        stroke_scale: f32,
+    ) -> CanvasResponse {
+        let (rect, background) =
+            ui.allocate_exact_size(ui.available_size(), Sense::click_and_drag());
+        if self.needs_fit || background.double_clicked() {
+            self.fit(scene.view, rect);
+        }
+        let mut out = CanvasResponse::default();
+
+        // Handles sit on top of the background, so they take the drag when the pointer is on them.
+        let handle_radius = 9.0 * stroke_scale.sqrt();
+        let mut handle_hovered = None;
+        for (index, handle) in handles.iter().enumerate() {
+            let at = self.to_screen(rect, handle.at);
+            let hit = Rect::from_center_size(at, Vec2::splat(handle_radius * 2.6));
+            let response = ui
+                .interact(hit, ui.id().with(("handle", index)), Sense::drag())
+                .on_hover_cursor(egui::CursorIcon::Grab);
+            if response.hovered() || response.dragged() {
+                handle_hovered = Some(index);
+            }
+            if response.dragged()
+                && let Some(pointer) = response.interact_pointer_pos()
+            {
+                out.dragged = Some((index, self.to_world(rect, pointer)));
+            }
+        }
+
+        if background.dragged() && out.dragged.is_none() {
+            let delta = background.drag_delta();
+            self.center -=
+                DVec2::new(f64::from(delta.x), -f64::from(delta.y)) / f64::from(self.zoom);
+        }
+        if let Some(pointer) = background.hover_pos() {
+            out.hovered = Some(self.to_world(rect, pointer));
+            let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+            let factor = pinch * (scroll * 0.0025).exp();
+            if (factor - 1.0).abs() > 1e-4 {
+                // Zoom about the pointer: the world point under it stays put.
+                let before = self.to_world(rect, pointer);
+                self.zoom = (self.zoom * factor).clamp(*ZOOM_RANGE.start(), *ZOOM_RANGE.end());
+                let after = self.to_world(rect, pointer);
+                self.center += before - after;
+            }
+        }
+
+        let painter = ui.painter_at(rect);
+        painter.rect_filled(rect, 0.0, color(palette.background));
+        let mut draw = Draw {
+            canvas: self,
+            rect,
+            painter: &painter,
+            palette,
+            stroke_scale,
+            font: FontId::monospace(14.0),
+        };
+        for shape in &scene.shapes {
+            draw.shape(shape);
+        }
+        for (index, handle) in handles.iter().enumerate() {
+            let at = self.to_screen(rect, handle.at);
+            let active = handle_hovered == Some(index);
+            let ring = color(palette.midpoint);
+            painter.circle_stroke(
+                at,
+                handle_radius,
+                Stroke::new(if active { 3.5 } else { 2.0 } * stroke_scale, ring),
+            );
+            painter.text(
+                at + vec2(handle_radius + 4.0, handle_radius + 2.0),
+                Align2::LEFT_TOP,
+                handle.name,
+                FontId::proportional(13.0),
+                ring,
+            );
+        }
+        if let Some(world) = out.hovered {
+            let text = format!("({}, {})", world.x.round(), world.y.round());
+            painter.text(
+                rect.right_bottom() - vec2(8.0, 6.0),
+                Align2::RIGHT_BOTTOM,
+                text,
+                FontId::monospace(13.0),
+                color(palette.guide),
+            );
+        }
+        out
+    }
+}
+
+/// Draws scene shapes in screen space.
+struct Draw<'a> {
+    canvas: &'a Canvas,
+    rect: Rect,
+    painter: &'a egui::Painter,
+    palette: Palette,
+    stroke_scale: f32,
+    font: FontId,
+}
+
+impl Draw<'_> {
+    fn screen(&self, world: DVec2) -> Pos2 {
+        self.canvas.to_screen(self.rect, world)
+    }
+
+    fn stroke(&self, role: Role, width: f32) -> Stroke {
+        Stroke::new(width * self.stroke_scale, color(self.palette.color(role)))
+    }
+
+    /// The integer range of cells visible along both axes, clipped to `min..=max`.
+    fn visible_cells(&self, min: [i64; 2], max: [i64; 2]) -> ([i64; 2], [i64; 2]) {
+        let a = self.canvas.to_world(self.rect, self.rect.left_bottom());
+        let b = self.canvas.to_world(self.rect, self.rect.right_top());
+        let lo = [
+            (a.x.floor() as i64).max(min[0]),
+            (a.y.floor() as i64).max(min[1]),
+        ];
+        let hi = [
+            (b.x.ceil() as i64).min(max[0]),
+            (b.y.ceil() as i64).min(max[1]),
+        ];
+        (lo, hi)
+    }
+
+    fn shape(&mut self, shape: &Shape) {
+        let zoom = self.canvas.zoom;
+        match shape {
+            Shape::Grid { min, max } => self.grid(*min, *max),
+            Shape::Cells { cells, role } => self.cells(cells, *role),
+            Shape::Segment {
+                from,
+                to,
+                role,
+                dashed,
+            } => {
+                let points = [self.screen(*from), self.screen(*to)];
+                let stroke = self.stroke(*role, 2.0);
+                if *dashed {
+                    self.painter.extend(EguiShape::dashed_line(
+                        &points,
+                        stroke,
+                        6.0 * self.stroke_scale,
+                        5.0,
+                    ));
+                } else {
+                    self.painter.line_segment(points, stroke);
+                }
+            }
+            Shape::Ellipse {
+                center,
+                radii,
+                role,
+            } => {
+                let radius = vec2(radii.x as f32 * zoom, radii.y as f32 * zoom);
+                let stroke = self.stroke(*role, 2.0);
+                if radius.x < 0.5 || radius.y < 0.5 {
+                    self.painter.line_segment(
+                        [self.screen(*center - *radii), self.screen(*center + *radii)],
+                        stroke,
+                    );
+                } else {
+                    self.painter.add(EguiShape::ellipse_stroke(
+                        self.screen(*center),
+                        radius,
+                        stroke,
+                    ));
+                }
+            }
+            Shape::Point { at, label, role } => self.point(*at, label.as_deref(), *role),
+            Shape::Arrow { from, to, role } => {
+                let origin = self.screen(*from);
+                self.painter
+                    .arrow(origin, self.screen(*to) - origin, self.stroke(*role, 1.5));
+            }
+            Shape::Polygon { points, role } => {
+                let rgba = self.palette.color(*role);
+                let points: Vec<Pos2> = points.iter().map(|p| self.screen(*p)).collect();
+                let fill = Color32::from_rgba_unmultiplied(rgba[0], rgba[1], rgba[2], 90);
+                self.painter.add(EguiShape::convex_polygon(
+                    points,
+                    fill,
+                    self.stroke(*role, 2.0),
+                ));
+            }
+            Shape::Text {
+                at,
+                text,
+                anchor,
+                role,
+            } => {
+                let align = match anchor {
+                    Anchor::Center => Align2::CENTER_CENTER,
+                    Anchor::Left => Align2::LEFT_CENTER,
+                    Anchor::Right => Align2::RIGHT_CENTER,
+                };
+                self.painter.text(
+                    self.screen(*at),
+                    align,
+                    text,
+                    self.font.clone(),
+                    color(self.palette.color(*role)),
+                );
+            }
+        }
+    }
+
+    fn cells(&self, cells: &[[i64; 2]], role: Role) {
+        let zoom = self.canvas.zoom;
+        let fill = color(self.palette.color(role));
+        let inset = if zoom >= 12.0 { 1.0 } else { 0.0 };
+        let half = (zoom / 2.0 - inset).max(0.5);
+        // Only cells on screen are drawn: a long line has a million of them.
+        let cull = self.rect.expand(zoom);
+        for &[x, y] in cells {
+            let center = self.screen(DVec2::new(x as f64, y as f64));
+            if cull.contains(center) {
+                self.painter.rect_filled(
+                    Rect::from_center_size(center, Vec2::splat(half * 2.0)),
+                    0.0,
+                    fill,
+                );
+            }
+        }
+    }
+
+    fn point(&self, at: DVec2, label: Option<&str>, role: Role) {
+        let zoom = self.canvas.zoom;
+        let center = self.screen(at);
+        let rgba = self.palette.color(role);
+        self.painter.circle_filled(
+            center,
+            (zoom * 0.14).clamp(3.0, 7.0) * self.stroke_scale.sqrt(),
+            color(rgba),
+        );
+        if let Some(label) = label {
+            // To the right, clear of the cell column the point sits in.
+            let offset = (zoom * 0.5 + 4.0).max(9.0);
+            self.label(center + vec2(offset, 0.0), label, Align2::LEFT_CENTER, rgba);
+        }
+    }
+
+    /// Text on a translucent backing, so it stays readable over lines and cells.
+    fn label(&self, at: Pos2, text: &str, align: Align2, rgba: Rgba) {
+        let galley = self
+            .painter
+            .layout_no_wrap(text.to_owned(), self.font.clone(), color(rgba));
+        let rect = align.anchor_size(at, galley.size());
+        let [r, g, b, _] = self.palette.background;
+        self.painter.rect_filled(
+            rect.expand(2.0),
+            3.0,
+            Color32::from_rgba_unmultiplied(r, g, b, 200),
+        );
+        self.painter.galley(rect.min, galley, color(rgba));
+    }
+
+    fn grid(&self, min: [i64; 2], max: [i64; 2]) {
+        let zoom = self.canvas.zoom;
+        let (lo, hi) = self.visible_cells(min, max);
+        if lo[0] > hi[0] || lo[1] > hi[1] {
+            return;
+        }
+        let stroke = Stroke::new(1.0, color(self.palette.grid));
+        let bottom = self
+            .screen(DVec2::new(0.0, min[1] as f64 - 0.5))
+            .y
+            .min(self.rect.bottom());
+        let top = self
+            .screen(DVec2::new(0.0, max[1] as f64 + 0.5))
+            .y
+            .max(self.rect.top());
+        let left = self
+            .screen(DVec2::new(min[0] as f64 - 0.5, 0.0))
+            .x
+            .max(self.rect.left());
+        let right = self
+            .screen(DVec2::new(max[0] as f64 + 0.5, 0.0))
+            .x
+            .min(self.rect.right());
+        if zoom >= 6.0 {
+            for x in lo[0]..=hi[0] + 1 {
+                let sx = self.screen(DVec2::new(x as f64 - 0.5, 0.0)).x;
+                self.painter
+                    .line_segment([pos2(sx, top), pos2(sx, bottom)], stroke);
+            }
+            for y in lo[1]..=hi[1] + 1 {
+                let sy = self.screen(DVec2::new(0.0, y as f64 - 0.5)).y;
+                self.painter
+                    .line_segment([pos2(left, sy), pos2(right, sy)], stroke);
+            }
+        }
+        // Coordinate labels every few cells, along the visible lower and left edges.
+        let mut every = 1_i64;
+        while (every as f32) * zoom < 36.0 {
+            every = match every {
+                1 => 2,
+                2 => 5,
+                n => n * 2,
+            };
+        }
+        let label_color = color(self.palette.guide);
+        let font = FontId::monospace(12.0);
+        let label_y = (bottom + 2.0).min(self.rect.bottom() - 14.0);
+        for x in (lo[0]..=hi[0]).filter(|x| x.rem_euclid(every) == 0) {
+            let sx = self.screen(DVec2::new(x as f64, 0.0)).x;
+            self.painter.text(
+                pos2(sx, label_y),
+                Align2::CENTER_TOP,
+                x.to_string(),
+                font.clone(),
+                label_color,
+            );
+        }
+        let label_x = (left - 4.0).max(self.rect.left() + 30.0);
+        for y in (lo[1]..=hi[1]).filter(|y| y.rem_euclid(every) == 0) {
+            let sy = self.screen(DVec2::new(0.0, y as f64)).y;
+            self.painter.text(
+                pos2(label_x, sy),
+                Align2::RIGHT_CENTER,
+                y.to_string(),
+                font.clone(),
+                label_color,
+            );
+        }
+    }
+}

@@ -1,0 +1,25 @@
+//! The Stepwise app: the player, the canvas and one view per algorithm, for the browser (the
+//! `cdylib` and [`web::WebHandle`]) and the desktop (the `stepwise_app` binary).
+
+mod app;
+mod canvas;
+mod export;
+pub mod link;
+mod platform;
+mod settings;
+pub mod views;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
+
+pub use app::{Command, SHORTCUTS, StepwiseApp};
+pub use settings::{PRESENTER_ZOOM, Settings, install_fonts};
+
+/// Builds the app for eframe: fonts, persisted settings, and the share link to open.
+pub fn create_app(cc: &eframe::CreationContext<'_>, hash: Option<&str>) -> StepwiseApp {
+    install_fonts(&cc.egui_ctx);
+    let settings: Settings = cc
+        .storage
+        .and_then(|storage| eframe::get_value(storage, eframe::APP_KEY))
+        .unwrap_or_default();
+    StepwiseApp::new(settings, hash)
+}

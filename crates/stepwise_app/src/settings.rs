@@ -1,0 +1,128 @@
+//! What the app remembers between visits, and how it styles itself from it.
+
+use serde::{Deserialize, Serialize};
+use stepwise_core::Palette;
+
+/// Persisted preferences (eframe storage: a file natively, local storage on the web).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+#[expect(
+    clippy::struct_excessive_bools,
+    reason = "independent on/off preferences, persisted as they are"
+)]
+pub struct Settings {
+    /// Dark theme instead of light.
+    pub dark: bool,
+    /// Presenter mode: larger UI, high contrast, thicker strokes.
+    pub presenter: bool,
+    /// Playback speed in steps per second.
+    pub speed: f64,
+    /// Whether the algorithm list on the left is shown.
+    pub show_algorithms: bool,
+    /// Whether the listing and variables on the right are shown.
+    pub show_details: bool,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Self {
+            dark: false,
+            presenter: false,
+            speed: 4.0,
+            show_algorithms: true,
+            show_details: true,
+        }
+    }
+}
+
+/// Slowest and fastest playback, in steps per second.
+pub const SPEED_RANGE: std::ops::RangeInclusive<f64> = 0.5..=60.0;
+
+/// The UI scale in presenter mode.
+pub const PRESENTER_ZOOM: f32 = 1.75;
+
+impl Settings {
+    /// The scene palette for the current theme and mode.
+    pub fn palette(&self) -> Palette {
+        match (self.dark, self.presenter) {
+            (false, false) => Palette::LIGHT,
+            (true, false) => Palette::DARK,
+            (false, true) => Palette::LIGHT_HIGH_CONTRAST,
+            (true, true) => Palette::DARK_HIGH_CONTRAST,
+        }
+    }
+
+    /// How much thicker than normal scene strokes are drawn.
+    pub fn stroke_scale(&self) -> f32 {
+        if self.presenter { 2.0 } else { 1.0 }
+    }
+
+    /// Faster playback by one notch (about a factor 1.5), within [`SPEED_RANGE`].
+    pub fn faster(&mut self) {
+        self.speed = (self.speed * 1.5).clamp(*SPEED_RANGE.start(), *SPEED_RANGE.end());
+    }
+
+    /// Slower playback by one notch.
+    pub fn slower(&mut self) {
+        self.speed = (self.speed / 1.5).clamp(*SPEED_RANGE.start(), *SPEED_RANGE.end());
+    }
+
+    /// Applies theme, contrast and scale to the egui context.
+    pub fn apply(&self, ctx: &egui::Context) {
+        let mut visuals = if self.dark {
+            egui::Visuals::dark()
+        } else {
+            egui::Visuals::light()
+        };
+        if self.presenter {
+            let text = if self.dark {
+                egui::Color32::WHITE
+            } else {
+                egui::Color32::BLACK
+            };
+            visuals.override_text_color = Some(text);
+            for widget in [
+                &mut visuals.widgets.noninteractive,
+                &mut visuals.widgets.inactive,
+                &mut visuals.widgets.hovered,
+                &mut visuals.widgets.active,
+            ] {
+                widget.fg_stroke.width *= 1.5;
+                widget.bg_stroke.width = widget.bg_stroke.width.max(1.0) * 1.5;
+            }
+            visuals.widgets.noninteractive.bg_stroke.color = text.gamma_multiply(0.5);
+        }
+        ctx.set_visuals(visuals);
+        let zoom = if self.presenter { PRESENTER_ZOOM } else { 1.0 };
+        if (ctx.zoom_factor() - zoom).abs() > f32::EPSILON {
+            ctx.set_zoom_factor(zoom);
+        }
+    }
+}
+
+/// Installs the two fonts the app uses: Ubuntu Light for text and Hack for code, both shipped with
+/// egui. Leaving out egui's emoji fonts keeps the web download small.
+pub fn install_fonts(ctx: &egui::Context) {
+    let mut fonts = egui::FontDefinitions::empty();
+    fonts.font_data.insert(
+        "Hack".to_owned(),
+        std::sync::Arc::new(egui::FontData::from_static(
+            epaint_default_fonts::HACK_REGULAR,
+        )),
+    );
+    fonts.font_data.insert(
+        "Ubuntu-Light".to_owned(),
+        std::sync::Arc::new(egui::FontData::from_static(
+            epaint_default_fonts::UBUNTU_LIGHT,
+        )),
+    );
+    fonts.families.insert(
+        egui::FontFamily::Proportional,
+        vec!["Ubuntu-Light".to_owned(), "Hack".to_owned()],
+    );
+    fonts.families.insert(
+        egui::FontFamily::Monospace,
+        vec!["Hack".to_owned(), "Ubuntu-Light".to_owned()],
+    );
+    ctx.set_fonts(fonts);
+}

@@ -1,0 +1,131 @@
+//! The browser entry: a handle that starts the app on a canvas and reports panics, as egui's demo
+//! app and `eframe_template` do, plus the hooks `web/index.html` and the browser tests use.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use wasm_bindgen::prelude::*;
+
+use crate::{Command, StepwiseApp};
+
+/// The app running on a canvas.
+#[wasm_bindgen]
+pub struct WebHandle {
+    runner: eframe::WebRunner,
+    /// The app's egui context, to request a repaint after a command from the page.
+    context: Rc<RefCell<Option<egui::Context>>>,
+}
+
+#[wasm_bindgen]
+impl WebHandle {
+    /// Installs the logger and the panic hook; call [`WebHandle::start`] next.
+    #[wasm_bindgen(constructor)]
+    #[expect(
+        clippy::new_without_default,
+        reason = "wasm-bindgen constructors take no Default"
+    )]
+    pub fn new() -> Self {
+        let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
+        Self {
+            runner: eframe::WebRunner::new(),
+            context: Rc::new(RefCell::new(None)),
+        }
+    }
+
+    /// Starts the app on `canvas`, opening the page's hash as a share link.
+    pub async fn start(&self, canvas: web_sys::HtmlCanvasElement) -> Result<(), JsValue> {
+        let hash = crate::platform::current_hash();
+        let context = Rc::clone(&self.context);
+        self.runner
+            .start(
+                canvas,
+                eframe::WebOptions::default(),
+                Box::new(move |cc| {
+                    *context.borrow_mut() = Some(cc.egui_ctx.clone());
+                    Ok(Box::new(crate::create_app(cc, hash.as_deref())))
+                }),
+            )
+            .await
+    }
+
+    /// Stops the app and frees the canvas.
+    pub fn destroy(&self) {
+        self.runner.destroy();
+    }
+
+    /// Whether the app has panicked (the page then shows its crash message).
+    pub fn has_panicked(&self) -> bool {
+        self.runner.has_panicked()
+    }
+
+    /// The panic message, if the app panicked.
+    pub fn panic_message(&self) -> Option<String> {
+        self.runner.panic_summary().map(|summary| summary.message())
+    }
+
+    /// The panic's call stack, if the app panicked.
+    pub fn panic_callstack(&self) -> Option<String> {
+        self.runner
+            .panic_summary()
+            .map(|summary| summary.callstack())
+    }
+
+    /// Frames drawn so far (for the idle test: it must not grow while nothing changes).
+    pub fn frame_count(&self) -> f64 {
+        self.runner
+            .app_mut::<StepwiseApp>()
+            .map_or(0.0, |app| app.frame_count() as f64)
+    }
+
+    /// The current step of the shown run.
+    pub fn step_index(&self) -> f64 {
+        self.runner
+            .app_mut::<StepwiseApp>()
+            .map_or(0.0, |app| app.step_index() as f64)
+    }
+
+    /// Carries out a player command sent by the page: `step`, `back`, `next-milestone`,
+    /// `previous-milestone`, `home`, `end`, `play`, `faster`, `slower`, `presenter`, `help`,
+    /// `escape`. Used for keys pressed while the canvas does not have focus (presenter clickers).
+    pub fn command(&self, name: &str) -> bool {
+        let command = match name {
+            "step" => Command::Step,
+            "back" => Command::Back,
+            "next-milestone" => Command::NextMilestone,
+            "previous-milestone" => Command::PreviousMilestone,
+            "home" => Command::Home,
+            "end" => Command::End,
+            "play" => Command::TogglePlay,
+            "faster" => Command::Faster,
+            "slower" => Command::Slower,
+            "presenter" => Command::TogglePresenter,
+            "help" => Command::ToggleHelp,
+            "escape" => Command::Escape,
+            _ => return false,
+        };
+        let Some(mut app) = self.runner.app_mut::<StepwiseApp>() else {
+            return false;
+        };
+        app.command(command);
+        drop(app);
+        self.repaint();
+        true
+    }
+
+    /// Opens a share link typed or pasted into the address bar (the page's `hashchange`).
+    pub fn open_hash(&self, hash: &str) {
+        if let Some(mut app) = self.runner.app_mut::<StepwiseApp>()
+            && app.hash() != hash
+        {
+            app.open_link(hash);
+        }
+        self.repaint();
+    }
+
+    /// Asks for a frame (the page calls this when the canvas gains or loses focus).
+    pub fn repaint(&self) {
+        if let Some(context) = self.context.borrow().as_ref() {
+            context.request_repaint();
+        }
+    }
+}

@@ -1,0 +1,231 @@
+//! UI tests with `egui_kittest`: AccessKit queries on the real app, no GPU.
+
+use egui::Key;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable as _;
+use stepwise_app::{Settings, StepwiseApp};
+
+fn harness(hash: Option<&str>) -> Harness<'static, StepwiseApp> {
+    let app = StepwiseApp::new(Settings::default(), hash);
+    let mut harness = Harness::builder().with_size([1280.0, 800.0]).build_state(
+        |ctx, app: &mut StepwiseApp| {
+            app.ui(ctx);
+        },
+        app,
+    );
+    stepwise_app::install_fonts(&harness.ctx);
+    harness.run();
+    harness
+}
+
+/// Whether the `k / n` counter shows `step`.
+fn shows_counter(harness: &Harness<'_, StepwiseApp>, step: usize) -> bool {
+    let text = format!("{step} / {}", harness.state().total_steps());
+    harness.query_by_label(&text).is_some()
+}
+
+/// Whether the line the last step executed is on screen (the listing highlights it).
+fn shows_highlighted_line(harness: &Harness<'_, StepwiseApp>) -> bool {
+    harness
+        .state()
+        .highlighted_line()
+        .is_some_and(|line| harness.query_by_label(&line).is_some())
+}
+
+fn view_ids() -> Vec<&'static str> {
+    stepwise_app::views::registry()
+        .iter()
+        .map(|view| view.meta().id)
+        .collect()
+}
+
+#[test]
+fn every_view_opens_steps_and_steps_back() {
+    for id in view_ids() {
+        let mut harness = harness(Some(&format!("#{id}")));
+        assert_eq!(harness.state().selected_id(), id);
+        assert_eq!(harness.state().notice(), None, "{id}");
+        for _ in 0..5 {
+            harness.get_by_label("Step").click();
+            harness.run();
+        }
+        assert_eq!(harness.state().step_index(), 5, "{id}");
+        assert!(shows_counter(&harness, 5), "{id}: counter");
+        assert!(shows_highlighted_line(&harness), "{id}: highlighted line");
+        let line_at_5 = harness.state().highlighted_line();
+        for _ in 0..2 {
+            harness.get_by_label("Step back").click();
+            harness.run();
+        }
+        assert_eq!(harness.state().step_index(), 3, "{id}");
+        assert!(shows_counter(&harness, 3), "{id}: counter");
+        assert!(shows_highlighted_line(&harness), "{id}: highlighted line");
+        assert_ne!(
+            harness.state().highlighted_line(),
+            line_at_5,
+            "{id}: the highlight moved"
+        );
+    }
+}
+
+#[test]
+fn every_view_round_trips_its_share_link() {
+    for id in view_ids() {
+        let mut harness = harness(Some(&format!("#{id}")));
+        harness.get_by_label("Next milestone").click();
+        harness.run();
+        harness.get_by_label("Step").click();
+        harness.run();
+        let hash = harness.state().hash();
+        let step = harness.state().step_index();
+        assert!(hash.starts_with(&format!("#{id}?")), "{hash}");
+        assert!(hash.ends_with(&format!("step={step}")), "{hash}");
+        let reopened = self::harness(Some(&hash));
+        assert_eq!(reopened.state().selected_id(), id);
+        assert_eq!(reopened.state().step_index(), step, "{hash}");
+        assert_eq!(reopened.state().hash(), hash);
+    }
+}
+
+#[test]
+fn shortcuts_step_and_navigate() {
+    let mut harness = harness(Some("#line.bresenham?from=0,0&to=11,4"));
+    let step = |h: &Harness<'_, StepwiseApp>| h.state().step_index();
+    harness.key_press(Key::ArrowRight);
+    harness.run();
+    harness.key_press(Key::ArrowRight);
+    harness.run();
+    harness.key_press(Key::PageDown);
+    harness.run();
+    assert_eq!(step(&harness), 3);
+    harness.key_press(Key::ArrowLeft);
+    harness.run();
+    assert_eq!(step(&harness), 2);
+    harness.key_press(Key::PageUp);
+    harness.run();
+    assert_eq!(step(&harness), 1);
+    harness.key_press(Key::Space);
+    harness.run();
+    assert_eq!(step(&harness), 2);
+    // Next milestone from step 2 is the start pixel's write at step 4.
+    harness.key_press_modifiers(egui::Modifiers::SHIFT, Key::ArrowRight);
+    harness.run();
+    assert_eq!(step(&harness), 4);
+    harness.key_press_modifiers(egui::Modifiers::SHIFT, Key::ArrowLeft);
+    harness.run();
+    assert_eq!(step(&harness), 0);
+    harness.key_press(Key::End);
+    harness.run();
+    let total = step(&harness);
+    assert!(total > 30);
+    harness.key_press(Key::Home);
+    harness.run();
+    assert_eq!(step(&harness), 0);
+
+    harness.key_press(Key::F);
+    harness.run();
+    assert!(harness.state().settings.presenter);
+    assert!(harness.ctx.zoom_factor() >= 1.75);
+    harness.key_press(Key::F);
+    harness.run();
+    assert!(!harness.state().settings.presenter);
+
+    let speed = harness.state().settings.speed;
+    harness.key_press(Key::Plus);
+    harness.run();
+    assert!(harness.state().settings.speed > speed);
+    harness.key_press(Key::Minus);
+    harness.run();
+    assert!((harness.state().settings.speed - speed).abs() < 1e-9);
+
+    harness.key_press(Key::Questionmark);
+    harness.run();
+    assert!(
+        harness.query_by_label("Keyboard shortcuts").is_some(),
+        "the overlay opens"
+    );
+    harness.key_press(Key::Escape);
+    harness.run();
+    assert!(
+        harness.query_by_label("Keyboard shortcuts").is_none(),
+        "Esc closes it"
+    );
+}
+
+#[test]
+fn presses_within_one_frame_all_count() {
+    let mut harness = harness(Some("#line.bresenham?from=0,0&to=11,4"));
+    harness.key_press(Key::ArrowRight);
+    harness.key_press(Key::ArrowRight);
+    harness.key_press(Key::PageDown);
+    harness.run();
+    assert_eq!(harness.state().step_index(), 3);
+}
+
+#[test]
+fn page_down_steps_even_while_typing_in_a_field() {
+    let mut harness = harness(Some("#line.dda?from=0,0&to=5,2"));
+    harness.get_by_label("Filter").focus();
+    harness.run();
+    harness.key_press(Key::ArrowRight);
+    harness.run();
+    assert_eq!(
+        harness.state().step_index(),
+        0,
+        "arrows belong to the text field"
+    );
+    harness.key_press(Key::PageDown);
+    harness.run();
+    assert_eq!(
+        harness.state().step_index(),
+        1,
+        "a clicker's PageDown always steps"
+    );
+}
+
+#[test]
+fn playing_runs_to_the_end_and_stops() {
+    let mut harness = harness(Some("#line.bresenham?from=0,0&to=3,1"));
+    harness.key_press(Key::P);
+    // Each harness step advances time; 60 steps/s covers the short run quickly.
+    harness.state_mut().settings.speed = 60.0;
+    for _ in 0..400 {
+        harness.step();
+    }
+    let app = harness.state();
+    assert!(app.step_index() > 0);
+    assert!(
+        harness.query_by_label("Play").is_some(),
+        "playback stopped at the end"
+    );
+}
+
+#[test]
+fn a_corrupt_link_shows_a_message_and_the_default_view() {
+    for hash in [
+        "#line.warp?x=1",
+        "#line.bresenham?from=zero&to=1,1",
+        "#%%%",
+        "#circle.midpoint?center=0,0&r=-4",
+    ] {
+        let harness = harness(Some(hash));
+        let notice = harness.state().notice().unwrap_or_default().to_owned();
+        assert!(
+            notice.starts_with("Could not open the link"),
+            "{hash}: {notice}"
+        );
+        assert_eq!(harness.state().selected_id(), "line.bresenham");
+        assert!(harness.query_by_label("Step").is_some());
+    }
+}
+
+#[test]
+fn nothing_is_drawn_while_nothing_changes() {
+    let mut harness = harness(None);
+    harness.run();
+    let before = harness.state().frame_count();
+    // With no input and no playback, egui asks for no further frames.
+    let ran = harness.run();
+    assert!(ran <= 1, "frames while idle: {ran}");
+    assert!(harness.state().frame_count() - before <= 1);
+}
