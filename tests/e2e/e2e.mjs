@@ -5,7 +5,7 @@
 
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
-import { mkdirSync, writeFileSync } from "node:fs";
+import { mkdirSync, readFileSync } from "node:fs";
 import { join } from "node:path";
 
 const base = process.argv[2] ?? "http://127.0.0.1:8080/";
@@ -127,8 +127,8 @@ await check("nothing is drawn while nothing changes", async () => {
 
 await check("a copied link opened in a new page restores the same step", async () => {
   await page.locator("canvas").focus();
+  const step = stepInHash(page) + 4;
   for (let i = 0; i < 4; i += 1) await page.keyboard.press("ArrowRight");
-  const step = stepInHash(page);
   await waitForStep(page, step);
   const link = page.url();
   const other = await open(context, link);
@@ -138,6 +138,22 @@ await check("a copied link opened in a new page restores the same step", async (
   await other.screenshot({ path: join(shots, "web-link.png") });
   await other.close();
   return `step ${step}`;
+});
+
+await check("exports download a PNG, an SVG and an animated GIF", async () => {
+  const sizes = [];
+  for (const [format, magic] of [["png", "\x89PNG"], ["svg", "<svg"], ["gif", "GIF89a"]]) {
+    const download = page.waitForEvent("download", { timeout: 30000 });
+    const message = await page.evaluate((f) => window.stepwise.export(f), format);
+    const file = await download;
+    const path = join(shots, file.suggestedFilename());
+    await file.saveAs(path);
+    const bytes = readFileSync(path);
+    assert(bytes.subarray(0, magic.length).toString("latin1") === magic, `${format}: not a ${format} file`);
+    assert(message.startsWith("Downloaded"), message);
+    sizes.push(`${file.suggestedFilename()} ${bytes.length} B`);
+  }
+  return sizes.join(", ");
 });
 
 await check("a corrupt hash leaves a working page", async () => {

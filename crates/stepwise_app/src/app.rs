@@ -205,13 +205,27 @@ impl StepwiseApp {
         Ok(())
     }
 
+    /// Exports the current state as from the export window's Save button, with its settings (a GIF
+    /// covers the run's milestones, at most [`crate::export::MAX_GIF_FRAMES`]). In the browser this
+    /// starts a download; natively it opens the save dialog. Returns the status message.
+    pub fn export(&mut self, format: crate::Format) -> String {
+        let palette = self.settings.palette();
+        let selected = self.selected;
+        let message = match self.views[selected].run_mut() {
+            Some(run) => self.export.save(run, format, palette),
+            None => "Nothing to export: the input is invalid.".to_owned(),
+        };
+        self.notice = Some(message.clone());
+        message
+    }
+
     /// Carries out a player command.
     pub fn command(&mut self, command: Command) {
         match command {
             Command::TogglePlay => self.toggle_play(),
             Command::Faster => self.settings.faster(),
             Command::Slower => self.settings.slower(),
-            Command::TogglePresenter => self.settings.presenter = !self.settings.presenter,
+            Command::TogglePresenter => self.toggle_presenter(),
             Command::ToggleHelp => self.show_help = !self.show_help,
             Command::Escape => {
                 self.show_help = false;
@@ -244,6 +258,14 @@ impl StepwiseApp {
                 }
             }
         }
+    }
+
+    /// Presenter mode on or off. Turning it on hides the algorithm list, so that the enlarged canvas
+    /// keeps its room on a projector (the list comes back with the "Algorithms" button).
+    fn toggle_presenter(&mut self) {
+        self.settings.presenter = !self.settings.presenter;
+        self.settings.show_algorithms = !self.settings.presenter;
+        self.canvas.needs_fit = true;
     }
 
     fn toggle_play(&mut self) {
@@ -326,6 +348,7 @@ impl StepwiseApp {
     /// Draws one frame.
     pub fn ui(&mut self, ctx: &egui::Context) {
         self.frames += 1;
+        let before = self.fingerprint();
         while let Ok(command) = self.pending.try_recv() {
             self.command(command);
         }
@@ -341,12 +364,14 @@ impl StepwiseApp {
             egui::SidePanel::left("algorithms")
                 .resizable(true)
                 .default_width(210.0)
+                .max_width(ctx.content_rect().width() * 0.25)
                 .show(ctx, |ui| self.algorithms_ui(ui));
         }
         if self.settings.show_details {
             egui::SidePanel::right("details")
                 .resizable(true)
                 .default_width(470.0)
+                .max_width(ctx.content_rect().width() * 0.45)
                 .show(ctx, |ui| self.details_ui(ui));
         }
         egui::CentralPanel::default()
@@ -369,14 +394,29 @@ impl StepwiseApp {
             crate::platform::replace_hash(&hash);
             self.written_hash = hash;
         }
+        // A change made late in the frame (a button at the bottom, the export window) is drawn by
+        // one more frame; nothing else asks for frames, so an unchanged state stays idle.
+        if self.fingerprint() != before {
+            ctx.request_repaint();
+        }
+    }
+
+    /// Everything whose change must be shown.
+    fn fingerprint(&self) -> (String, Option<String>, bool, bool, Settings, bool) {
+        (
+            self.hash(),
+            self.notice.clone(),
+            self.show_help,
+            self.export.open,
+            self.settings.clone(),
+            self.export.dialog_open(),
+        )
     }
 
     fn top_bar_ui(&mut self, ui: &mut Ui) {
-        ui.horizontal_wrapped(|ui| {
-            ui.heading("Stepwise");
-            ui.separator();
-            let meta = self.view().meta();
-            ui.label(RichText::new(format!("{} {}", meta.section, meta.title)).strong());
+        let meta = self.view().meta();
+        ui.horizontal(|ui| {
+            // The buttons go in first, from the right; the title takes what is left and truncates.
             ui.with_layout(Layout::right_to_left(Align::Center), |ui| {
                 if ui
                     .button("?")
@@ -395,7 +435,7 @@ impl StepwiseApp {
                     .on_hover_text("Larger, high-contrast display (F)")
                     .clicked()
                 {
-                    self.settings.presenter = !self.settings.presenter;
+                    self.toggle_presenter();
                 }
                 let theme = if self.settings.dark {
                     "Light theme"
@@ -420,8 +460,17 @@ impl StepwiseApp {
                     ui.ctx().copy_text(crate::platform::share_url(&self.hash()));
                     self.notice = Some("Link copied.".to_owned());
                 }
-                ui.toggle_value(&mut self.settings.show_details, "Listing");
-                ui.toggle_value(&mut self.settings.show_algorithms, "Algorithms");
+                let details = ui.toggle_value(&mut self.settings.show_details, "Listing");
+                let algorithms = ui.toggle_value(&mut self.settings.show_algorithms, "Algorithms");
+                if details.changed() || algorithms.changed() {
+                    self.canvas.needs_fit = true;
+                }
+                ui.with_layout(Layout::left_to_right(Align::Center), |ui| {
+                    ui.heading("Stepwise");
+                    ui.separator();
+                    let title = RichText::new(format!("{} {}", meta.section, meta.title)).strong();
+                    ui.add(egui::Label::new(title).truncate());
+                });
             });
         });
         if let Some(notice) = self.notice.clone() {

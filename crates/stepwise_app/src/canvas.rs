@@ -28,6 +28,9 @@ pub struct Canvas {
     pub zoom: f32,
     /// Set until the first fit, and again when the view should refit (another algorithm).
     pub needs_fit: bool,
+    /// The canvas size of the last fit, while the user has not panned or zoomed since: the view then
+    /// refits when the canvas changes size (a window resize, presenter mode, a panel toggled).
+    fitted_size: Option<Vec2>,
 }
 
 impl Default for Canvas {
@@ -36,6 +39,7 @@ impl Default for Canvas {
             center: DVec2::ZERO,
             zoom: 24.0,
             needs_fit: true,
+            fitted_size: None,
         }
     }
 }
@@ -54,6 +58,7 @@ impl Canvas {
             (zoom_x.min(zoom_y) as f32 * 0.95).clamp(*ZOOM_RANGE.start(), *ZOOM_RANGE.end());
         self.center = (view.min + view.max) * 0.5;
         self.needs_fit = false;
+        self.fitted_size = Some(rect.size());
     }
 
     fn to_screen(&self, rect: Rect, world: DVec2) -> Pos2 {
@@ -77,7 +82,10 @@ impl Canvas {
     ) -> CanvasResponse {
         let (rect, background) =
             ui.allocate_exact_size(ui.available_size(), Sense::click_and_drag());
-        if self.needs_fit || background.double_clicked() {
+        let resized = self
+            .fitted_size
+            .is_some_and(|size| (size - rect.size()).length() > 1.0);
+        if self.needs_fit || resized || background.double_clicked() {
             self.fit(scene.view, rect);
         }
         let mut out = CanvasResponse::default();
@@ -116,6 +124,7 @@ impl Canvas {
                 self.zoom = (self.zoom * factor).clamp(*ZOOM_RANGE.start(), *ZOOM_RANGE.end());
                 let after = self.to_world(rect, pointer);
                 self.center += before - after;
+                self.fitted_size = None;
             }
         }
 

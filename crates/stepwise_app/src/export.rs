@@ -131,7 +131,6 @@ impl Export {
             return notice;
         }
         let milestone_count = run.milestones().len();
-        self.last_milestone = self.last_milestone.min(milestone_count.max(1));
         let mut open = self.open;
         egui::Window::new("Export")
             .open(&mut open)
@@ -146,6 +145,7 @@ impl Export {
                 ui.add(egui::Slider::new(&mut self.scale, 4.0..=64.0).text("pixels per cell"));
                 if self.format == Format::Gif {
                     let max = milestone_count.max(1);
+                    self.last_milestone = self.last_milestone.min(max);
                     ui.horizontal(|ui| {
                         ui.label("milestones");
                         ui.add(egui::DragValue::new(&mut self.first_milestone).range(1..=max));
@@ -162,23 +162,42 @@ impl Export {
                     }
                 }
                 if ui.button("Save").clicked() {
-                    let options = RenderOptions {
-                        scale: self.scale,
-                        palette,
-                        caption: true,
-                    };
-                    let range = (
-                        self.first_milestone.max(1),
-                        self.last_milestone.max(self.first_milestone),
-                    );
-                    match render(run, self.format, &options, range, self.frame_ms) {
-                        Ok(bytes) => notice = Some(self.deliver(run, bytes)),
-                        Err(error) => notice = Some(format!("Export failed: {error}")),
-                    }
+                    notice = Some(self.save(run, self.format, palette));
                 }
             });
         self.open = open;
         notice
+    }
+
+    /// Whether a save dialog is waiting for a file name (always false in the browser).
+    pub fn dialog_open(&self) -> bool {
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            self.dialog.is_some()
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            false
+        }
+    }
+
+    /// Renders `format` with the window's settings and hands it to the platform; returns the status.
+    pub fn save(&mut self, run: &mut dyn Run, format: Format, palette: Palette) -> String {
+        self.format = format;
+        let options = RenderOptions {
+            scale: self.scale,
+            palette,
+            caption: true,
+        };
+        let last = self
+            .last_milestone
+            .min(run.milestones().len())
+            .max(self.first_milestone);
+        let range = (self.first_milestone.max(1), last);
+        match render(run, self.format, &options, range, self.frame_ms) {
+            Ok(bytes) => self.deliver(run, bytes),
+            Err(error) => format!("Export failed: {error}"),
+        }
     }
 
     fn file_name(&self, run: &dyn Run) -> String {

@@ -3,7 +3,7 @@
 
 mod app;
 mod canvas;
-mod export;
+pub mod export;
 pub mod link;
 mod platform;
 mod settings;
@@ -12,6 +12,7 @@ pub mod views;
 pub mod web;
 
 pub use app::{Command, SHORTCUTS, StepwiseApp};
+pub use export::Format;
 pub use settings::{PRESENTER_ZOOM, Settings, install_fonts};
 
 /// Builds the app for eframe: fonts, persisted settings, and the share link to open.

@@ -112,6 +112,23 @@ impl WebHandle {
         true
     }
 
+    /// Exports the current state as the export window's Save button does: `png`, `svg` or `gif`
+    /// starts a download. Returns the status message (the browser tests use this).
+    pub fn export(&self, format: &str) -> String {
+        let format = match format {
+            "png" => crate::Format::Png,
+            "svg" => crate::Format::Svg,
+            "gif" => crate::Format::Gif,
+            other => return format!("unknown format `{other}`"),
+        };
+        let message = self.runner.app_mut::<StepwiseApp>().map_or_else(
+            || "the app is not running".to_owned(),
+            |mut app| app.export(format),
+        );
+        self.repaint();
+        message
+    }
+
     /// Opens a share link typed or pasted into the address bar (the page's `hashchange`).
     pub fn open_hash(&self, hash: &str) {
         if let Some(mut app) = self.runner.app_mut::<StepwiseApp>()

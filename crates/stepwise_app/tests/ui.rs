@@ -229,3 +229,53 @@ fn nothing_is_drawn_while_nothing_changes() {
     assert!(ran <= 1, "frames while idle: {ran}");
     assert!(harness.state().frame_count() - before <= 1);
 }
+
+#[test]
+fn the_export_window_saves_through_the_platform() {
+    let mut harness = harness(Some(
+        "#circle.midpoint?center=0,0&r=5&variant=integer&step=12",
+    ));
+    harness.get_by_label("Export").click();
+    harness.run();
+    harness.get_by_label("GIF (milestones)").click();
+    harness.run();
+    harness.get_by_label("Save").click();
+    harness.run();
+    // Natively the bytes wait for the save dialog, which is now open.
+    let notice = harness.state().notice().unwrap_or_default().to_owned();
+    assert_eq!(notice, "Choose where to save circle-midpoint-step12.gif");
+    assert!(
+        harness.query_by_label_contains("Save File").is_some(),
+        "the save dialog is open"
+    );
+    assert_eq!(
+        harness.state().step_index(),
+        12,
+        "rendering the frames left the step alone"
+    );
+}
+
+#[test]
+fn gif_export_renders_one_frame_per_milestone() {
+    let algorithm = stepwise_algorithms::find("circle.midpoint").expect("registered");
+    let mut run = algorithm
+        .start_text(r#"{"center": [0, 0], "radius": 4, "variant": "float"}"#)
+        .expect("valid");
+    run.seek(7);
+    let milestones = run.milestones().len();
+    let options = stepwise_render::RenderOptions::default();
+    let bytes = stepwise_app::export::render(
+        run.as_mut(),
+        stepwise_app::Format::Gif,
+        &options,
+        (1, usize::MAX),
+        100,
+    )
+    .expect("renders");
+    assert_eq!(run.step_index(), 7);
+    let decoder = image::codecs::gif::GifDecoder::new(std::io::Cursor::new(bytes)).expect("a GIF");
+    let frames = image::AnimationDecoder::into_frames(decoder)
+        .collect_frames()
+        .expect("decodes");
+    assert_eq!(frames.len(), milestones);
+}

@@ -384,8 +384,10 @@ impl Stepper for CircleStepper {
             );
             scene.point(midpoint, label, sign_role(shown >= 0.0));
         }
+        // The radius as a construction line along the x axis, labelled half-way.
+        scene.dashed(center, center + DVec2::new(rf, 0.0), Role::Guide);
         scene.text(
-            center + DVec2::new(0.0, -0.5),
+            center + DVec2::new(rf / 2.0, -0.5),
             format!("R = {r}"),
             Anchor::Center,
             Role::Label,
