@@ -374,14 +374,7 @@ impl Draw<'_> {
             }
         }
         // Coordinate labels every few cells, along the visible lower and left edges.
-        let mut every = 1_i64;
-        while (every as f32) * zoom < 36.0 {
-            every = match every {
-                1 => 2,
-                2 => 5,
-                n => n * 2,
-            };
-        }
+        let every = stepwise_core::label_interval(f64::from(zoom), 36.0);
         let label_color = color(self.palette.guide);
         let font = FontId::monospace(12.0);
         let label_y = (bottom + 2.0).min(self.rect.bottom() - 14.0);

@@ -49,7 +49,7 @@ pub use algorithm::{Algorithm, AlgorithmSpec, EventRecord, Meta, Registered, Run
 pub use error::InputError;
 pub use listing::Listing;
 pub use milestones::Milestones;
-pub use scene::{Anchor, Palette, Rgba, Role, Scene, Shape, WorldRect};
+pub use scene::{Anchor, Palette, Rgba, Role, Scene, Shape, WorldRect, label_interval};
 pub use step::{Milestone, StepEvent, StepInfo, Var, VarValue};
 pub use stepper::Stepper;
 pub use timeline::{DEFAULT_KEYFRAME_INTERVAL, DEFAULT_MAX_STEPS, Timeline};

@@ -251,6 +251,21 @@ impl Scene {
     }
 }
 
+/// Every how many cells a coordinate label goes when a cell is `cell_px` wide and labels need
+/// `min_gap_px` between them: 1, 2, 5, 10, 20, 40, ... (shared by the app and the exports, so both
+/// label the same coordinates).
+pub fn label_interval(cell_px: f64, min_gap_px: f64) -> i64 {
+    let mut every = 1_i64;
+    while (every as f64) * cell_px < min_gap_px && every < 1 << 40 {
+        every = match every {
+            1 => 2,
+            2 => 5,
+            n => n * 2,
+        };
+    }
+    every
+}
+
 /// An sRGB colour with straight alpha.
 pub type Rgba = [u8; 4];
 

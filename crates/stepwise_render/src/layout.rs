@@ -1,6 +1,6 @@
 //! Where the world lands in the picture: shared by the raster and SVG writers.
 
-use stepwise_core::{DVec2, Palette, Scene};
+use stepwise_core::{Anchor, DVec2, Palette, Scene};
 
 use crate::RenderError;
 
@@ -105,21 +105,66 @@ impl Layout {
 
     /// Every how many cells a coordinate label fits along an axis.
     pub fn label_every(&self) -> i64 {
-        let min_gap = self.font_px * 3.2;
-        let mut every = 1_i64;
-        while (every as f64) * self.scale < min_gap {
-            every = match every {
-                1 => 2,
-                2 => 5,
-                n => n * 2,
-            };
-        }
-        every
+        stepwise_core::label_interval(self.scale, self.font_px * 3.2)
     }
 
     /// Whether grid lines are far enough apart to draw.
     pub fn draws_grid_lines(&self) -> bool {
         self.scale >= 4.0
+    }
+
+    /// The grid's lines (cell borders) in picture coordinates, or none when cells are too small.
+    pub(crate) fn grid_lines(&self, min: [i64; 2], max: [i64; 2]) -> Vec<[DVec2; 2]> {
+        if !self.draws_grid_lines() {
+            return Vec::new();
+        }
+        let lo = DVec2::new(min[0] as f64 - 0.5, min[1] as f64 - 0.5);
+        let hi = DVec2::new(max[0] as f64 + 0.5, max[1] as f64 + 0.5);
+        let vertical = (min[0]..=max[0] + 1).map(|x| {
+            let x = x as f64 - 0.5;
+            [DVec2::new(x, lo.y), DVec2::new(x, hi.y)]
+        });
+        let horizontal = (min[1]..=max[1] + 1).map(|y| {
+            let y = y as f64 - 0.5;
+            [DVec2::new(lo.x, y), DVec2::new(hi.x, y)]
+        });
+        vertical
+            .chain(horizontal)
+            .map(|[a, b]| [self.to_picture(a), self.to_picture(b)])
+            .collect()
+    }
+
+    /// The coordinate labels along the grid's lower and left edges: text, position, anchor.
+    pub(crate) fn grid_labels(&self, min: [i64; 2], max: [i64; 2]) -> Vec<(String, DVec2, Anchor)> {
+        let every = self.label_every();
+        let lo = DVec2::new(min[0] as f64 - 0.5, min[1] as f64 - 0.5);
+        let font = self.font_px;
+        let columns = (min[0]..=max[0])
+            .filter(|x| x.rem_euclid(every) == 0)
+            .map(|x| {
+                let at = self.to_picture(DVec2::new(x as f64, lo.y)) + DVec2::new(0.0, font);
+                (x.to_string(), at, Anchor::Center)
+            });
+        let rows = (min[1]..=max[1])
+            .filter(|y| y.rem_euclid(every) == 0)
+            .map(|y| {
+                let at = self.to_picture(DVec2::new(lo.x, y as f64)) - DVec2::new(font * 0.5, 0.0);
+                (y.to_string(), at, Anchor::Right)
+            });
+        columns.chain(rows).collect()
+    }
+
+    /// The square drawn for the pixel cell `(x, y)`: top-left corner and side. A small gap keeps
+    /// neighbouring cells apart when they are large enough to show it.
+    pub(crate) fn cell_square(&self, x: i64, y: i64) -> (DVec2, f64) {
+        let inset = if self.scale >= 12.0 { 1.5 } else { 0.0 };
+        let corner = self.to_picture(DVec2::new(x as f64 - 0.5, y as f64 + 0.5));
+        (corner + DVec2::splat(inset), self.scale - 2.0 * inset)
+    }
+
+    /// Where a point's label starts: to the right, clear of the cell column the point sits in.
+    pub(crate) fn point_label_at(&self, center: DVec2, dot_radius: f64) -> DVec2 {
+        center + DVec2::new((self.scale * 0.5 + 4.0).max(dot_radius + 3.0), 0.0)
     }
 }
 

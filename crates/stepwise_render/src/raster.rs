@@ -178,61 +178,26 @@ impl Canvas<'_> {
     }
 
     fn grid(&mut self, min: [i64; 2], max: [i64; 2]) {
-        let rgba = self.palette.color(Role::Grid);
-        let lo = DVec2::new(min[0] as f64 - 0.5, min[1] as f64 - 0.5);
-        let hi = DVec2::new(max[0] as f64 + 0.5, max[1] as f64 + 0.5);
-        if self.layout.draws_grid_lines() {
-            let mut builder = PathBuilder::new();
-            for x in min[0]..=max[0] + 1 {
-                let x = x as f64 - 0.5;
-                let (a, b) = (
-                    self.layout.to_picture(DVec2::new(x, lo.y)),
-                    self.layout.to_picture(DVec2::new(x, hi.y)),
-                );
-                builder.move_to(a.x as f32, a.y as f32);
-                builder.line_to(b.x as f32, b.y as f32);
-            }
-            for y in min[1]..=max[1] + 1 {
-                let y = y as f64 - 0.5;
-                let (a, b) = (
-                    self.layout.to_picture(DVec2::new(lo.x, y)),
-                    self.layout.to_picture(DVec2::new(hi.x, y)),
-                );
-                builder.move_to(a.x as f32, a.y as f32);
-                builder.line_to(b.x as f32, b.y as f32);
-            }
-            self.stroke_path(builder, rgba, 1.0, false);
+        let mut builder = PathBuilder::new();
+        for [a, b] in self.layout.grid_lines(min, max) {
+            builder.move_to(a.x as f32, a.y as f32);
+            builder.line_to(b.x as f32, b.y as f32);
         }
-        let every = self.layout.label_every();
-        let font = self.layout.font_px;
-        for x in (min[0]..=max[0]).filter(|x| x.rem_euclid(every) == 0) {
-            let at = self.layout.to_picture(DVec2::new(x as f64, lo.y)) + DVec2::new(0.0, font);
-            self.text(&x.to_string(), at, Anchor::Center, font * 0.85, Role::Guide);
-        }
-        for y in (min[1]..=max[1]).filter(|y| y.rem_euclid(every) == 0) {
-            let at =
-                self.layout.to_picture(DVec2::new(lo.x, y as f64)) - DVec2::new(font * 0.5, 0.0);
-            self.text(&y.to_string(), at, Anchor::Right, font * 0.85, Role::Guide);
+        self.stroke_path(builder, self.palette.color(Role::Grid), 1.0, false);
+        let size = self.layout.font_px * 0.85;
+        for (text, at, anchor) in self.layout.grid_labels(min, max) {
+            self.text(&text, at, anchor, size, Role::Guide);
         }
     }
 
     fn cells(&mut self, cells: &[[i64; 2]], role: Role) {
-        let scale = self.layout.scale;
-        // A small gap keeps neighbouring cells apart when they are large enough to show it.
-        let inset = if scale >= 12.0 { 1.5 } else { 0.0 };
         let mut paint = paint(self.palette.color(role));
         paint.anti_alias = false;
         for &[x, y] in cells {
-            let corner = self
-                .layout
-                .to_picture(DVec2::new(x as f64 - 0.5, y as f64 + 0.5));
-            let side = (scale - 2.0 * inset) as f32;
-            if let Some(rect) = Rect::from_xywh(
-                (corner.x + inset) as f32,
-                (corner.y + inset) as f32,
-                side,
-                side,
-            ) {
+            let (corner, side) = self.layout.cell_square(x, y);
+            if let Some(rect) =
+                Rect::from_xywh(corner.x as f32, corner.y as f32, side as f32, side as f32)
+            {
                 self.pixmap
                     .fill_rect(rect, &paint, Transform::identity(), None);
             }
@@ -285,7 +250,7 @@ impl Canvas<'_> {
             );
         }
         if let Some(label) = label {
-            let offset = DVec2::new((self.layout.scale * 0.5 + 4.0).max(radius + 3.0), 0.0);
+            let offset = self.layout.point_label_at(center, radius) - center;
             self.text(
                 label,
                 center + offset,

@@ -158,7 +158,7 @@ impl SvgWriter<'_> {
             css(self.palette.color(role))
         );
         if let Some(label) = label {
-            let at = c + DVec2::new((self.layout.scale * 0.5 + 4.0).max(radius + 3.0), 0.0);
+            let at = self.layout.point_label_at(c, radius);
             // Monospace: the advance is 0.6 em per character.
             let width = label.chars().count() as f64 * self.layout.font_px * 0.6;
             let height = self.layout.font_px * 1.2;
@@ -176,58 +176,31 @@ impl SvgWriter<'_> {
 
     fn grid(&mut self, min: [i64; 2], max: [i64; 2]) {
         let color = css(self.palette.color(Role::Grid));
-        let lo = DVec2::new(min[0] as f64 - 0.5, min[1] as f64 - 0.5);
-        let hi = DVec2::new(max[0] as f64 + 0.5, max[1] as f64 + 0.5);
-        if self.layout.draws_grid_lines() {
+        let lines = self.layout.grid_lines(min, max);
+        if !lines.is_empty() {
             let mut path = String::new();
-            for x in min[0]..=max[0] + 1 {
-                let x = x as f64 - 0.5;
-                let (a, b) = (
-                    self.layout.to_picture(DVec2::new(x, lo.y)),
-                    self.layout.to_picture(DVec2::new(x, hi.y)),
-                );
-                let _ = write!(path, "M{:.2} {:.2}V{:.2}", a.x, a.y, b.y);
-            }
-            for y in min[1]..=max[1] + 1 {
-                let y = y as f64 - 0.5;
-                let (a, b) = (
-                    self.layout.to_picture(DVec2::new(lo.x, y)),
-                    self.layout.to_picture(DVec2::new(hi.x, y)),
-                );
-                let _ = write!(path, "M{:.2} {:.2}H{:.2}", a.x, a.y, b.x);
+            for [a, b] in lines {
+                let _ = write!(path, "M{:.2} {:.2}L{:.2} {:.2}", a.x, a.y, b.x, b.y);
             }
             let _ = writeln!(
                 self.out,
                 r#"<path d="{path}" stroke="{color}" stroke-width="1" fill="none"/>"#
             );
         }
-        let every = self.layout.label_every();
-        let font = self.layout.font_px;
-        for x in (min[0]..=max[0]).filter(|x| x.rem_euclid(every) == 0) {
-            let at = self.layout.to_picture(DVec2::new(x as f64, lo.y)) + DVec2::new(0.0, font);
-            self.text(&x.to_string(), at, Anchor::Center, font * 0.85, Role::Guide);
-        }
-        for y in (min[1]..=max[1]).filter(|y| y.rem_euclid(every) == 0) {
-            let at =
-                self.layout.to_picture(DVec2::new(lo.x, y as f64)) - DVec2::new(font * 0.5, 0.0);
-            self.text(&y.to_string(), at, Anchor::Right, font * 0.85, Role::Guide);
+        let size = self.layout.font_px * 0.85;
+        for (text, at, anchor) in self.layout.grid_labels(min, max) {
+            self.text(&text, at, anchor, size, Role::Guide);
         }
     }
 
     fn cells(&mut self, cells: &[[i64; 2]], role: Role) {
-        let scale = self.layout.scale;
-        let inset = if scale >= 12.0 { 1.5 } else { 0.0 };
-        let side = scale - 2.0 * inset;
         let _ = writeln!(self.out, r#"<g fill="{}">"#, css(self.palette.color(role)));
         for &[x, y] in cells {
-            let corner = self
-                .layout
-                .to_picture(DVec2::new(x as f64 - 0.5, y as f64 + 0.5));
+            let (corner, side) = self.layout.cell_square(x, y);
             let _ = writeln!(
                 self.out,
                 r#"<rect x="{:.2}" y="{:.2}" width="{side:.2}" height="{side:.2}"/>"#,
-                corner.x + inset,
-                corner.y + inset
+                corner.x, corner.y
             );
         }
         self.out.push_str("</g>\n");
