@@ -17,6 +17,7 @@
 //! );
 //! ```
 
+pub mod polygon;
 pub mod raster;
 
 use stepwise_core::{Algorithm, Registered};
@@ -28,6 +29,8 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<raster::bresenham::Bresenham>::boxed(),
         Registered::<raster::midpoint_circle::MidpointCircle>::boxed(),
         Registered::<raster::midpoint_ellipse::MidpointEllipse>::boxed(),
+        Registered::<polygon::parity_fill::ParityFill>::boxed(),
+        Registered::<polygon::scanline::PolygonScanline>::boxed(),
     ]
 }
 

@@ -547,6 +547,10 @@ impl StepwiseApp {
             listing_ui(ui, run.listing().lines, current);
             ui.separator();
             variables_ui(ui, &info.vars);
+            for table in &info.tables {
+                ui.separator();
+                table_ui(ui, table);
+            }
         });
     }
 
@@ -689,6 +693,36 @@ fn variables_ui(ui: &mut Ui, vars: &[stepwise_core::Var]) {
                         .on_hover_text("changed by the last step");
                 } else {
                     ui.label(value);
+                }
+                ui.end_row();
+            }
+        });
+}
+
+/// A data table (an ET, an AET) with the row the last step used highlighted.
+fn table_ui(ui: &mut Ui, table: &stepwise_core::Table) {
+    ui.label(RichText::new(&table.title).strong());
+    if table.rows.is_empty() {
+        ui.label("(empty)");
+        return;
+    }
+    let highlight = ui.visuals().selection.bg_fill;
+    egui::Grid::new(("table", &table.title))
+        .striped(true)
+        .num_columns(table.columns.len())
+        .show(ui, |ui| {
+            for column in &table.columns {
+                ui.label(RichText::new(*column).monospace().strong());
+            }
+            ui.end_row();
+            for (index, row) in table.rows.iter().enumerate() {
+                for cell in row {
+                    let text = RichText::new(cell).monospace();
+                    if table.highlight == Some(index) {
+                        ui.label(text.background_color(highlight).strong());
+                    } else {
+                        ui.label(text);
+                    }
                 }
                 ui.end_row();
             }

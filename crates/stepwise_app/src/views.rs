@@ -5,6 +5,9 @@
 //! canvas, the listing, the variables, the player) is shared by all views.
 
 use egui::Ui;
+use stepwise_algorithms::polygon::{
+    PolygonInput, parity_fill::ParityFill, presets, scanline::PolygonScanline,
+};
 use stepwise_algorithms::raster::{
     COORDINATE_BOUND, LineInput,
     bresenham::Bresenham,
@@ -165,6 +168,8 @@ pub fn registry() -> Vec<Box<dyn View>> {
         AlgorithmView::<Bresenham>::boxed(),
         AlgorithmView::<MidpointCircle>::boxed(),
         AlgorithmView::<MidpointEllipse>::boxed(),
+        AlgorithmView::<ParityFill>::boxed(),
+        AlgorithmView::<PolygonScanline>::boxed(),
     ]
 }
 
@@ -386,6 +391,155 @@ impl EditableInput for EllipseInput {
                     | length_ui(ui, "semi-axis b", &mut self.b)
             })
             .inner
+    }
+}
+
+/// A coordinate for links and fields: integers without a fraction.
+fn number_text(value: f64) -> String {
+    stepwise_core::VarValue::Real(value).to_string()
+}
+
+/// Vertex coordinates snap to quarter pixels: fractional vertices show the span rules at work.
+fn snap_quarter(value: f64) -> f64 {
+    let bound = stepwise_algorithms::polygon::POLYGON_BOUND;
+    ((value * 4.0).round() / 4.0).clamp(-bound, bound)
+}
+
+impl EditableInput for PolygonInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        let polygons: Vec<String> = self
+            .all()
+            .iter()
+            .map(|polygon| {
+                polygon
+                    .iter()
+                    .map(|[x, y]| format!("{},{}", number_text(*x), number_text(*y)))
+                    .collect::<Vec<_>>()
+                    .join(";")
+            })
+            .collect();
+        vec![("v".to_owned(), polygons.join("|"))]
+    }
+
+    fn from_link(link: &Link) -> Result<Self, String> {
+        let text = link
+            .param("v")
+            .ok_or("the link lacks `v` (the vertices x,y;x,y;...)")?;
+        let mut polygons = Vec::new();
+        for polygon in text.split('|') {
+            let mut vertices = Vec::new();
+            for vertex in polygon.split(';').filter(|v| !v.is_empty()) {
+                let (x, y) = vertex
+                    .split_once(',')
+                    .ok_or_else(|| format!("vertex `{vertex}` is not x,y"))?;
+                let parse = |s: &str| {
+                    s.trim()
+                        .parse::<f64>()
+                        .ok()
+                        .filter(|v| v.is_finite())
+                        .ok_or_else(|| format!("vertex `{vertex}` is not two numbers"))
+                };
+                vertices.push([parse(x)?, parse(y)?]);
+            }
+            polygons.push(vertices);
+        }
+        Ok(if polygons.len() == 1 {
+            Self::single(polygons.remove(0))
+        } else {
+            Self {
+                vertices: None,
+                polygons: Some(polygons),
+            }
+        })
+    }
+
+    fn handles(&self) -> Vec<Handle> {
+        const NAMES: [&str; 26] = [
+            "A", "B", "C", "D", "E", "F", "G", "H", "I", "J", "K", "L", "M", "N", "O", "P", "Q",
+            "R", "S", "T", "U", "V", "W", "X", "Y", "Z",
+        ];
+        // Handles for the first polygon's first 26 vertices: enough to edit by hand.
+        self.all()
+            .first()
+            .map(|polygon| {
+                polygon
+                    .iter()
+                    .zip(NAMES)
+                    .map(|([x, y], name)| Handle {
+                        name,
+                        at: DVec2::new(*x, *y),
+                    })
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+
+    fn drag(&mut self, index: usize, world: DVec2) {
+        let target = self
+            .vertices
+            .as_mut()
+            .or_else(|| self.polygons.as_mut().and_then(|p| p.first_mut()));
+        if let Some(vertex) = target.and_then(|v| v.get_mut(index)) {
+            *vertex = [snap_quarter(world.x), snap_quarter(world.y)];
+        }
+    }
+
+    fn fields_ui(&mut self, ui: &mut Ui) -> bool {
+        let mut changed = false;
+        ui.horizontal_wrapped(|ui| {
+            ui.label("presets");
+            for (name, vertices) in [
+                ("concave (Fig. 6.10)", presets::concave()),
+                ("horizontal edges", presets::horizontal_edges()),
+                ("sliver", presets::sliver()),
+                ("star", presets::star()),
+            ] {
+                if ui.button(name).clicked() {
+                    *self = Self::single(vertices);
+                    changed = true;
+                }
+            }
+        });
+        let Some(vertices) = self.vertices.as_mut() else {
+            ui.label(format!(
+                "{} polygons; drag the first one's vertices",
+                self.all().len()
+            ));
+            return changed;
+        };
+        if vertices.len() > 26 {
+            ui.label(format!(
+                "{} vertices; drag them on the canvas",
+                vertices.len()
+            ));
+            return changed;
+        }
+        egui::Grid::new("polygon_input").show(ui, |ui| {
+            for (i, vertex) in vertices.iter_mut().enumerate() {
+                ui.label(stepwise_algorithms::polygon::vertex_label(i));
+                let [x, y] = vertex;
+                for (axis, value) in [("x ", x), ("y ", y)] {
+                    let drag = egui::DragValue::new(value)
+                        .speed(0.25)
+                        .prefix(axis)
+                        .max_decimals(3);
+                    changed |= ui.add(drag).changed();
+                }
+                ui.end_row();
+            }
+        });
+        ui.horizontal(|ui| {
+            if ui.button("Add vertex").clicked() {
+                let last = vertices.last().copied().unwrap_or([0.0, 0.0]);
+                vertices.push([last[0] + 1.0, last[1] + 1.0]);
+                changed = true;
+            }
+            if vertices.len() > 3 && ui.button("Remove last vertex").clicked() {
+                vertices.pop();
+                changed = true;
+            }
+        });
+        changed
     }
 }
 

@@ -32,6 +32,19 @@ fn shows_highlighted_line(harness: &Harness<'_, StepwiseApp>) -> bool {
         .is_some_and(|line| harness.query_by_label(&line).is_some())
 }
 
+/// The listing line (as displayed) that step `step` of the algorithm's example run executes, from
+/// the algorithm itself rather than the app.
+fn executed_line(id: &str, step: usize) -> Option<String> {
+    let algorithm = stepwise_algorithms::find(id)?;
+    let mut run = algorithm.start(&algorithm.example_input()).ok()?;
+    run.seek(step);
+    let line = usize::from(run.event()?.line);
+    run.listing()
+        .lines
+        .get(line)
+        .map(|text| format!("{:>2}  {text}", line + 1))
+}
+
 fn view_ids() -> Vec<&'static str> {
     stepwise_app::views::registry()
         .iter()
@@ -52,7 +65,11 @@ fn every_view_opens_steps_and_steps_back() {
         assert_eq!(harness.state().step_index(), 5, "{id}");
         assert!(shows_counter(&harness, 5), "{id}: counter");
         assert!(shows_highlighted_line(&harness), "{id}: highlighted line");
-        let line_at_5 = harness.state().highlighted_line();
+        assert_eq!(
+            harness.state().highlighted_line(),
+            executed_line(id, 5),
+            "{id}: at step 5"
+        );
         for _ in 0..2 {
             harness.get_by_label("Step back").click();
             harness.run();
@@ -60,10 +77,10 @@ fn every_view_opens_steps_and_steps_back() {
         assert_eq!(harness.state().step_index(), 3, "{id}");
         assert!(shows_counter(&harness, 3), "{id}: counter");
         assert!(shows_highlighted_line(&harness), "{id}: highlighted line");
-        assert_ne!(
+        assert_eq!(
             harness.state().highlighted_line(),
-            line_at_5,
-            "{id}: the highlight moved"
+            executed_line(id, 3),
+            "{id}: the highlight follows the step"
         );
     }
 }

@@ -21,11 +21,13 @@ fn json(output: &Output) -> Value {
     serde_json::from_slice(&output.stdout).expect("stdout is JSON")
 }
 
-const IDS: [&str; 4] = [
+const IDS: [&str; 6] = [
     "line.dda",
     "line.bresenham",
     "circle.midpoint",
     "ellipse.midpoint",
+    "polygon.parity_fill",
+    "polygon.scanline",
 ];
 
 #[test]
@@ -46,7 +48,7 @@ fn list_shows_every_algorithm_with_its_title() {
 
 #[test]
 fn describe_gives_section_example_and_listing() {
-    let sections = ["6.1.1", "6.1.2", "6.2", "6.3"];
+    let sections = ["6.1.1", "6.1.2", "6.2", "6.3", "6.4.1", "6.4.5"];
     for (id, section) in IDS.iter().zip(sections) {
         let description = json(&stepwise(&["describe", id]));
         assert_eq!(description["id"], *id);
@@ -55,7 +57,7 @@ fn describe_gives_section_example_and_listing() {
         assert!(
             description["listing"]
                 .as_array()
-                .is_some_and(|lines| lines.len() >= 5)
+                .is_some_and(|lines| lines.len() >= 4)
         );
         // The example input runs as given.
         let input = description["example_input"].to_string();
@@ -94,6 +96,14 @@ fn every_step_reports_a_prefix_of_the_final_output() {
             r#"{"center": [2, 2], "radius": 4, "variant": "integer"}"#,
         ),
         ("ellipse.midpoint", r#"{"center": [0, 0], "a": 5, "b": 2}"#),
+        (
+            "polygon.scanline",
+            r#"{"vertices": [[0, 0], [6, 1], [3, 5.5]]}"#,
+        ),
+        (
+            "polygon.parity_fill",
+            r#"{"polygons": [[[0, 0], [4, 0], [2, 3]], [[5, 0], [8, 1], [6, 2]]]}"#,
+        ),
     ];
     for (id, input) in inputs {
         let last = json(&stepwise(&["run", id, "--input", input]));

@@ -50,7 +50,7 @@ pub use error::InputError;
 pub use listing::Listing;
 pub use milestones::Milestones;
 pub use scene::{Anchor, Palette, Rgba, Role, Scene, Shape, WorldRect, label_interval};
-pub use step::{Milestone, StepEvent, StepInfo, Var, VarValue};
+pub use step::{Milestone, StepEvent, StepInfo, Table, Var, VarValue};
 pub use stepper::Stepper;
 pub use timeline::{DEFAULT_KEYFRAME_INTERVAL, DEFAULT_MAX_STEPS, Timeline};
 

@@ -117,13 +117,29 @@ pub struct Var {
     pub changed: bool,
 }
 
-/// The wordy description of the state after a step: narration and variables.
+/// A data table shown beside the listing (an edge table, an outcode table), with the row the step
+/// changed highlighted.
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct Table {
+    /// What the table holds, e.g. `AET (y = 8)`.
+    pub title: String,
+    /// Column headings.
+    pub columns: Vec<&'static str>,
+    /// The rows, each with one cell per column.
+    pub rows: Vec<Vec<String>>,
+    /// The row the last step wrote, read or removed.
+    pub highlight: Option<usize>,
+}
+
+/// The wordy description of the state after a step: narration, variables and tables.
 #[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct StepInfo {
     /// One sentence saying what the step did and why, e.g. `d = -3 <= 0, so choose E`.
     pub narration: String,
     /// The algorithm's variables in listing order.
     pub vars: Vec<Var>,
+    /// Data tables, if the algorithm keeps any.
+    pub tables: Vec<Table>,
 }
 
 impl StepInfo {
@@ -132,6 +148,7 @@ impl StepInfo {
         Self {
             narration: narration.into(),
             vars: Vec::new(),
+            tables: Vec::new(),
         }
     }
 

@@ -50,6 +50,12 @@ pub trait Stepper: Clone {
         done
     }
 
+    /// Bytes a clone of the stepper holds (its own size plus what it owns on the heap). The timeline
+    /// keeps keyframes of large states further apart. The default counts the struct only.
+    fn state_bytes(&self) -> usize {
+        size_of::<Self>()
+    }
+
     /// A hint of how many items a run will write, so the log can be allocated once.
     fn items_hint(&self) -> usize {
         0

@@ -9,9 +9,18 @@ pub const DEFAULT_KEYFRAME_INTERVAL: usize = 256;
 /// coordinate range (2^21 pixels, three steps per pixel) stays well below it.
 pub const DEFAULT_MAX_STEPS: usize = 1 << 25;
 
-/// The stepper's state at a step that is a multiple of the keyframe interval.
+/// Bytes of keyframe memory allowed per step: a stepper whose state is large (a polygon's active
+/// edge table) keeps its keyframes further apart, so that keyframes cost about this much memory per
+/// step however large the state, while a seek still replays only a few thousand steps.
+const KEYFRAME_BYTES_PER_STEP: usize = 8;
+
+/// Keyframes are never further apart than this, so a seek replays at most this many steps.
+const MAX_KEYFRAME_INTERVAL: usize = 1 << 16;
+
+/// The stepper's state at a step.
 #[derive(Clone)]
 struct Keyframe<S> {
+    step: usize,
     stepper: S,
     items_len: usize,
 }
@@ -19,15 +28,15 @@ struct Keyframe<S> {
 /// A stepper's run from start to finish, with a cursor that can move to any step.
 ///
 /// Building a timeline runs the stepper to the end once, keeping a clone of it every
-/// `keyframe_interval` steps, the log of items written, and the steps that are milestones. Seeking
-/// restores the nearest keyframe at or before the target and replays the rest, so any seek replays at
-/// most `keyframe_interval` steps; moving forward by a few steps replays only those.
+/// `keyframe_interval` steps (further apart for steppers with a large state, see
+/// [`Stepper::state_bytes`], up to 65536), the log of items written, and the steps that are
+/// milestones. Seeking restores the nearest keyframe before the target and replays the rest, so any
+/// seek replays at most one interval; moving forward by a few steps replays only those.
 ///
 /// Step `0` is the state before anything ran; step `k` is the state after `k` calls to
 /// [`Stepper::step`]. [`Timeline::total_steps`] is the last valid step.
 pub struct Timeline<S: Stepper> {
     keyframes: Vec<Keyframe<S>>,
-    keyframe_interval: usize,
     items: Vec<S::Item>,
     /// Which steps (1-based: the step that produced state `k`) are milestones.
     milestones: Milestones,
@@ -62,6 +71,7 @@ impl<S: Stepper> Timeline<S> {
         let keyframe_interval = keyframe_interval.max(1);
         let mut items = Vec::with_capacity(stepper.items_hint());
         let mut keyframes = vec![Keyframe {
+            step: 0,
             stepper: stepper.clone(),
             items_len: 0,
         }];
@@ -69,8 +79,12 @@ impl<S: Stepper> Timeline<S> {
         let mut running = stepper.clone();
         let mut total_steps = 0;
         loop {
-            // One keyframe interval at a time, and never more than one step past the limit.
-            let budget = keyframe_interval.min(max_steps + 1 - total_steps);
+            // The state's size sets the distance to the next keyframe (see KEYFRAME_BYTES_PER_STEP).
+            let interval = keyframe_interval
+                .max(running.state_bytes() / KEYFRAME_BYTES_PER_STEP)
+                .min(MAX_KEYFRAME_INTERVAL.max(keyframe_interval));
+            // Never more than one step past the limit.
+            let budget = interval.min(max_steps + 1 - total_steps);
             milestones.reserve_through(total_steps + budget);
             let ran = running.run(&mut items, budget, &mut |level| {
                 total_steps += 1;
@@ -82,17 +96,15 @@ impl<S: Stepper> Timeline<S> {
             if ran < budget {
                 break;
             }
-            if total_steps % keyframe_interval == 0 {
-                keyframes.push(Keyframe {
-                    stepper: running.clone(),
-                    items_len: items.len(),
-                });
-            }
+            keyframes.push(Keyframe {
+                step: total_steps,
+                stepper: running.clone(),
+                items_len: items.len(),
+            });
         }
         milestones.finish(total_steps);
         Ok(Self {
             keyframes,
-            keyframe_interval,
             items,
             milestones,
             total_steps,
@@ -142,19 +154,21 @@ impl<S: Stepper> Timeline<S> {
             };
             return;
         }
-        // The keyframe strictly before the target, so that at least one step is replayed and the
-        // event and previous state of the target are known.
-        let keyframe_index = (target - 1) / self.keyframe_interval;
-        let keyframe_step = keyframe_index * self.keyframe_interval;
-        let replay_from_cursor = keyframe_step <= here && here < target;
+        // The last keyframe strictly before the target, so that at least one step is replayed and
+        // the event and previous state of the target are known.
+        let keyframe_index = self
+            .keyframes
+            .partition_point(|k| k.step < target)
+            .saturating_sub(1);
+        let Some(keyframe) = self.keyframes.get(keyframe_index) else {
+            return;
+        };
+        let replay_from_cursor = keyframe.step <= here && here < target;
         if !replay_from_cursor {
-            let Some(keyframe) = self.keyframes.get(keyframe_index) else {
-                return;
-            };
             self.cursor = Cursor {
                 stepper: keyframe.stepper.clone(),
                 previous: None,
-                step_index: keyframe_step,
+                step_index: keyframe.step,
                 items_len: keyframe.items_len,
                 event: None,
             };

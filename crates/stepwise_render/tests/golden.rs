@@ -12,6 +12,9 @@ use stepwise_render::{RenderOptions, compare_images, render_rgba};
 const TOLERANCE: u8 = 2;
 
 /// (golden name, algorithm id, input, step)
+const CONCAVE: &str = r#"{"vertices": [[2, 3], [7, 1], [13, 5], [13, 11], [7, 7], [2, 9]]}"#;
+const STAR: &str = r#"{"vertices": [[8, 15], [11.5, 1], [1, 10], [15, 10], [4.5, 1]]}"#;
+
 const CASES: &[(&str, &str, &str, usize)] = &[
     (
         "dda-decision",
@@ -67,6 +70,10 @@ const CASES: &[(&str, &str, &str, usize)] = &[
         r#"{"center": [0, 0], "a": 10, "b": 6}"#,
         45,
     ),
+    ("polygon-et-build", "polygon.scanline", CONCAVE, 4),
+    ("polygon-aet-span", "polygon.scanline", CONCAVE, 62),
+    ("polygon-star-end", "polygon.scanline", STAR, 100_000),
+    ("parity-intersections", "polygon.parity_fill", CONCAVE, 40),
     (
         "ellipse-end-dark",
         "ellipse.midpoint",

@@ -5,7 +5,8 @@
 //!   end-to-end tests in Chromium, and the desktop app's smoke test under Xvfb;
 //! - `web`: the release site in `web/dist/`, printing the wasm's raw and gzip sizes;
 //! - `serve [--port P]`: builds the site and serves it on `http://127.0.0.1:P/` (default 8080);
-//! - `bench`: the timeline benchmark, which prints its figures and the budgets.
+//! - `bench`: the timeline benchmarks (a long Bresenham line, a 10,000-vertex polygon fill), which
+//!   print their figures and the budgets.
 //!
 //! Each task prints the commands it runs, so a failure can be rerun by hand. Missing system pieces
 //! (a wasm32 toolchain, Chromium, Xvfb) are installed where the machine allows.
@@ -134,6 +135,6 @@ fn serve_site(root: &Path, args: &[String]) -> anyhow::Result<()> {
 
 fn bench(root: &Path) -> anyhow::Result<()> {
     let mut bench = cargo();
-    bench.args(["bench", "-p", "stepwise_algorithms", "--bench", "timeline"]);
+    bench.args(["bench", "-p", "stepwise_algorithms"]);
     run(root, bench)
 }

@@ -1,0 +1,678 @@
+//! Polygon scan conversion with the Edge Table and the Active Edge Table (script 6.4.5).
+//!
+//! The ET holds every edge that meets a scanline, bucketed by its first scanline and sorted by x
+//! there; each entry keeps `ymax`, the current `x` and the increment `1/m` as exact fractions. Per
+//! scanline the entries whose bucket is reached move into the AET (keeping x order), entries with
+//! `y = ymax` leave, spans are filled between pairs by parity, `y` grows by one, every `x` grows by
+//! its `1/m`, and an insertion sort restores x order, one swap per step.
+//!
+//! The stepper computes the sorted ET once when it starts (kept behind an `Rc`, so keyframes stay
+//! small) and its building steps show the edges entering their buckets in input order.
+
+use std::rc::Rc;
+
+use serde_json::Value;
+use stepwise_core::{
+    AlgorithmSpec, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, StepEvent, StepInfo,
+    Stepper, Table,
+};
+
+use super::{Edge, Fraction, PolygonInput, Span, edges, fill_output, polygon_scene, presets};
+
+/// The registry entry.
+pub struct PolygonScanline;
+
+const LISTING: Listing = Listing::new(&[
+    "for each edge meeting a scanline: insert it into bucket ET[ceil(ymin)], in x order",
+    "y = first non-empty bucket;  AET = empty",
+    "while AET or ET is not empty:",
+    "  move the entries of ET[y] into the AET, keeping x order",
+    "  remove the AET entries with ymax = y",
+    "  fill each pair (xl, xr) of the AET:  ceil(xl) <= x < ceil(xr)",
+    "  y += 1",
+    "  for each AET entry:  x += 1/m",
+    "  re-sort the AET by x (insertion sort, one swap at a time)",
+]);
+
+/// An ET entry: an edge with its first scanline, `ymax` and exact `x` and `1/m`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct EtEntry {
+    /// The edge.
+    pub edge: Edge,
+    /// `x` at the edge's first scanline.
+    pub x: Fraction,
+    /// `1/m`, over the same denominator.
+    pub inc: Fraction,
+}
+
+/// An AET entry: which ET entry, and its `x` now.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Active {
+    et: usize,
+    x: Fraction,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Next {
+    Build,
+    Start,
+    Test,
+    Move,
+    Remove,
+    Fill,
+    NextY,
+    Increment,
+    Sort,
+    Done,
+}
+
+#[derive(Debug, Clone, PartialEq, Eq)]
+enum Last {
+    Nothing,
+    Built {
+        input: usize,
+    },
+    Start,
+    Test {
+        more: bool,
+    },
+    Moved {
+        aet: Option<usize>,
+    },
+    Removed {
+        name: Option<String>,
+    },
+    Filled {
+        pair: usize,
+        span: Option<Span>,
+        xl: Fraction,
+        xr: Fraction,
+    },
+    NextY,
+    Incremented {
+        aet: Option<usize>,
+    },
+    Swapped {
+        at: Option<usize>,
+    },
+}
+
+/// Everything computed once at the start and shared by all clones.
+#[derive(Debug)]
+struct Fixed {
+    polygons: Rc<Vec<Vec<[i64; 2]>>>,
+    /// Edges in input order: name, and the ET index if the edge meets a scanline.
+    input_edges: Vec<(String, Option<usize>)>,
+    /// The ET entries, sorted by (first scanline, x, 1/m).
+    et: Vec<EtEntry>,
+    /// For each ET entry, its edge's index in the input.
+    et_input: Vec<usize>,
+}
+
+/// The state of an ET/AET run.
+#[derive(Debug, Clone)]
+pub struct ScanlineStepper {
+    fixed: Rc<Fixed>,
+    /// Edges of the input processed by the building phase.
+    built: usize,
+    /// The next ET entry to move into the AET.
+    et_next: usize,
+    aet: Vec<Active>,
+    y: i64,
+    /// Index within the current phase's loop (pair, entry, removal scan).
+    cursor: usize,
+    /// The AET index pairs to fill on this scanline, per polygon in x order.
+    pairs: Vec<(usize, usize)>,
+    /// Insertion sort position: element `sort_i`, currently at `sort_j`.
+    sort_i: usize,
+    sort_j: usize,
+    next: Next,
+    last: Last,
+}
+
+impl ScanlineStepper {
+    /// A stepper at step 0 for validated polygons (scaled by [`super::SCALE`]).
+    pub fn new(polygons: Vec<Vec<[i64; 2]>>) -> Self {
+        let all = edges(&polygons);
+        let mut et: Vec<(usize, EtEntry)> = all
+            .iter()
+            .enumerate()
+            .filter_map(|(i, (_, edge))| {
+                edge.as_ref().map(|edge| {
+                    (
+                        i,
+                        EtEntry {
+                            x: edge.x_at(edge.first_y),
+                            inc: edge.increment(),
+                            edge: edge.clone(),
+                        },
+                    )
+                })
+            })
+            .collect();
+        et.sort_by(|(_, a), (_, b)| {
+            a.edge
+                .first_y
+                .cmp(&b.edge.first_y)
+                .then(a.x.cmp_exact(b.x))
+                .then(a.inc.cmp_exact(b.inc))
+        });
+        let mut position = vec![None; all.len()];
+        for (sorted, (input, _)) in et.iter().enumerate() {
+            position[*input] = Some(sorted);
+        }
+        let input_edges = all
+            .into_iter()
+            .map(|(name, _)| name)
+            .zip(position)
+            .collect();
+        let et_input = et.iter().map(|(input, _)| *input).collect();
+        Self {
+            fixed: Rc::new(Fixed {
+                polygons: Rc::new(polygons),
+                input_edges,
+                et: et.into_iter().map(|(_, entry)| entry).collect(),
+                et_input,
+            }),
+            built: 0,
+            et_next: 0,
+            aet: Vec::new(),
+            y: 0,
+            cursor: 0,
+            pairs: Vec::new(),
+            sort_i: 1,
+            sort_j: 1,
+            next: Next::Build,
+            last: Last::Nothing,
+        }
+    }
+
+    fn et(&self) -> &[EtEntry] {
+        &self.fixed.et
+    }
+
+    /// Whether ET entry `i` is in its bucket now (during building, only edges already inserted).
+    fn inserted(&self, i: usize) -> bool {
+        self.fixed
+            .et_input
+            .get(i)
+            .is_some_and(|input| *input < self.built)
+    }
+
+    /// The position in the AET where an entry with `x` and `inc` belongs (after equal ones).
+    fn insertion_point(&self, x: Fraction, inc: Fraction) -> usize {
+        self.aet.partition_point(|a| {
+            let other = &self.et()[a.et];
+            a.x.cmp_exact(x).then(other.inc.cmp_exact(inc)).is_le()
+        })
+    }
+
+    /// Consecutive pairs of AET entries of the same polygon: each polygon fills by its own parity,
+    /// and the spans of several polygons accumulate.
+    fn fill_pairs(&self) -> Vec<(usize, usize)> {
+        let mut by_polygon: std::collections::BTreeMap<usize, Vec<usize>> =
+            std::collections::BTreeMap::new();
+        for (i, active) in self.aet.iter().enumerate() {
+            by_polygon
+                .entry(self.et()[active.et].edge.polygon)
+                .or_default()
+                .push(i);
+        }
+        by_polygon
+            .values()
+            .flat_map(|mine| mine.chunks_exact(2).map(|pair| (pair[0], pair[1])))
+            .collect()
+    }
+
+    /// Whether a later AET entry is left of an earlier one at `j - 1`, `j`.
+    fn out_of_order(&self, j: usize) -> bool {
+        match (self.aet.get(j - 1), self.aet.get(j)) {
+            (Some(a), Some(b)) => a.x.cmp_exact(b.x).is_gt(),
+            _ => false,
+        }
+    }
+
+    fn name(&self, aet_index: usize) -> String {
+        self.aet
+            .get(aet_index)
+            .map_or_else(String::new, |a| self.et()[a.et].edge.name.clone())
+    }
+}
+
+impl Stepper for ScanlineStepper {
+    type Item = Span;
+
+    #[allow(
+        clippy::too_many_lines,
+        reason = "one arm per listing line reads best as one match"
+    )]
+    fn step(&mut self, out: &mut Vec<Span>) -> Option<StepEvent> {
+        let (line, milestone) = match self.next {
+            Next::Build => {
+                let input = self.built;
+                self.built += 1;
+                if self.built >= self.fixed.input_edges.len() {
+                    self.next = Next::Start;
+                }
+                self.last = Last::Built { input };
+                (0, Milestone::Line)
+            }
+            Next::Start => {
+                self.y = self.et().first().map_or(0, |e| e.edge.first_y);
+                self.next = Next::Test;
+                self.last = Last::Start;
+                (1, Milestone::Line)
+            }
+            Next::Test => {
+                let more = !self.aet.is_empty() || self.et_next < self.et().len();
+                self.next = if more { Next::Move } else { Next::Done };
+                self.last = Last::Test { more };
+                (
+                    2,
+                    if more {
+                        Milestone::Line
+                    } else {
+                        Milestone::Phase
+                    },
+                )
+            }
+            Next::Move => {
+                let due = self
+                    .et()
+                    .get(self.et_next)
+                    .is_some_and(|e| e.edge.first_y == self.y);
+                if due {
+                    let entry = &self.et()[self.et_next];
+                    let (x, inc) = (entry.x, entry.inc);
+                    let at = self.insertion_point(x, inc);
+                    self.aet.insert(
+                        at,
+                        Active {
+                            et: self.et_next,
+                            x,
+                        },
+                    );
+                    self.et_next += 1;
+                    self.last = Last::Moved { aet: Some(at) };
+                } else {
+                    self.last = Last::Moved { aet: None };
+                }
+                // Stay on this line while the bucket has more entries.
+                let more_due = self
+                    .et()
+                    .get(self.et_next)
+                    .is_some_and(|e| e.edge.first_y == self.y);
+                if !more_due {
+                    self.next = Next::Remove;
+                    self.cursor = 0;
+                }
+                (3, Milestone::Line)
+            }
+            Next::Remove => {
+                let y = self.y;
+                let fixed = Rc::clone(&self.fixed);
+                let found = self.aet.iter().position(|a| fixed.et[a.et].edge.end_y == y);
+                if let Some(at) = found {
+                    let removed = self.aet.remove(at);
+                    self.last = Last::Removed {
+                        name: Some(self.et()[removed.et].edge.name.clone()),
+                    };
+                } else {
+                    self.last = Last::Removed { name: None };
+                }
+                let more = self.aet.iter().any(|a| fixed.et[a.et].edge.end_y == y);
+                if !more {
+                    self.next = Next::Fill;
+                    self.cursor = 0;
+                    self.pairs = self.fill_pairs();
+                }
+                (4, Milestone::Line)
+            }
+            Next::Fill => {
+                let pair = self.cursor;
+                let Some(&(left, right)) = self.pairs.get(pair) else {
+                    // Nothing to pair (an empty AET): go on to the next scanline.
+                    self.next = Next::NextY;
+                    let zero = Fraction { num: 0, den: 1 };
+                    self.last = Last::Filled {
+                        pair,
+                        span: None,
+                        xl: zero,
+                        xr: zero,
+                    };
+                    return Some(StepEvent::new(5, Milestone::Line));
+                };
+                let (xl, xr) = (self.aet[left].x, self.aet[right].x);
+                let (start, end) = (xl.ceil(), xr.ceil() - 1);
+                let span = (start <= end).then_some(Span {
+                    y: self.y,
+                    x_start: start,
+                    x_end: end,
+                });
+                if let Some(span) = span {
+                    out.push(span);
+                }
+                self.cursor += 1;
+                if self.cursor >= self.pairs.len() {
+                    self.next = Next::NextY;
+                }
+                self.last = Last::Filled { pair, span, xl, xr };
+                (
+                    5,
+                    if span.is_some() {
+                        Milestone::Write
+                    } else {
+                        Milestone::Line
+                    },
+                )
+            }
+            Next::NextY => {
+                self.y += 1;
+                self.next = Next::Increment;
+                self.cursor = 0;
+                self.last = Last::NextY;
+                (6, Milestone::Phase)
+            }
+            Next::Increment => {
+                let at = self.cursor;
+                if let Some(active) = self.aet.get(at).copied() {
+                    let inc = self.et()[active.et].inc;
+                    self.aet[at].x = Fraction {
+                        num: active.x.num + inc.num,
+                        den: active.x.den,
+                    };
+                    self.last = Last::Incremented { aet: Some(at) };
+                } else {
+                    self.last = Last::Incremented { aet: None };
+                }
+                self.cursor += 1;
+                if self.cursor >= self.aet.len() {
+                    self.next = Next::Sort;
+                    self.sort_i = 1;
+                    self.sort_j = 1;
+                }
+                (7, Milestone::Line)
+            }
+            Next::Sort => {
+                // Advance the insertion sort to its next swap: one swap per step, then one step
+                // that finds the AET in order.
+                let mut swapped = None;
+                while self.sort_i < self.aet.len() {
+                    if self.sort_j > 0 && self.out_of_order(self.sort_j) {
+                        self.aet.swap(self.sort_j - 1, self.sort_j);
+                        swapped = Some(self.sort_j - 1);
+                        self.sort_j -= 1;
+                        break;
+                    }
+                    self.sort_i += 1;
+                    self.sort_j = self.sort_i;
+                }
+                if swapped.is_none() {
+                    self.next = Next::Test;
+                }
+                self.last = Last::Swapped { at: swapped };
+                (8, Milestone::Line)
+            }
+            Next::Done => return None,
+        };
+        Some(StepEvent::new(line, milestone))
+    }
+
+    fn info(&self) -> StepInfo {
+        let narration = self.narration();
+        let mut info = StepInfo::new(narration)
+            .var("y", self.y)
+            .var("AET entries", self.aet.len() as i64)
+            .var("ET entries left", (self.et().len() - self.et_next) as i64);
+        info.tables.push(self.et_table());
+        info.tables.push(self.aet_table());
+        info
+    }
+
+    fn state_bytes(&self) -> usize {
+        size_of::<Self>()
+            + self.aet.capacity() * size_of::<Active>()
+            + self.pairs.capacity() * size_of::<(usize, usize)>()
+    }
+
+    fn scene(&self, items: &[Span]) -> Scene {
+        let mut scene = polygon_scene(&self.fixed.polygons, items);
+        let building = matches!(self.last, Last::Built { .. } | Last::Nothing);
+        if let Last::Built { input } = self.last
+            && let Some((_, Some(at))) = self.fixed.input_edges.get(input)
+        {
+            let edge = &self.et()[*at].edge;
+            scene.segment(
+                super::world(edge.low),
+                super::world(edge.high),
+                Role::Chosen,
+            );
+        }
+        if !building && self.next != Next::Done {
+            let view = scene.view;
+            let y = self.y as f64;
+            scene.dashed(
+                DVec2::new(view.min.x, y),
+                DVec2::new(view.max.x, y),
+                Role::Guide,
+            );
+            for active in &self.aet {
+                let label = format!("x = {}", active.x);
+                scene.point(DVec2::new(active.x.to_f64(), y), label, Role::Midpoint);
+            }
+        }
+        if let Last::Filled {
+            span: Some(span), ..
+        } = self.last
+        {
+            scene.cells(
+                (span.x_start..=span.x_end).map(|x| [x, span.y]).collect(),
+                Role::Chosen,
+            );
+        }
+        scene
+    }
+}
+
+impl ScanlineStepper {
+    fn narration(&self) -> String {
+        match &self.last {
+            Last::Nothing => format!(
+                "Ready: {} edges, {} of them meet a scanline.",
+                self.fixed.input_edges.len(),
+                self.et().len()
+            ),
+            Last::Built { input } => {
+                let (name, at) = &self.fixed.input_edges[*input];
+                match at {
+                    Some(at) => {
+                        let entry = &self.et()[*at];
+                        format!(
+                            "Edge {name} goes into bucket ET[{}]: ymax = {}, x = {}, 1/m = {}.",
+                            entry.edge.first_y, entry.edge.end_y, entry.x, entry.inc
+                        )
+                    }
+                    None => format!(
+                        "Edge {name} meets no scanline (horizontal, or between two): it is left out."
+                    ),
+                }
+            }
+            Last::Start => format!(
+                "Start at the first non-empty bucket, y = {}, with an empty AET.",
+                self.y
+            ),
+            Last::Test { more: true } => format!("Scanline y = {}.", self.y),
+            Last::Test { more: false } => "AET and ET are empty: the polygon is filled.".to_owned(),
+            Last::Moved { aet: Some(at) } => format!(
+                "{} moves from ET[{}] into the AET at position {at}.",
+                self.name(*at),
+                self.y
+            ),
+            Last::Moved { aet: None } => format!("ET[{}] is empty: nothing to move.", self.y),
+            Last::Removed { name: Some(name) } => {
+                format!("{name} ends at ymax = {}: removed from the AET.", self.y)
+            }
+            Last::Removed { name: None } => format!("No AET entry ends at y = {}.", self.y),
+            Last::Filled {
+                span: Some(span),
+                xl,
+                xr,
+                ..
+            } => format!(
+                "Span between x = {xl} and x = {xr}: pixels {}..{} on y = {}.",
+                span.x_start, span.x_end, span.y
+            ),
+            Last::Filled {
+                span: None,
+                xl,
+                xr,
+                pair,
+            } if *pair < self.pairs.len() => {
+                format!("Span between x = {xl} and x = {xr} holds no pixel centre.")
+            }
+            Last::Filled { span: None, .. } => "No pair of AET entries to fill.".to_owned(),
+            Last::NextY => format!("Next scanline: y = {}.", self.y),
+            Last::Incremented { aet: Some(at) } => {
+                let entry = &self.et()[self.aet[*at].et];
+                format!(
+                    "{}: x += {} gives x = {}.",
+                    entry.edge.name, entry.inc, self.aet[*at].x
+                )
+            }
+            Last::Incremented { aet: None } => "The AET is empty: nothing to increment.".to_owned(),
+            Last::Swapped { at: Some(at) } => format!(
+                "{} is left of {}: swapped.",
+                self.name(*at),
+                self.name(*at + 1)
+            ),
+            Last::Swapped { at: None } => "The AET is in x order.".to_owned(),
+        }
+    }
+
+    fn et_table(&self) -> Table {
+        let current = match self.last {
+            Last::Built { input } => self.fixed.input_edges.get(input).and_then(|(_, at)| *at),
+            _ => None,
+        };
+        let waiting: Vec<usize> = (self.et_next..self.et().len())
+            .filter(|&i| self.inserted(i))
+            .collect();
+        let highlight = current.and_then(|c| waiting.iter().position(|&i| i == c));
+        let rows = waiting
+            .iter()
+            .take(MAX_ROWS)
+            .map(|&i| {
+                let entry = &self.et()[i];
+                vec![
+                    entry.edge.first_y.to_string(),
+                    entry.edge.name.clone(),
+                    entry.edge.end_y.to_string(),
+                    entry.x.to_string(),
+                    entry.inc.to_string(),
+                ]
+            })
+            .collect();
+        Table {
+            title: "ET (bucket = first scanline)".to_owned(),
+            columns: vec!["bucket", "edge", "ymax", "x at ymin", "1/m"],
+            rows: cap_rows(rows, waiting.len()),
+            highlight: highlight.filter(|h| *h < MAX_ROWS),
+        }
+    }
+
+    fn aet_table(&self) -> Table {
+        let highlight = match &self.last {
+            Last::Moved { aet: Some(at) } | Last::Incremented { aet: Some(at) } => Some(*at),
+            Last::Swapped { at: Some(at) } => Some(*at + 1),
+            Last::Filled {
+                pair,
+                span: Some(_),
+                ..
+            } => self.pairs.get(*pair).map(|p| p.0),
+            _ => None,
+        };
+        let rows = self
+            .aet
+            .iter()
+            .take(MAX_ROWS)
+            .map(|a| {
+                let entry = &self.et()[a.et];
+                vec![
+                    entry.edge.name.clone(),
+                    entry.edge.end_y.to_string(),
+                    a.x.to_string(),
+                    entry.inc.to_string(),
+                ]
+            })
+            .collect();
+        Table {
+            title: format!("AET (y = {})", self.y),
+            columns: vec!["edge", "ymax", "x", "1/m"],
+            rows: cap_rows(rows, self.aet.len()),
+            highlight: highlight.filter(|h| *h < MAX_ROWS),
+        }
+    }
+
+    /// The AET's `x` values now (for the invariant tests).
+    pub fn aet_xs(&self) -> Vec<Fraction> {
+        self.aet.iter().map(|a| a.x).collect()
+    }
+
+    /// The AET's entries as (ymax, x) pairs with the current scanline (for the invariant tests).
+    pub fn aet_state(&self) -> (i64, Vec<(i64, Fraction)>) {
+        (
+            self.y,
+            self.aet
+                .iter()
+                .map(|a| (self.et()[a.et].edge.end_y, a.x))
+                .collect(),
+        )
+    }
+
+    /// Whether the stepper is at the start of a scanline's fill (after moves and removals).
+    pub fn about_to_fill(&self) -> bool {
+        self.next == Next::Fill
+    }
+}
+
+/// Tables longer than this show their first rows and a count of the rest: a projector shows no more.
+const MAX_ROWS: usize = 64;
+
+/// Ends `rows` (the first [`MAX_ROWS`] of `total`) with a row that says how many were left out.
+fn cap_rows(mut rows: Vec<Vec<String>>, total: usize) -> Vec<Vec<String>> {
+    if total > rows.len() {
+        let columns = rows.first().map_or(1, Vec::len);
+        let mut last = vec![format!("... {} more", total - rows.len())];
+        last.resize(columns, String::new());
+        rows.push(last);
+    }
+    rows
+}
+
+impl AlgorithmSpec for PolygonScanline {
+    type Input = PolygonInput;
+    type Stepper = ScanlineStepper;
+
+    const META: Meta = Meta {
+        id: "polygon.scanline",
+        title: "Polygon fill with edge table and AET",
+        section: "6.4.5",
+        chapter: super::CHAPTER,
+    };
+
+    fn example_input() -> PolygonInput {
+        PolygonInput::single(presets::concave())
+    }
+
+    fn listing(_input: &PolygonInput) -> Listing {
+        LISTING
+    }
+
+    fn stepper(input: &PolygonInput) -> Result<ScanlineStepper, InputError> {
+        Ok(ScanlineStepper::new(input.to_exact()?))
+    }
+
+    fn output(_input: &PolygonInput, items: &[Span]) -> Value {
+        fill_output(items)
+    }
+}
