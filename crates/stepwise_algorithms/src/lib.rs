@@ -25,11 +25,13 @@ use stepwise_core::{Algorithm, Registered};
 /// Every algorithm, in the order of the lecture script.
 pub fn registry() -> Vec<Box<dyn Algorithm>> {
     vec![
+        Registered::<polygon::convexity::Convexity>::boxed(),
         Registered::<raster::dda::Dda>::boxed(),
         Registered::<raster::bresenham::Bresenham>::boxed(),
         Registered::<raster::midpoint_circle::MidpointCircle>::boxed(),
         Registered::<raster::midpoint_ellipse::MidpointEllipse>::boxed(),
         Registered::<polygon::parity_fill::ParityFill>::boxed(),
+        Registered::<polygon::left_edge_scan::LeftEdgeScan>::boxed(),
         Registered::<polygon::scanline::PolygonScanline>::boxed(),
     ]
 }

@@ -53,6 +53,9 @@ pub const SHORTCUTS: &[(&str, &str)] = &[
     ("Esc", "close overlays"),
 ];
 
+/// The registry index of the default view, Bresenham's line.
+const BRESENHAM: usize = 2;
+
 /// The Stepwise app. [`StepwiseApp::ui`] draws one frame and is what tests drive.
 pub struct StepwiseApp {
     views: Vec<Box<dyn View>>,
@@ -82,7 +85,7 @@ impl StepwiseApp {
         let (sender, pending) = std::sync::mpsc::channel();
         let mut app = Self {
             views: registry(),
-            selected: 1, // Bresenham: the algorithm most lectures start with.
+            selected: BRESENHAM, // the algorithm most lectures start with
             canvas: Canvas::default(),
             settings,
             playing: false,
@@ -170,7 +173,7 @@ impl StepwiseApp {
                 self.notice = Some(format!(
                     "Could not open the link: {message}. Showing the default view."
                 ));
-                self.selected = 1;
+                self.selected = BRESENHAM;
                 self.view_mut().reset_input();
                 if let Some(run) = self.view_mut().run_mut() {
                     run.seek(0);

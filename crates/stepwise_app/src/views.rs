@@ -6,7 +6,8 @@
 
 use egui::Ui;
 use stepwise_algorithms::polygon::{
-    PolygonInput, parity_fill::ParityFill, presets, scanline::PolygonScanline,
+    PolygonInput, convexity::Convexity, left_edge_scan::LeftEdgeScan, parity_fill::ParityFill,
+    presets, scanline::PolygonScanline,
 };
 use stepwise_algorithms::raster::{
     COORDINATE_BOUND, LineInput,
@@ -164,11 +165,13 @@ where
 /// Every view, in the order of the script.
 pub fn registry() -> Vec<Box<dyn View>> {
     vec![
+        AlgorithmView::<Convexity>::boxed(),
         AlgorithmView::<Dda>::boxed(),
         AlgorithmView::<Bresenham>::boxed(),
         AlgorithmView::<MidpointCircle>::boxed(),
         AlgorithmView::<MidpointEllipse>::boxed(),
         AlgorithmView::<ParityFill>::boxed(),
+        AlgorithmView::<LeftEdgeScan>::boxed(),
         AlgorithmView::<PolygonScanline>::boxed(),
     ]
 }

@@ -21,12 +21,14 @@ fn json(output: &Output) -> Value {
     serde_json::from_slice(&output.stdout).expect("stdout is JSON")
 }
 
-const IDS: [&str; 6] = [
+const IDS: [&str; 8] = [
+    "polygon.convexity",
     "line.dda",
     "line.bresenham",
     "circle.midpoint",
     "ellipse.midpoint",
     "polygon.parity_fill",
+    "edge.left_scan",
     "polygon.scanline",
 ];
 
@@ -48,7 +50,9 @@ fn list_shows_every_algorithm_with_its_title() {
 
 #[test]
 fn describe_gives_section_example_and_listing() {
-    let sections = ["6.1.1", "6.1.2", "6.2", "6.3", "6.4.1", "6.4.5"];
+    let sections = [
+        "5.3.1", "6.1.1", "6.1.2", "6.2", "6.3", "6.4.1", "6.4.4", "6.4.5",
+    ];
     for (id, section) in IDS.iter().zip(sections) {
         let description = json(&stepwise(&["describe", id]));
         assert_eq!(description["id"], *id);
@@ -167,6 +171,45 @@ fn events_describe_each_step_up_to_the_reported_one() {
             .is_some_and(|n| n.contains("choose E"))
     );
     assert_eq!(decision["changed"], serde_json::json!(["d"]));
+}
+
+#[test]
+fn convexity_reports_cross_products_and_the_verdict() {
+    let square = json(&stepwise(&[
+        "run",
+        "polygon.convexity",
+        "--input",
+        r#"{"vertices": [[0, 0], [2, 0], [2, 2], [0, 2]]}"#,
+    ]));
+    assert_eq!(
+        square["output"],
+        serde_json::json!({"convex": true, "kind": "convex", "cross": [4.0, 4.0, 4.0, 4.0]})
+    );
+    let arrow = json(&stepwise(&[
+        "run",
+        "polygon.convexity",
+        "--input",
+        r#"{"vertices": [[0, 0], [4, 2], [0, 4], [1, 2]]}"#,
+    ]));
+    assert_eq!(arrow["output"]["kind"], "concave");
+    let line = json(&stepwise(&[
+        "run",
+        "polygon.convexity",
+        "--input",
+        r#"{"vertices": [[0, 0], [1, 1], [2, 2]]}"#,
+    ]));
+    assert_eq!(line["output"]["kind"], "collinear");
+    let star = json(&stepwise(&[
+        "run",
+        "polygon.convexity",
+        "--input",
+        r#"{"vertices": [[8, 15], [11.5, 1], [1, 10], [15, 10], [4.5, 1]]}"#,
+    ]));
+    assert_eq!(
+        star["output"]["kind"], "concave",
+        "a pentagram turns one way but twice around"
+    );
+    assert_eq!(star["output"]["convex"], false);
 }
 
 #[test]

@@ -6,6 +6,8 @@
 //! coordinates are taken to the nearest 1/1024 and from then on all arithmetic is exact (integers and
 //! fractions with integer numerator and denominator), so no float drift enters a decision.
 
+pub mod convexity;
+pub mod left_edge_scan;
 pub mod parity_fill;
 pub mod scanline;
 
