@@ -156,6 +156,21 @@ await check("exports download a PNG, an SVG and an animated GIF", async () => {
   return sizes.join(", ");
 });
 
+await check("every registered algorithm opens by link, steps, and logs no error", async () => {
+  const ids = await page.evaluate(() => window.stepwise.algorithm_ids());
+  assert(ids.length >= 8, `only ${ids.length} algorithms`);
+  for (const id of ids) {
+    const view = await open(context, `${base}?nosw#${id}`);
+    await view.locator("canvas").focus();
+    await view.keyboard.press("ArrowRight");
+    await view.waitForFunction(() => window.stepwise.step_index() === 1, null, { timeout: 10000 });
+    assert(new URL(view.url()).hash.startsWith(`#${id}?`), `${id}: address ${view.url()}`);
+    assert(view.errors.length === 0, `${id}: ${view.errors.join("; ")}`);
+    await view.close();
+  }
+  return ids.join(", ");
+});
+
 await check("a corrupt hash leaves a working page", async () => {
   const broken = await open(context, `${base}?nosw#line.bresenham?from=banana&to=%zz`);
   assert(!(await broken.evaluate(() => window.stepwise.has_panicked())), "panicked");

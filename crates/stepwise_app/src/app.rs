@@ -527,15 +527,21 @@ impl StepwiseApp {
 
     fn details_ui(&mut self, ui: &mut Ui) {
         egui::ScrollArea::both().show(ui, |ui| {
-            ui.label(RichText::new("Input").strong());
-            let changed = self.view_mut().input_ui(ui);
-            if changed {
-                self.canvas.needs_fit = true;
-            }
-            if ui.small_button("Example input").clicked() {
-                self.view_mut().reset_input();
-                self.canvas.needs_fit = true;
-            }
+            // In presenter mode the input folds away (one state per mode), so that the narration,
+            // listing and tables fill the panel.
+            let presenter = self.settings.presenter;
+            egui::CollapsingHeader::new(RichText::new("Input").strong())
+                .id_salt(("input", presenter))
+                .default_open(!presenter)
+                .show(ui, |ui| {
+                    if self.view_mut().input_ui(ui) {
+                        self.canvas.needs_fit = true;
+                    }
+                    if ui.small_button("Example input").clicked() {
+                        self.view_mut().reset_input();
+                        self.canvas.needs_fit = true;
+                    }
+                });
             if let Some(error) = self.view().error() {
                 ui.colored_label(Color32::from_rgb(200, 60, 0), error);
             }
@@ -548,12 +554,12 @@ impl StepwiseApp {
             ui.separator();
             let current = run.event().map(|event| usize::from(event.line));
             listing_ui(ui, run.listing().lines, current);
-            ui.separator();
-            variables_ui(ui, &info.vars);
             for table in &info.tables {
                 ui.separator();
                 table_ui(ui, table);
             }
+            ui.separator();
+            variables_ui(ui, &info.vars);
         });
     }
 

@@ -84,6 +84,14 @@ impl WebHandle {
             .map_or(0.0, |app| app.step_index() as f64)
     }
 
+    /// The ids of every registered view, in sidebar order (the browser tests open each).
+    pub fn algorithm_ids(&self) -> Vec<String> {
+        crate::views::registry()
+            .iter()
+            .map(|view| view.meta().id.to_owned())
+            .collect()
+    }
+
     /// Carries out a player command sent by the page: `step`, `back`, `next-milestone`,
     /// `previous-milestone`, `home`, `end`, `play`, `faster`, `slower`, `presenter`, `help`,
     /// `escape`. Used for keys pressed while the canvas does not have focus (presenter clickers).

@@ -75,6 +75,25 @@ const CASES: &[(&str, &str, &str, usize)] = &[
     ("polygon-star-end", "polygon.scanline", STAR, 100_000),
     ("parity-intersections", "polygon.parity_fill", CONCAVE, 40),
     (
+        "polygon-horizontal-edges",
+        "polygon.scanline",
+        r#"{"vertices": [[1, 1], [6, 1], [9, 4], [13, 4], [13, 9], [9, 9], [7, 6], [4, 6], [4, 9], [1, 9]]}"#,
+        100_000,
+    ),
+    (
+        "polygon-sliver",
+        "polygon.scanline",
+        r#"{"vertices": [[1, 1], [14, 4.5], [14.25, 5]]}"#,
+        100_000,
+    ),
+    ("convexity-verdict", "polygon.convexity", CONCAVE, 100),
+    (
+        "left-edge-scan",
+        "edge.left_scan",
+        r#"{"from": [2, 1], "to": [7, 9]}"#,
+        20,
+    ),
+    (
         "ellipse-end-dark",
         "ellipse.midpoint",
         r#"{"center": [0, 0], "a": 7, "b": 2}"#,
