@@ -21,6 +21,13 @@ pub trait Stepper: Clone {
     /// Narration and variables describing the state after the last step (or the initial state).
     fn info(&self) -> StepInfo;
 
+    /// Data tables of the current state (an edge table, an outcode table); none by default. Kept
+    /// apart from [`Stepper::info`] because the timeline computes the previous state's info too
+    /// (to mark changed variables) and tables can be costly.
+    fn tables(&self) -> Vec<crate::Table> {
+        Vec::new()
+    }
+
     /// The picture of the current state. `items` holds everything written so far, in order.
     fn scene(&self, items: &[Self::Item]) -> Scene;
 

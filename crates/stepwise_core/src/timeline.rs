@@ -218,12 +218,14 @@ impl<S: Stepper> Timeline<S> {
         &self.cursor.stepper
     }
 
-    /// Narration and variables of the current state, with the variables the last step changed marked.
+    /// Narration, variables and tables of the current state, with the variables the last step
+    /// changed marked.
     pub fn info(&self) -> StepInfo {
         let mut info = self.cursor.stepper.info();
         if let Some(previous) = &self.cursor.previous {
             info.mark_changed_since(&previous.info());
         }
+        info.tables = self.cursor.stepper.tables();
         info
     }
 

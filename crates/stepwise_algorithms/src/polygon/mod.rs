@@ -137,6 +137,11 @@ pub struct Fraction {
 impl Fraction {
     /// The smallest integer not below the fraction.
     pub fn ceil(self) -> i64 {
+        // 64-bit division when both fit (all coordinates within the bound do): far faster than
+        // 128-bit division, and every span needs two.
+        if let (Ok(num), Ok(den)) = (i64::try_from(self.num), i64::try_from(self.den)) {
+            return -((-num).div_euclid(den));
+        }
         (-((-self.num).div_euclid(self.den))) as i64
     }
 

@@ -229,10 +229,13 @@ impl Stepper for ParityStepper {
                 "No (further) pixel centre between the intersections.".to_owned()
             }
         };
-        let mut info = StepInfo::new(narration)
+        StepInfo::new(narration)
             .var("y", self.y)
-            .var("intersections", self.crossings.len() as i64);
-        info.tables.push(Table {
+            .var("intersections", self.crossings.len() as i64)
+    }
+
+    fn tables(&self) -> Vec<Table> {
+        vec![Table {
             title: format!("Intersections on y = {}", self.y),
             columns: vec!["#", "x"],
             rows: self
@@ -246,8 +249,7 @@ impl Stepper for ParityStepper {
                 Last::Intersected { x: Some(_), .. } => self.crossings.len().checked_sub(1),
                 _ => None,
             },
-        });
-        info
+        }]
     }
 
     fn scene(&self, items: &[Span]) -> Scene {

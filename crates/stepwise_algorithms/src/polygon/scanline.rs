@@ -420,13 +420,14 @@ impl Stepper for ScanlineStepper {
 
     fn info(&self) -> StepInfo {
         let narration = self.narration();
-        let mut info = StepInfo::new(narration)
+        StepInfo::new(narration)
             .var("y", self.y)
             .var("AET entries", self.aet.len() as i64)
-            .var("ET entries left", (self.et().len() - self.et_next) as i64);
-        info.tables.push(self.et_table());
-        info.tables.push(self.aet_table());
-        info
+            .var("ET entries left", (self.et().len() - self.et_next) as i64)
+    }
+
+    fn tables(&self) -> Vec<Table> {
+        vec![self.et_table(), self.aet_table()]
     }
 
     fn state_bytes(&self) -> usize {
