@@ -108,6 +108,7 @@ fn every_step_reports_a_prefix_of_the_final_output() {
             "polygon.parity_fill",
             r#"{"polygons": [[[0, 0], [4, 0], [2, 3]], [[5, 0], [8, 1], [6, 2]]]}"#,
         ),
+        ("edge.left_scan", r#"{"from": [1, 0], "to": [-3, 7]}"#),
     ];
     for (id, input) in inputs {
         let last = json(&stepwise(&["run", id, "--input", input]));
@@ -388,6 +389,60 @@ const BAD_INPUTS: &[(&[&str], &str)] = &[
             "x.png",
         ],
         "pixels",
+    ),
+    (
+        &[
+            "run",
+            "polygon.scanline",
+            "--input",
+            r#"{"vertices": [[0, 0], [1, 1]]}"#,
+        ],
+        "`vertices`",
+    ),
+    (
+        &[
+            "run",
+            "polygon.parity_fill",
+            "--input",
+            r#"{"vertices": [[0, 0], [1e9, 1], [0, 3]]}"#,
+        ],
+        "`vertices[1][0]`",
+    ),
+    (
+        &[
+            "run",
+            "polygon.scanline",
+            "--input",
+            r#"{"vertices": [[0, 0], [NaN, 1], [0, 3]]}"#,
+        ],
+        "malformed JSON",
+    ),
+    (
+        &[
+            "run",
+            "polygon.scanline",
+            "--input",
+            r#"{"polygons": [[[0, 0], [1, 0], [0, 1]], [[0, 0]]]}"#,
+        ],
+        "`polygons[1]`",
+    ),
+    (
+        &[
+            "run",
+            "polygon.convexity",
+            "--input",
+            r#"{"polygons": [[[0, 0], [1, 0], [0, 1]]]}"#,
+        ],
+        "`polygons`",
+    ),
+    (
+        &[
+            "run",
+            "edge.left_scan",
+            "--input",
+            r#"{"from": [0, 5], "to": [3, 5]}"#,
+        ],
+        "`to[1]`",
     ),
 ];
 
