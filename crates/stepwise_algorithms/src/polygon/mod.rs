@@ -288,6 +288,22 @@ pub(crate) fn world(p: [i64; 2]) -> DVec2 {
     DVec2::new(p[0] as f64 / SCALE as f64, p[1] as f64 / SCALE as f64)
 }
 
+/// Consecutive pairs of items of the same polygon, given `(polygon, item)` in x order: each polygon
+/// fills by its own parity, so the spans of several polygons accumulate instead of cancelling.
+pub(crate) fn pairs_by_polygon<T: Copy>(
+    items: impl IntoIterator<Item = (usize, T)>,
+) -> Vec<(T, T)> {
+    let mut by_polygon: std::collections::BTreeMap<usize, Vec<T>> =
+        std::collections::BTreeMap::new();
+    for (polygon, item) in items {
+        by_polygon.entry(polygon).or_default().push(item);
+    }
+    by_polygon
+        .values()
+        .flat_map(|mine| mine.chunks_exact(2).map(|pair| (pair[0], pair[1])))
+        .collect()
+}
+
 /// A filled span: pixels `x_start..=x_end` on scanline `y`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 pub struct Span {

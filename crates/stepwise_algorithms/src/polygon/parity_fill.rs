@@ -98,15 +98,7 @@ impl ParityStepper {
 
     /// Pairs of crossings to fill, per polygon.
     fn pairs(&self) -> Vec<(Fraction, Fraction)> {
-        let mut by_polygon: std::collections::BTreeMap<usize, Vec<Fraction>> =
-            std::collections::BTreeMap::new();
-        for (polygon, x) in &self.crossings {
-            by_polygon.entry(*polygon).or_default().push(*x);
-        }
-        by_polygon
-            .values()
-            .flat_map(|xs| xs.chunks_exact(2).map(|p| (p[0], p[1])).collect::<Vec<_>>())
-            .collect()
+        super::pairs_by_polygon(self.crossings.iter().copied())
     }
 }
 

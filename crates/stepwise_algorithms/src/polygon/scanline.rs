@@ -210,18 +210,13 @@ impl ScanlineStepper {
     /// Consecutive pairs of AET entries of the same polygon: each polygon fills by its own parity,
     /// and the spans of several polygons accumulate.
     fn fill_pairs(&self) -> Vec<(usize, usize)> {
-        let mut by_polygon: std::collections::BTreeMap<usize, Vec<usize>> =
-            std::collections::BTreeMap::new();
-        for (i, active) in self.aet.iter().enumerate() {
-            by_polygon
-                .entry(self.et()[active.et].edge.polygon)
-                .or_default()
-                .push(i);
-        }
-        by_polygon
-            .values()
-            .flat_map(|mine| mine.chunks_exact(2).map(|pair| (pair[0], pair[1])))
-            .collect()
+        let fixed = &self.fixed;
+        super::pairs_by_polygon(
+            self.aet
+                .iter()
+                .enumerate()
+                .map(|(i, active)| (fixed.et[active.et].edge.polygon, i)),
+        )
     }
 
     /// Whether a later AET entry is left of an earlier one at `j - 1`, `j`.
