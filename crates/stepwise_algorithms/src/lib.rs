@@ -17,6 +17,7 @@
 //! );
 //! ```
 
+pub mod clip;
 pub mod polygon;
 pub mod raster;
 

@@ -49,10 +49,13 @@ pub use algorithm::{Algorithm, AlgorithmSpec, EventRecord, Meta, Registered, Run
 pub use error::InputError;
 pub use listing::Listing;
 pub use milestones::Milestones;
-pub use scene::{Anchor, Palette, Rgba, Role, Scene, Shape, WorldRect, label_interval};
+pub use scene::{
+    Anchor, Orbit, Palette, Rgba, Role, SPACE_DIAMETER, Scene, Shape, Shape3, Space, WorldRect,
+    label_interval,
+};
 pub use step::{Milestone, StepEvent, StepInfo, Table, Var, VarValue};
 pub use stepper::Stepper;
 pub use timeline::{DEFAULT_KEYFRAME_INTERVAL, DEFAULT_MAX_STEPS, Timeline};
 
 /// Re-exported so that algorithm crates build scenes with the same vector type.
-pub use glam::DVec2;
+pub use glam::{DVec2, DVec3};

@@ -1,6 +1,6 @@
 //! The display list an algorithm draws: world coordinates, semantic roles, no pixels.
 
-use glam::DVec2;
+use glam::{DVec2, DVec3};
 use serde::Serialize;
 
 /// What a shape means; each backend maps roles to colours through a [`Palette`], so a light, dark or
@@ -176,15 +176,16 @@ pub struct Scene {
     pub shapes: Vec<Shape>,
     /// A caption for exports (the step's narration); the app shows it beside the canvas instead.
     pub caption: String,
+    /// Shapes in space, seen through an [`Orbit`]; backends call [`Scene::flattened`] to draw them.
+    pub space: Option<Space>,
 }
 
 impl Default for Scene {
     fn default() -> Self {
-        Self {
-            view: WorldRect::from_corners(DVec2::splat(-1.0), DVec2::splat(1.0)),
-            shapes: Vec::new(),
-            caption: String::new(),
-        }
+        Self::new(WorldRect::from_corners(
+            DVec2::splat(-1.0),
+            DVec2::splat(1.0),
+        ))
     }
 }
 
@@ -195,7 +196,131 @@ impl Scene {
             view,
             shapes: Vec::new(),
             caption: String::new(),
+            space: None,
         }
+    }
+
+    /// An empty scene of shapes in space, first seen from `orbit`.
+    pub fn new_space(orbit: Orbit) -> Self {
+        let mut scene = Self::default();
+        scene.space = Some(Space {
+            shapes: Vec::new(),
+            orbit,
+        });
+        scene
+    }
+
+    /// Appends a shape in space (making this a scene in space if it was not).
+    pub fn push3(&mut self, shape: Shape3) {
+        self.space
+            .get_or_insert_with(|| Space {
+                shapes: Vec::new(),
+                orbit: Orbit::default(),
+            })
+            .shapes
+            .push(shape);
+    }
+
+    /// Appends a solid or dashed segment in space.
+    pub fn segment3(&mut self, from: DVec3, to: DVec3, role: Role, dashed: bool) {
+        self.push3(Shape3::Segment {
+            from,
+            to,
+            role,
+            dashed,
+        });
+    }
+
+    /// Appends a labelled point in space.
+    pub fn point3(&mut self, at: DVec3, label: impl Into<String>, role: Role) {
+        let label = label.into();
+        self.push3(Shape3::Point {
+            at,
+            label: (!label.is_empty()).then_some(label),
+            role,
+        });
+    }
+
+    /// The scene as flat shapes: the space (if any) projected through `orbit` (the scene's own orbit
+    /// when `None`), followed by the flat shapes. A flat scene comes back unchanged.
+    ///
+    /// The projection is orthographic and scaled so that the space's bounding sphere is
+    /// [`SPACE_DIAMETER`] world units across whatever the orbit, so turning the view never rescales
+    /// it. Faces are drawn back to front by their mean depth, then segments, points and text.
+    ///
+    /// ```
+    /// use stepwise_core::{DVec3, Orbit, Role, Scene, Shape};
+    ///
+    /// let mut scene = Scene::new_space(Orbit { yaw: 0.0, pitch: 0.0 });
+    /// scene.segment3(DVec3::ZERO, DVec3::X, Role::Ideal, false);
+    /// let flat = scene.flattened(None);
+    /// let Shape::Segment { from, to, .. } = &flat.shapes[0] else { panic!("a segment") };
+    /// // Seen from the front, x points right: the segment runs from left to right.
+    /// assert!(to.x > from.x && (to.y - from.y).abs() < 1e-9);
+    /// ```
+    pub fn flattened(&self, orbit: Option<Orbit>) -> std::borrow::Cow<'_, Self> {
+        let Some(space) = &self.space else {
+            return std::borrow::Cow::Borrowed(self);
+        };
+        let orbit = orbit.unwrap_or(space.orbit);
+        let (center, radius) = space.bounds();
+        let scale = SPACE_DIAMETER / (2.0 * radius);
+        let project = |p: DVec3| {
+            let (flat, depth) = orbit.project(p - center);
+            (flat * scale, depth)
+        };
+        let mut faces = Vec::new();
+        let mut others = Vec::new();
+        for shape in &space.shapes {
+            match shape {
+                Shape3::Polygon { points, role } => {
+                    let projected: Vec<(DVec2, f64)> = points.iter().map(|p| project(*p)).collect();
+                    let depth = projected.iter().map(|(_, d)| d).sum::<f64>()
+                        / projected.len().max(1) as f64;
+                    faces.push((
+                        depth,
+                        Shape::Polygon {
+                            points: projected.into_iter().map(|(p, _)| p).collect(),
+                            role: *role,
+                        },
+                    ));
+                }
+                Shape3::Segment {
+                    from,
+                    to,
+                    role,
+                    dashed,
+                } => others.push(Shape::Segment {
+                    from: project(*from).0,
+                    to: project(*to).0,
+                    role: *role,
+                    dashed: *dashed,
+                }),
+                Shape3::Point { at, label, role } => others.push(Shape::Point {
+                    at: project(*at).0,
+                    label: label.clone(),
+                    role: *role,
+                }),
+                Shape3::Text { at, text, role } => others.push(Shape::Text {
+                    at: project(*at).0,
+                    text: text.clone(),
+                    anchor: Anchor::Center,
+                    role: *role,
+                }),
+            }
+        }
+        // Larger depth is farther away: draw those first.
+        faces.sort_by(|a, b| b.0.total_cmp(&a.0));
+        let half = SPACE_DIAMETER / 2.0 + 1.0;
+        let mut flat = Self::new(WorldRect::from_corners(
+            DVec2::splat(-half),
+            DVec2::splat(half),
+        ));
+        flat.caption.clone_from(&self.caption);
+        flat.shapes = faces.into_iter().map(|(_, shape)| shape).collect();
+        flat.shapes.extend(others);
+        flat.shapes.extend(self.shapes.iter().cloned());
+        std::borrow::Cow::Owned(flat)
     }
 
     /// Appends a shape.
@@ -248,6 +373,134 @@ impl Scene {
             anchor,
             role,
         });
+    }
+}
+
+/// How wide, in world units of the flattened scene, a scene's space is drawn (so that the
+/// renderers' default scale gives a picture of a useful size).
+pub const SPACE_DIAMETER: f64 = 24.0;
+
+/// A direction to look at a scene in space from: turned `yaw` radians about the vertical y axis, then
+/// tilted `pitch` radians about the horizontal axis. Yaw 0, pitch 0 looks along -z with x to the
+/// right and y up (the script's eye at the origin looking down the negative z axis).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Orbit {
+    /// Turn about the y axis, radians (positive brings the +x side toward the viewer).
+    pub yaw: f64,
+    /// Tilt, radians (positive looks down from above); kept within about ±1.5.
+    pub pitch: f64,
+}
+
+impl Default for Orbit {
+    fn default() -> Self {
+        Self {
+            yaw: 0.6,
+            pitch: 0.35,
+        }
+    }
+}
+
+impl Orbit {
+    /// The largest tilt: just short of looking straight down, where "up" on screen is undefined.
+    pub const MAX_PITCH: f64 = 1.5;
+
+    /// The orbit turned by `d_yaw` and tilted by `d_pitch`, the tilt clamped to ±[`Orbit::MAX_PITCH`].
+    #[must_use]
+    pub fn turned(self, d_yaw: f64, d_pitch: f64) -> Self {
+        Self {
+            yaw: (self.yaw + d_yaw).rem_euclid(std::f64::consts::TAU),
+            pitch: (self.pitch + d_pitch).clamp(-Self::MAX_PITCH, Self::MAX_PITCH),
+        }
+    }
+
+    /// The point on screen (x right, y up) and its depth (larger is farther from the viewer).
+    pub fn project(self, point: DVec3) -> (DVec2, f64) {
+        let (sin_yaw, cos_yaw) = self.yaw.sin_cos();
+        let (sin_pitch, cos_pitch) = self.pitch.sin_cos();
+        // Turn about y, then tilt about the screen's x axis.
+        let x = cos_yaw * point.x - sin_yaw * point.z;
+        let z = sin_yaw * point.x + cos_yaw * point.z;
+        let y = cos_pitch * point.y + sin_pitch * z;
+        let depth = -(cos_pitch * z - sin_pitch * point.y);
+        (DVec2::new(x, y), depth)
+    }
+}
+
+/// One element of a scene's [`Space`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "shape", rename_all = "kebab-case")]
+pub enum Shape3 {
+    /// A straight segment.
+    Segment {
+        /// Start.
+        from: DVec3,
+        /// End.
+        to: DVec3,
+        /// Its meaning.
+        role: Role,
+        /// Drawn dashed (hidden or construction lines).
+        dashed: bool,
+    },
+    /// A dot with an optional label.
+    Point {
+        /// Position.
+        at: DVec3,
+        /// Text beside the dot.
+        label: Option<String>,
+        /// Its meaning.
+        role: Role,
+    },
+    /// A translucent planar face.
+    Polygon {
+        /// Vertices in order.
+        points: Vec<DVec3>,
+        /// Its meaning.
+        role: Role,
+    },
+    /// Text centred on a point.
+    Text {
+        /// Position.
+        at: DVec3,
+        /// The text.
+        text: String,
+        /// Its meaning.
+        role: Role,
+    },
+}
+
+/// Shapes in space and the direction they are first seen from; the app lets the user orbit.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Space {
+    /// The shapes.
+    pub shapes: Vec<Shape3>,
+    /// The initial view direction (exports use it).
+    pub orbit: Orbit,
+}
+
+impl Space {
+    /// Centre and radius of a sphere around every shape (at least 1e-9, so a single point works).
+    pub fn bounds(&self) -> (DVec3, f64) {
+        let mut min = DVec3::splat(f64::INFINITY);
+        let mut max = DVec3::splat(f64::NEG_INFINITY);
+        let mut add = |p: DVec3| {
+            min = min.min(p);
+            max = max.max(p);
+        };
+        for shape in &self.shapes {
+            match shape {
+                Shape3::Segment { from, to, .. } => {
+                    add(*from);
+                    add(*to);
+                }
+                Shape3::Point { at, .. } | Shape3::Text { at, .. } => add(*at),
+                Shape3::Polygon { points, .. } => points.iter().copied().for_each(&mut add),
+            }
+        }
+        if !min.is_finite() || !max.is_finite() {
+            return (DVec3::ZERO, 1.0);
+        }
+        let center = (min + max) * 0.5;
+        (center, ((max - min).length() * 0.5).max(1e-9))
     }
 }
 
