@@ -26,6 +26,9 @@ use stepwise_core::{Algorithm, Registered};
 /// Every algorithm, in the order of the lecture script.
 pub fn registry() -> Vec<Box<dyn Algorithm>> {
     vec![
+        Registered::<clip::cohen_sutherland::CohenSutherland>::boxed(),
+        Registered::<clip::cyrus_beck::CyrusBeck>::boxed(),
+        Registered::<clip::liang_barsky::LiangBarsky>::boxed(),
         Registered::<polygon::convexity::Convexity>::boxed(),
         Registered::<raster::dda::Dda>::boxed(),
         Registered::<raster::bresenham::Bresenham>::boxed(),

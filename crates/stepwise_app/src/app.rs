@@ -53,8 +53,16 @@ pub const SHORTCUTS: &[(&str, &str)] = &[
     ("Esc", "close overlays"),
 ];
 
-/// The registry index of the default view, Bresenham's line.
-const BRESENHAM: usize = 2;
+/// The default view: Bresenham's line, the algorithm most lectures start with.
+const DEFAULT_VIEW: &str = "line.bresenham";
+
+/// The registry index of the default view.
+fn default_view(views: &[Box<dyn View>]) -> usize {
+    views
+        .iter()
+        .position(|view| view.meta().id == DEFAULT_VIEW)
+        .unwrap_or(0)
+}
 
 /// The Stepwise app. [`StepwiseApp::ui`] draws one frame and is what tests drive.
 pub struct StepwiseApp {
@@ -83,9 +91,10 @@ impl StepwiseApp {
     /// The app with `settings`, opening `hash` (a share link) if given.
     pub fn new(settings: Settings, hash: Option<&str>) -> Self {
         let (sender, pending) = std::sync::mpsc::channel();
+        let views = registry();
         let mut app = Self {
-            views: registry(),
-            selected: BRESENHAM, // the algorithm most lectures start with
+            selected: default_view(&views),
+            views,
             canvas: Canvas::default(),
             settings,
             playing: false,
@@ -173,7 +182,7 @@ impl StepwiseApp {
                 self.notice = Some(format!(
                     "Could not open the link: {message}. Showing the default view."
                 ));
-                self.selected = BRESENHAM;
+                self.selected = default_view(&self.views);
                 self.view_mut().reset_input();
                 if let Some(run) = self.view_mut().run_mut() {
                     run.seek(0);
@@ -181,6 +190,7 @@ impl StepwiseApp {
             }
         }
         self.canvas.needs_fit = true;
+        self.canvas.orbit = None;
     }
 
     fn try_open_link(&mut self, hash: &str) -> Result<(), String> {
@@ -522,6 +532,7 @@ impl StepwiseApp {
             self.selected = index;
             self.playing = false;
             self.canvas.needs_fit = true;
+            self.canvas.orbit = None;
         }
     }
 

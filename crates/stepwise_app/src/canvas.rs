@@ -3,7 +3,7 @@
 use egui::{
     Align2, Color32, FontId, Pos2, Rect, Sense, Shape as EguiShape, Stroke, Ui, Vec2, pos2, vec2,
 };
-use stepwise_core::{Anchor, DVec2, Palette, Rgba, Role, Scene, Shape, WorldRect};
+use stepwise_core::{Anchor, DVec2, Orbit, Palette, Rgba, Role, Scene, Shape, WorldRect};
 
 use crate::views::Handle;
 
@@ -31,6 +31,9 @@ pub struct Canvas {
     /// The canvas size of the last fit, while the user has not panned or zoomed since: the view then
     /// refits when the canvas changes size (a window resize, presenter mode, a panel toggled).
     fitted_size: Option<Vec2>,
+    /// The direction a scene in space is seen from, once the user has turned it (the scene's own
+    /// until then); kept while stepping so the view stays where the lecturer put it.
+    pub orbit: Option<Orbit>,
 }
 
 impl Default for Canvas {
@@ -40,6 +43,7 @@ impl Default for Canvas {
             zoom: 24.0,
             needs_fit: true,
             fitted_size: None,
+            orbit: None,
         }
     }
 }
@@ -71,6 +75,44 @@ impl Canvas {
         self.center + DVec2::new(f64::from(offset.x), -f64::from(offset.y)) / f64::from(self.zoom)
     }
 
+    /// Pans, turns (scenes in space) and zooms for the pointer's drags, wheel and pinch.
+    fn navigate(
+        &mut self,
+        ui: &Ui,
+        rect: Rect,
+        background: &egui::Response,
+        scene_orbit: Option<Orbit>,
+        out: &mut CanvasResponse,
+    ) {
+        if background.dragged() && out.dragged.is_none() {
+            let delta = background.drag_delta();
+            let pan = ui.input(|i| i.modifiers.shift)
+                || background.dragged_by(egui::PointerButton::Secondary);
+            if let (Some(base), false) = (scene_orbit, pan) {
+                // Dragging turns a scene in space; about 180 degrees per 300 points.
+                let orbit = self.orbit.unwrap_or(base);
+                self.orbit =
+                    Some(orbit.turned(f64::from(delta.x) * 0.0105, f64::from(delta.y) * 0.0105));
+            } else {
+                self.center -=
+                    DVec2::new(f64::from(delta.x), -f64::from(delta.y)) / f64::from(self.zoom);
+            }
+        }
+        if let Some(pointer) = background.hover_pos() {
+            out.hovered = Some(self.to_world(rect, pointer));
+            let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+            let factor = pinch * (scroll * 0.0025).exp();
+            if (factor - 1.0).abs() > 1e-4 {
+                // Zoom about the pointer: the world point under it stays put.
+                let before = self.to_world(rect, pointer);
+                self.zoom = (self.zoom * factor).clamp(*ZOOM_RANGE.start(), *ZOOM_RANGE.end());
+                let after = self.to_world(rect, pointer);
+                self.center += before - after;
+                self.fitted_size = None;
+            }
+        }
+    }
+
     /// Draws `scene` filling the available space, with `handles` to drag.
     pub fn canvas_ui(
         &mut self,
@@ -80,11 +122,17 @@ impl Canvas {
         palette: Palette,
         stroke_scale: f32,
     ) -> CanvasResponse {
+        let scene_orbit = scene.space.as_ref().map(|space| space.orbit);
+        let flat = scene.flattened(self.orbit);
+        let scene: &Scene = &flat;
         let (rect, background) =
             ui.allocate_exact_size(ui.available_size(), Sense::click_and_drag());
         let resized = self
             .fitted_size
             .is_some_and(|size| (size - rect.size()).length() > 1.0);
+        if background.double_clicked() {
+            self.orbit = None;
+        }
         if self.needs_fit || resized || background.double_clicked() {
             self.fit(scene.view, rect);
         }
@@ -109,24 +157,7 @@ impl Canvas {
             }
         }
 
-        if background.dragged() && out.dragged.is_none() {
-            let delta = background.drag_delta();
-            self.center -=
-                DVec2::new(f64::from(delta.x), -f64::from(delta.y)) / f64::from(self.zoom);
-        }
-        if let Some(pointer) = background.hover_pos() {
-            out.hovered = Some(self.to_world(rect, pointer));
-            let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
-            let factor = pinch * (scroll * 0.0025).exp();
-            if (factor - 1.0).abs() > 1e-4 {
-                // Zoom about the pointer: the world point under it stays put.
-                let before = self.to_world(rect, pointer);
-                self.zoom = (self.zoom * factor).clamp(*ZOOM_RANGE.start(), *ZOOM_RANGE.end());
-                let after = self.to_world(rect, pointer);
-                self.center += before - after;
-                self.fitted_size = None;
-            }
-        }
+        self.navigate(ui, rect, &background, scene_orbit, &mut out);
 
         let painter = ui.painter_at(rect);
         painter.rect_filled(rect, 0.0, color(palette.background));
@@ -158,7 +189,15 @@ impl Canvas {
                 ring,
             );
         }
-        if let Some(world) = out.hovered {
+        if scene_orbit.is_some() {
+            painter.text(
+                rect.left_bottom() + vec2(8.0, -6.0),
+                Align2::LEFT_BOTTOM,
+                "drag to turn \u{b7} shift-drag to pan \u{b7} double-click to reset",
+                FontId::proportional(13.0),
+                color(palette.guide),
+            );
+        } else if let Some(world) = out.hovered {
             let text = format!("({}, {})", world.x.round(), world.y.round());
             painter.text(
                 rect.right_bottom() - vec2(8.0, 6.0),
@@ -256,16 +295,7 @@ impl Draw<'_> {
                 self.painter
                     .arrow(origin, self.screen(*to) - origin, self.stroke(*role, 1.5));
             }
-            Shape::Polygon { points, role } => {
-                let rgba = self.palette.color(*role);
-                let points: Vec<Pos2> = points.iter().map(|p| self.screen(*p)).collect();
-                let fill = Color32::from_rgba_unmultiplied(rgba[0], rgba[1], rgba[2], 90);
-                self.painter.add(EguiShape::convex_polygon(
-                    points,
-                    fill,
-                    self.stroke(*role, 2.0),
-                ));
-            }
+            Shape::Polygon { points, role } => self.polygon(points, *role),
             Shape::Text {
                 at,
                 text,
@@ -286,6 +316,24 @@ impl Draw<'_> {
                 );
             }
         }
+    }
+
+    /// A translucent fill and an outline. egui fills only convex paths, so the fill is a mesh of
+    /// triangles from ear clipping (clipped polygons are often concave).
+    fn polygon(&self, points: &[DVec2], role: Role) {
+        let rgba = self.palette.color(role);
+        let screen: Vec<Pos2> = points.iter().map(|p| self.screen(*p)).collect();
+        let fill = Color32::from_rgba_unmultiplied(rgba[0], rgba[1], rgba[2], 90);
+        let mut triangles: Vec<u32> = Vec::new();
+        earcut::Earcut::new().earcut(screen.iter().map(|p| [p.x, p.y]), &[], &mut triangles);
+        let mut mesh = egui::Mesh::default();
+        for p in &screen {
+            mesh.colored_vertex(*p, fill);
+        }
+        mesh.indices = triangles;
+        self.painter.add(EguiShape::mesh(mesh));
+        self.painter
+            .add(EguiShape::closed_line(screen, self.stroke(role, 2.0)));
     }
 
     fn cells(&self, cells: &[[i64; 2]], role: Role) {

@@ -3,6 +3,7 @@
 
 mod app;
 mod canvas;
+pub mod clip_views;
 pub mod export;
 pub mod link;
 mod platform;

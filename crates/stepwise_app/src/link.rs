@@ -151,6 +151,68 @@ pub fn point_value(point: [i64; 2]) -> String {
     format!("{},{}", point[0], point[1])
 }
 
+/// Formats a real number for a link: integers without a fraction, others as Rust prints them
+/// (shortest round-trip form).
+pub fn real_value(value: f64) -> String {
+    if value.fract() == 0.0 && value.abs() < 1e15 {
+        format!("{value:.0}")
+    } else {
+        format!("{value}")
+    }
+}
+
+/// Formats reals separated by commas (`1,2.5,-3`).
+pub fn reals_value(values: &[f64]) -> String {
+    values
+        .iter()
+        .map(|v| real_value(*v))
+        .collect::<Vec<_>>()
+        .join(",")
+}
+
+/// Parses `count` finite reals separated by commas, naming the parameter in the error.
+pub fn reals_param(link: &Link, key: &str, count: usize) -> Result<Vec<f64>, String> {
+    let value = link
+        .param(key)
+        .ok_or_else(|| format!("the link lacks `{key}`"))?;
+    parse_reals(value, count).ok_or_else(|| {
+        format!(
+            "`{key}={}` is not {count} numbers separated by commas",
+            shorten(value)
+        )
+    })
+}
+
+/// Parses `count` finite reals separated by commas.
+pub fn parse_reals(text: &str, count: usize) -> Option<Vec<f64>> {
+    let values = text
+        .split(',')
+        .map(|s| s.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
+        .collect::<Option<Vec<f64>>>()?;
+    (values.len() == count).then_some(values)
+}
+
+/// Parses a list of 2D points `x,y;x,y;...`.
+pub fn parse_points(text: &str) -> Result<Vec<[f64; 2]>, String> {
+    text.split(';')
+        .filter(|v| !v.is_empty())
+        .map(|vertex| {
+            parse_reals(vertex, 2)
+                .map(|v| [v[0], v[1]])
+                .ok_or_else(|| format!("vertex `{}` is not two numbers x,y", shorten(vertex)))
+        })
+        .collect()
+}
+
+/// Formats a list of 2D points `x,y;x,y;...`.
+pub fn points_value(points: &[[f64; 2]]) -> String {
+    points
+        .iter()
+        .map(|p| reals_value(p))
+        .collect::<Vec<_>>()
+        .join(";")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -5,6 +5,9 @@
 //! canvas, the listing, the variables, the player) is shared by all views.
 
 use egui::Ui;
+use stepwise_algorithms::clip::{
+    cohen_sutherland::CohenSutherland, cyrus_beck::CyrusBeck, liang_barsky::LiangBarsky,
+};
 use stepwise_algorithms::polygon::{
     PolygonInput, convexity::Convexity, left_edge_scan::LeftEdgeScan, parity_fill::ParityFill,
     presets, scanline::PolygonScanline,
@@ -39,8 +42,9 @@ pub trait EditableInput: Sized + Clone + PartialEq {
     fn handles(&self) -> Vec<Handle>;
     /// Moves handle `index` to `world` (snapped to whole pixels).
     fn drag(&mut self, index: usize, world: DVec2);
-    /// Numeric fields for the input; returns whether anything changed.
-    fn fields_ui(&mut self, ui: &mut Ui) -> bool;
+    /// Numeric fields (and presets) for the input of the algorithm `algorithm_id`; returns whether
+    /// anything changed.
+    fn fields_ui(&mut self, ui: &mut Ui, algorithm_id: &str) -> bool;
 }
 
 /// What the app needs from an algorithm's view.
@@ -150,7 +154,7 @@ where
 
     fn input_ui(&mut self, ui: &mut Ui) -> bool {
         let mut input = self.input.clone();
-        if input.fields_ui(ui) {
+        if input.fields_ui(ui, T::META.id) {
             self.set_input(input)
         } else {
             false
@@ -165,6 +169,9 @@ where
 /// Every view, in the order of the script.
 pub fn registry() -> Vec<Box<dyn View>> {
     vec![
+        AlgorithmView::<CohenSutherland>::boxed(),
+        AlgorithmView::<CyrusBeck>::boxed(),
+        AlgorithmView::<LiangBarsky>::boxed(),
         AlgorithmView::<Convexity>::boxed(),
         AlgorithmView::<Dda>::boxed(),
         AlgorithmView::<Bresenham>::boxed(),
@@ -253,7 +260,7 @@ impl EditableInput for LineInput {
         }
     }
 
-    fn fields_ui(&mut self, ui: &mut Ui) -> bool {
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         egui::Grid::new("line_input")
             .show(ui, |ui| {
                 point_ui(ui, "from", &mut self.from) | point_ui(ui, "to", &mut self.to)
@@ -311,7 +318,7 @@ impl EditableInput for CircleInput {
         }
     }
 
-    fn fields_ui(&mut self, ui: &mut Ui) -> bool {
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         egui::Grid::new("circle_input")
             .show(ui, |ui| {
                 let mut changed = point_ui(ui, "center", &mut self.center);
@@ -386,7 +393,7 @@ impl EditableInput for EllipseInput {
         }
     }
 
-    fn fields_ui(&mut self, ui: &mut Ui) -> bool {
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         egui::Grid::new("ellipse_input")
             .show(ui, |ui| {
                 point_ui(ui, "center", &mut self.center)
@@ -487,7 +494,7 @@ impl EditableInput for PolygonInput {
         }
     }
 
-    fn fields_ui(&mut self, ui: &mut Ui) -> bool {
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         let mut changed = false;
         ui.horizontal_wrapped(|ui| {
             ui.label("presets");
@@ -580,7 +587,10 @@ mod tests {
     fn dragging_a_handle_moves_it_to_the_snapped_pointer() {
         for mut view in registry() {
             let handles = view.handles();
-            let last = handles.len() - 1;
+            // Views in space are edited through their fields.
+            let Some(last) = handles.len().checked_sub(1) else {
+                continue;
+            };
             let target = handles[last].at + DVec2::new(2.4, 3.6);
             assert!(view.drag_handle(last, target), "{}", view.meta().id);
             let moved = &view.handles()[last];

@@ -202,12 +202,13 @@ impl Scene {
 
     /// An empty scene of shapes in space, first seen from `orbit`.
     pub fn new_space(orbit: Orbit) -> Self {
-        let mut scene = Self::default();
-        scene.space = Some(Space {
-            shapes: Vec::new(),
-            orbit,
-        });
-        scene
+        Self {
+            space: Some(Space {
+                shapes: Vec::new(),
+                orbit,
+            }),
+            ..Self::default()
+        }
     }
 
     /// Appends a shape in space (making this a scene in space if it was not).

@@ -7,6 +7,9 @@ use crate::RenderError;
 /// The largest side of a picture, in pixels.
 pub const MAX_SIDE: u32 = 8192;
 
+/// The smallest longer side, in pixels, of the drawing of a scene without a pixel grid.
+pub const MIN_CONTINUOUS_SIDE: f64 = 560.0;
+
 /// How to draw a scene.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RenderOptions {
@@ -51,8 +54,19 @@ pub struct Layout {
 
 impl Layout {
     /// Lays out `scene` with `options`, refusing pictures over [`MAX_SIDE`].
+    ///
+    /// A scene without a pixel grid (clipping, shapes in space) is continuous geometry whose units
+    /// need not be pixels: it is scaled up, if need be, to [`MIN_CONTINUOUS_SIDE`] pixels across.
     pub fn new(scene: &Scene, options: &RenderOptions) -> Result<Self, RenderError> {
-        let scale = options.scale.clamp(1.0, 256.0);
+        let mut scale = options.scale.clamp(1.0, 256.0);
+        let gridless = !scene
+            .shapes
+            .iter()
+            .any(|shape| matches!(shape, stepwise_core::Shape::Grid { .. }));
+        let longest = scene.view.size().max_element();
+        if gridless && longest > 0.0 && longest * scale < MIN_CONTINUOUS_SIDE {
+            scale = (MIN_CONTINUOUS_SIDE / longest).min(256.0);
+        }
         let font_px = (scale * 0.5).clamp(11.0, 18.0);
         let margin_left = font_px * 4.0;
         let margin = font_px * 1.5;

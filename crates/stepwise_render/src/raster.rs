@@ -13,6 +13,9 @@ use crate::{Layout, RenderError, RenderOptions};
 
 /// Draws `scene` into a new pixmap.
 pub fn render_pixmap(scene: &Scene, options: &RenderOptions) -> Result<Pixmap, RenderError> {
+    // Shapes in space are drawn from the scene's own orbit.
+    let flat = scene.flattened(None);
+    let scene: &Scene = &flat;
     let layout = Layout::new(scene, options)?;
     let mut pixmap = Pixmap::new(layout.width, layout.height).ok_or(RenderError::TooLarge {
         width: u64::from(layout.width),

@@ -10,6 +10,9 @@ use crate::{Layout, RenderError, RenderOptions};
 
 /// Writes `scene` as a standalone SVG document with the geometry of the PNG at the same options.
 pub fn render_svg(scene: &Scene, options: &RenderOptions) -> Result<String, RenderError> {
+    // Shapes in space are drawn from the scene's own orbit.
+    let flat = scene.flattened(None);
+    let scene: &Scene = &flat;
     let layout = Layout::new(scene, options)?;
     let mut writer = SvgWriter {
         out: String::new(),

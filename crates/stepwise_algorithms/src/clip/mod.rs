@@ -6,6 +6,16 @@
 //! validation, the rectangle and convex-polygon types, and the scene pieces every clipper draws (the
 //! window with its region codes, the parameter axis of the parametric clippers).
 
+// The 3D and polygon clippers use the rest of the shared pieces.
+#![allow(
+    dead_code,
+    reason = "shared pieces for the clippers being added one by one"
+)]
+
+pub mod cohen_sutherland;
+pub mod cyrus_beck;
+pub mod liang_barsky;
+
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 use stepwise_core::{Anchor, DVec2, DVec3, InputError, Role, Scene, VarValue, WorldRect};
@@ -356,6 +366,59 @@ impl PolygonClipInput {
     }
 }
 
+/// Subject polygons and windows that show the polygon clippers' cases, named for the app.
+pub fn polygon_presets() -> Vec<(&'static str, PolygonClipInput)> {
+    let window = Some([0.0, 0.0, 12.0, 8.0]);
+    vec![
+        (
+            "concave, splits in two",
+            PolygonClipInput {
+                window,
+                clip: None,
+                polygon: vec![
+                    [-2.0, 2.0],
+                    [6.0, -3.0],
+                    [14.0, 2.0],
+                    [14.0, 10.0],
+                    [6.0, 3.0],
+                    [-2.0, 10.0],
+                ],
+            },
+        ),
+        (
+            "around a corner",
+            PolygonClipInput {
+                window,
+                clip: None,
+                polygon: vec![[8.0, 5.0], [15.0, 6.0], [10.0, 11.0]],
+            },
+        ),
+        (
+            "window inside",
+            PolygonClipInput {
+                window,
+                clip: None,
+                polygon: vec![[-3.0, -2.0], [15.0, -2.0], [15.0, 10.0], [-3.0, 10.0]],
+            },
+        ),
+        (
+            "convex clip polygon",
+            PolygonClipInput {
+                window: None,
+                clip: Some(cyrus_beck::presets::HEXAGON.to_vec()),
+                polygon: vec![
+                    [-2.0, 2.0],
+                    [6.0, -3.0],
+                    [14.0, 2.0],
+                    [14.0, 10.0],
+                    [6.0, 3.0],
+                    [-2.0, 10.0],
+                ],
+            },
+        ),
+    ]
+}
+
 /// The most subject vertices a polygon clipper accepts: each becomes several steps.
 pub const MAX_SUBJECT_VERTICES: usize = 4096;
 
@@ -381,7 +444,7 @@ pub(crate) fn line_output(items: &[LineVerdict]) -> Value {
 pub(crate) fn view_around(points: impl IntoIterator<Item = DVec2>) -> WorldRect {
     let rect = WorldRect::around(points)
         .unwrap_or_else(|| WorldRect::from_corners(DVec2::splat(-1.0), DVec2::splat(1.0)));
-    let margin = (rect.size().max_element() * 0.12).max(0.5);
+    let margin = (rect.size().max_element() * 0.18).max(0.5);
     rect.expand(margin)
 }
 
@@ -447,8 +510,29 @@ pub(crate) fn parameter_axis(
 ) {
     let width = area.size().x;
     let row = (area.size().y * 0.07).max(width * 0.035);
-    let baseline = area.min.y - row * 1.5;
-    let x_of = |t: f64| area.min.x + width * (0.1 + 0.8 * t.clamp(-0.1, 1.1));
+    let x_of = |t: f64| area.min.x + width * (0.2 + 0.6 * t.clamp(-0.1, 1.1));
+    let mut order: Vec<&AxisMark> = marks.iter().collect();
+    order.sort_by(|a, b| a.t.total_cmp(&b.t));
+    // Labels go to the lowest row where they clear the previous label; a character is taken as
+    // 1/70 of the width, about right for the app's canvas and the exports.
+    let char_width = width / 70.0;
+    let mut row_ends: Vec<f64> = Vec::new();
+    let mut levels = Vec::with_capacity(order.len());
+    for mark in &order {
+        let x = x_of(mark.t);
+        let half_width = (mark.label.len() + 8) as f64 * char_width / 2.0;
+        let level = row_ends
+            .iter()
+            .position(|end| *end < x - half_width)
+            .unwrap_or(row_ends.len());
+        if level == row_ends.len() {
+            row_ends.push(f64::NEG_INFINITY);
+        }
+        row_ends[level] = x + half_width;
+        levels.push(level);
+    }
+    // The axis sits low enough that its label rows stay below the geometry.
+    let baseline = area.min.y - row * (row_ends.len() as f64 + 0.5);
     scene.segment(
         DVec2::new(x_of(-0.1), baseline),
         DVec2::new(x_of(1.1), baseline),
@@ -471,25 +555,16 @@ pub(crate) fn parameter_axis(
     if let Some((t_enter, t_leave)) = interval
         && t_enter <= t_leave
     {
-        let y = baseline + row * 0.15;
-        scene.segment(
-            DVec2::new(x_of(t_enter), y),
-            DVec2::new(x_of(t_leave), y),
-            Role::Chosen,
-        );
         scene.segment(
             DVec2::new(x_of(t_enter), baseline),
             DVec2::new(x_of(t_leave), baseline),
             Role::Chosen,
         );
     }
-    let mut order: Vec<&AxisMark> = marks.iter().collect();
-    order.sort_by(|a, b| a.t.total_cmp(&b.t));
-    for (index, mark) in order.into_iter().enumerate() {
+    for (mark, level) in order.into_iter().zip(levels) {
         let x = x_of(mark.t);
         let at = DVec2::new(x, baseline);
-        let level = 1.0 + (index % 3) as f64;
-        let label_at = DVec2::new(x, baseline + row * level);
+        let label_at = DVec2::new(x, baseline + row * (1.0 + level as f64));
         scene.segment(at, DVec2::new(x, label_at.y - row * 0.4), mark.role);
         let outside = if mark.t < -0.1 {
             "< "
@@ -507,16 +582,13 @@ pub(crate) fn parameter_axis(
         scene.point(at, "", mark.role);
     }
     let bottom = baseline - row * 1.4;
-    let top = baseline + row * 4.0;
     let view = scene.view;
-    scene.view = WorldRect::from_corners(
-        DVec2::new(view.min.x, view.min.y.min(bottom)),
-        DVec2::new(view.max.x, view.max.y.max(top.min(view.max.y))),
-    );
+    scene.view = WorldRect::from_corners(DVec2::new(view.min.x, view.min.y.min(bottom)), view.max);
 }
 
 /// The row of a parametric clipper's table for one edge: its name, the sign of N.D with the class it
 /// gives, and t.
+#[allow(dead_code, reason = "kept for the 3D clippers, which share it")]
 pub(crate) fn classify(n_dot_d: f64, num_value: f64) -> (&'static str, Option<f64>) {
     if n_dot_d < 0.0 {
         ("PE", Some(num_value / -n_dot_d))
