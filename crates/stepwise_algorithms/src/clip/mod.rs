@@ -6,6 +6,11 @@
 //! validation, the rectangle and convex-polygon types, and the scene pieces every clipper draws (the
 //! window with its region codes, the parameter axis of the parametric clippers).
 
+pub mod cohen_sutherland_3d;
+pub mod homogeneous;
+pub mod liang_barsky_3d;
+pub mod volume;
+
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 use stepwise_core::{Anchor, DVec2, DVec3, InputError, Role, Scene, VarValue, WorldRect};
