@@ -2,6 +2,8 @@
 //! and subject polygons, with their share-link keys and drag handles.
 
 use egui::Ui;
+use stepwise_algorithms::clip::homogeneous::HomogeneousClipInput;
+use stepwise_algorithms::clip::volume::{Line3ClipInput, Volume};
 use stepwise_algorithms::clip::{CLIP_BOUND, LineClipInput, PolygonClipInput};
 use stepwise_core::DVec2;
 
@@ -318,6 +320,225 @@ impl EditableInput for PolygonClipInput {
                 self.polygon.pop();
                 changed = true;
             }
+        });
+        changed
+    }
+}
+
+/// A labelled 3D point's fields in a grid row.
+fn point3_ui(ui: &mut Ui, label: &str, point: &mut [f64; 3]) -> bool {
+    ui.label(label);
+    let mut changed = false;
+    for (value, prefix) in point.iter_mut().zip(["x ", "y ", "z "]) {
+        changed |= ui
+            .add(
+                egui::DragValue::new(value)
+                    .speed(0.01)
+                    .prefix(prefix)
+                    .max_decimals(4)
+                    .range(-CLIP_BOUND..=CLIP_BOUND),
+            )
+            .changed();
+    }
+    ui.end_row();
+    changed
+}
+
+fn point3_from_link(link: &Link, key: &str) -> Result<[f64; 3], String> {
+    let v = reals_param(link, key, 3)?;
+    Ok([v[0], v[1], v[2]])
+}
+
+/// The near plane's field; it must stay within (-1, 0).
+fn zmin_ui(ui: &mut Ui, zmin: &mut f64) -> bool {
+    ui.label("zmin (near plane)");
+    let changed = ui
+        .add(
+            egui::DragValue::new(zmin)
+                .speed(0.005)
+                .max_decimals(4)
+                .range(-0.99..=-0.01),
+        )
+        .changed();
+    ui.end_row();
+    changed
+}
+
+impl EditableInput for Line3ClipInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        let mut params = vec![(
+            "vol".to_owned(),
+            match self.volume {
+                Volume::Parallel => "parallel",
+                Volume::Perspective => "perspective",
+            }
+            .to_owned(),
+        )];
+        if let Some(zmin) = self.zmin {
+            params.push(("zmin".to_owned(), reals_value(&[zmin])));
+        }
+        params.push(("from".to_owned(), reals_value(&self.from)));
+        params.push(("to".to_owned(), reals_value(&self.to)));
+        params
+    }
+
+    fn from_link(link: &Link) -> Result<Self, String> {
+        let volume = match link.param("vol").unwrap_or("parallel") {
+            "parallel" => Volume::Parallel,
+            "perspective" => Volume::Perspective,
+            other => {
+                return Err(format!(
+                    "unknown volume `{other}` (parallel or perspective)"
+                ));
+            }
+        };
+        let zmin = link
+            .param("zmin")
+            .map(|_| reals_param(link, "zmin", 1).map(|v| v[0]))
+            .transpose()?;
+        Ok(Self {
+            volume,
+            zmin,
+            from: point3_from_link(link, "from")?,
+            to: point3_from_link(link, "to")?,
+        })
+    }
+
+    fn handles(&self) -> Vec<Handle> {
+        Vec::new()
+    }
+
+    fn drag(&mut self, _index: usize, _world: DVec2) {}
+
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
+        use stepwise_algorithms::clip::volume::presets;
+        let mut changed = false;
+        ui.horizontal_wrapped(|ui| {
+            ui.label("presets");
+            for (name, input) in [
+                ("through the pyramid", presets::perspective_crossing()),
+                ("through the box", presets::parallel_crossing()),
+                ("bottom plane y = z", presets::perspective_bottom()),
+                ("misses", presets::perspective_miss()),
+            ] {
+                if ui.button(name).clicked() {
+                    *self = input;
+                    changed = true;
+                }
+            }
+        });
+        egui::Grid::new("line3_clip_input").show(ui, |ui| {
+            ui.label("volume");
+            ui.horizontal(|ui| {
+                for (volume, text) in [
+                    (Volume::Parallel, "parallel box"),
+                    (Volume::Perspective, "perspective pyramid"),
+                ] {
+                    if ui
+                        .selectable_value(&mut self.volume, volume, text)
+                        .changed()
+                    {
+                        changed = true;
+                        if volume == Volume::Perspective && self.zmin.is_none() {
+                            self.zmin = Some(-0.25);
+                        }
+                    }
+                }
+            });
+            ui.end_row();
+            if self.volume == Volume::Perspective {
+                let zmin = self.zmin.get_or_insert(-0.25);
+                changed |= zmin_ui(ui, zmin);
+            }
+            changed |= point3_ui(ui, "from P0", &mut self.from);
+            changed |= point3_ui(ui, "to P1", &mut self.to);
+        });
+        changed
+    }
+}
+
+/// One end of a homogeneous segment: three components (a point, W = 1) or four.
+fn end_ui(ui: &mut Ui, label: &str, end: &mut Vec<f64>) -> bool {
+    ui.label(label);
+    let mut changed = false;
+    let mut homogeneous = end.len() == 4;
+    ui.horizontal(|ui| {
+        for (value, prefix) in end.iter_mut().zip(["x ", "y ", "z ", "W "]) {
+            changed |= ui
+                .add(
+                    egui::DragValue::new(value)
+                        .speed(0.01)
+                        .prefix(prefix)
+                        .max_decimals(4)
+                        .range(-CLIP_BOUND..=CLIP_BOUND),
+                )
+                .changed();
+        }
+        if ui.checkbox(&mut homogeneous, "W").changed() {
+            end.resize(if homogeneous { 4 } else { 3 }, 1.0);
+            changed = true;
+        }
+    });
+    ui.end_row();
+    changed
+}
+
+fn end_from_link(link: &Link, key: &str) -> Result<Vec<f64>, String> {
+    let text = link
+        .param(key)
+        .ok_or_else(|| format!("the link lacks `{key}`"))?;
+    let count = text.split(',').count();
+    if count == 3 || count == 4 {
+        reals_param(link, key, count)
+    } else {
+        Err(format!("`{key}` needs 3 components x,y,z or 4 X,Y,Z,W"))
+    }
+}
+
+impl EditableInput for HomogeneousClipInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        vec![
+            ("zmin".to_owned(), reals_value(&[self.zmin])),
+            ("from".to_owned(), reals_value(&self.from)),
+            ("to".to_owned(), reals_value(&self.to)),
+        ]
+    }
+
+    fn from_link(link: &Link) -> Result<Self, String> {
+        Ok(Self {
+            zmin: reals_param(link, "zmin", 1)?[0],
+            from: end_from_link(link, "from")?,
+            to: end_from_link(link, "to")?,
+        })
+    }
+
+    fn handles(&self) -> Vec<Handle> {
+        Vec::new()
+    }
+
+    fn drag(&mut self, _index: usize, _world: DVec2) {}
+
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
+        use stepwise_algorithms::clip::homogeneous::presets;
+        let mut changed = false;
+        ui.horizontal_wrapped(|ui| {
+            ui.label("presets");
+            for (name, input) in [
+                ("perspective segment", presets::perspective_segment()),
+                ("P and -P (W < 0)", presets::negative_w_point()),
+                ("segment with W < 0", presets::negative_w_segment()),
+                ("through infinity", presets::through_infinity()),
+            ] {
+                if ui.button(name).clicked() {
+                    *self = input;
+                    changed = true;
+                }
+            }
+        });
+        egui::Grid::new("homogeneous_clip_input").show(ui, |ui| {
+            changed |= zmin_ui(ui, &mut self.zmin);
+            changed |= end_ui(ui, "from P0", &mut self.from);
+            changed |= end_ui(ui, "to P1", &mut self.to);
         });
         changed
     }

@@ -6,7 +6,9 @@
 
 use egui::Ui;
 use stepwise_algorithms::clip::{
-    cohen_sutherland::CohenSutherland, cyrus_beck::CyrusBeck, liang_barsky::LiangBarsky,
+    cohen_sutherland::CohenSutherland, cohen_sutherland_3d::CohenSutherland3d,
+    cyrus_beck::CyrusBeck, homogeneous::Homogeneous, liang_barsky::LiangBarsky,
+    liang_barsky_3d::LiangBarsky3d,
 };
 use stepwise_algorithms::polygon::{
     PolygonInput, convexity::Convexity, left_edge_scan::LeftEdgeScan, parity_fill::ParityFill,
@@ -173,6 +175,9 @@ pub fn registry() -> Vec<Box<dyn View>> {
         AlgorithmView::<CyrusBeck>::boxed(),
         AlgorithmView::<LiangBarsky>::boxed(),
         AlgorithmView::<Convexity>::boxed(),
+        AlgorithmView::<CohenSutherland3d>::boxed(),
+        AlgorithmView::<LiangBarsky3d>::boxed(),
+        AlgorithmView::<Homogeneous>::boxed(),
         AlgorithmView::<Dda>::boxed(),
         AlgorithmView::<Bresenham>::boxed(),
         AlgorithmView::<MidpointCircle>::boxed(),

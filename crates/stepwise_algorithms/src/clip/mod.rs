@@ -6,15 +6,19 @@
 //! validation, the rectangle and convex-polygon types, and the scene pieces every clipper draws (the
 //! window with its region codes, the parameter axis of the parametric clippers).
 
-// The 3D and polygon clippers use the rest of the shared pieces.
+// The polygon clippers use the rest of the shared pieces.
 #![allow(
     dead_code,
     reason = "shared pieces for the clippers being added one by one"
 )]
 
 pub mod cohen_sutherland;
+pub mod cohen_sutherland_3d;
 pub mod cyrus_beck;
+pub mod homogeneous;
 pub mod liang_barsky;
+pub mod liang_barsky_3d;
+pub mod volume;
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
