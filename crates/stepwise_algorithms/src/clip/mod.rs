@@ -6,6 +6,9 @@
 //! validation, the rectangle and convex-polygon types, and the scene pieces every clipper draws (the
 //! window with its region codes, the parameter axis of the parametric clippers).
 
+pub mod liang_barsky_polygon;
+pub mod sutherland_hodgman;
+
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 use stepwise_core::{Anchor, DVec2, DVec3, InputError, Role, Scene, VarValue, WorldRect};
@@ -423,6 +426,64 @@ pub(crate) fn draw_regions(scene: &mut Scene, rect: &Rect) {
             Role::Guide,
         );
     }
+}
+
+/// The part of the line through `a` and `b` that crosses `view`, for drawing a clip edge or a
+/// polygon edge extended (`None` when `a = b` or the line misses the view).
+pub(crate) fn line_across(view: WorldRect, a: DVec2, b: DVec2) -> Option<(DVec2, DVec2)> {
+    let d = b - a;
+    let (mut low, mut high) = (f64::NEG_INFINITY, f64::INFINITY);
+    for (start, step, min, max) in [
+        (a.x, d.x, view.min.x, view.max.x),
+        (a.y, d.y, view.min.y, view.max.y),
+    ] {
+        if step == 0.0 {
+            if start < min || start > max {
+                return None;
+            }
+        } else {
+            let (t0, t1) = ((min - start) / step, (max - start) / step);
+            low = low.max(t0.min(t1));
+            high = high.min(t0.max(t1));
+        }
+    }
+    (low.is_finite() && high.is_finite() && low <= high).then(|| (a + d * low, a + d * high))
+}
+
+/// Rows a table shows at most: a projector shows no more.
+pub(crate) const MAX_TABLE_ROWS: usize = 64;
+
+/// The rows of a table of `total` rows made by `row`, cut to [`MAX_TABLE_ROWS`] around `highlight`
+/// (rows saying how many were left out stand in for the rest), with the highlight's index among
+/// the rows returned. Only the rows shown are formatted.
+pub(crate) fn windowed_rows(
+    total: usize,
+    highlight: Option<usize>,
+    columns: usize,
+    row: impl Fn(usize) -> Vec<String>,
+) -> (Vec<Vec<String>>, Option<usize>) {
+    let keep = MAX_TABLE_ROWS.min(total);
+    let first = highlight
+        .map_or(0, |h| h.saturating_sub(keep / 2))
+        .min(total - keep);
+    let gap = |count: usize, what: &str| {
+        let mut cells = vec![format!("... {count} {what}")];
+        cells.resize(columns.max(1), String::new());
+        cells
+    };
+    let mut rows = Vec::with_capacity(keep + 2);
+    if first > 0 {
+        rows.push(gap(first, "earlier"));
+    }
+    rows.extend((first..first + keep).map(row));
+    if first + keep < total {
+        rows.push(gap(total - first - keep, "more"));
+    }
+    let offset = usize::from(first > 0);
+    let shown = highlight
+        .filter(|h| (first..first + keep).contains(h))
+        .map(|h| h - first + offset);
+    (rows, shown)
 }
 
 /// A mark on the parameter axis.
