@@ -606,6 +606,15 @@ fn all_inside(result: &[[f64; 2]], clip: &[[f64; 2]]) -> bool {
     })
 }
 
+/// Whether every vertex is a subject vertex or lies exactly on a window line: intersections with
+/// the window get the boundary's coordinate, not a rounded one.
+#[allow(clippy::float_cmp, reason = "exactness is the point")]
+fn exactly_on_window_lines(result: &[[f64; 2]], subject: &[[f64; 2]], w: [f64; 4]) -> bool {
+    result.iter().all(|p| {
+        subject.contains(p) || p[0] == w[0] || p[0] == w[2] || p[1] == w[1] || p[1] == w[3]
+    })
+}
+
 /// Whether a subject has a vertex on the window's boundary (a side or a corner).
 fn touches_boundary(subject: &[[i64; 2]], w: [i64; 4]) -> (bool, bool) {
     let on_x = |x: i64| x == w[0] || x == w[2];
@@ -664,6 +673,14 @@ fn random_subjects_against_windows_give_the_exact_area() {
         assert!(close(shoelace(&sh), shoelace(&lb)), "case {case}");
         assert!(all_inside(&sh, &clip), "SH case {case}: {sh:?}");
         assert!(all_inside(&lb, &clip), "LB case {case}: {lb:?}");
+        assert!(
+            exactly_on_window_lines(&sh, &input.polygon, w),
+            "SH case {case}: {sh:?}"
+        );
+        assert!(
+            exactly_on_window_lines(&lb, &input.polygon, w),
+            "LB case {case}: {lb:?}"
+        );
         cases += 1;
     }
     println!(
@@ -674,6 +691,46 @@ fn random_subjects_against_windows_give_the_exact_area() {
         on_side > 400 && on_corner > 100,
         "degenerate cases are common"
     );
+}
+
+/// Tenths are not exact in binary: rounded differences must not decide a vertex on a window line
+/// twice or not at all.
+#[test]
+fn decimal_coordinates_give_the_exact_area_too() {
+    let mut rng = Rng(0x0DEC_1A11);
+    let tenths = |points: &[[i64; 2]]| -> Vec<[f64; 2]> {
+        points
+            .iter()
+            .map(|p| [p[0] as f64 / 10.0, p[1] as f64 / 10.0])
+            .collect()
+    };
+    for case in 0..2000 {
+        // Coordinates in tenths; vertices often on the window's lines (x = 0.3, say).
+        let window = random_window(&mut rng, 6).map(|v| v / 2 * 3 + 1);
+        let corners = window_corners(window);
+        let count = rng.range(3, 10) as usize;
+        let subject: Vec<[i64; 2]> = (0..count)
+            .map(|_| {
+                let mut pick = |low: i64, high: i64| match rng.range(0, 3) {
+                    0 => low,
+                    1 => high,
+                    _ => rng.range(low - 12, high + 12),
+                };
+                [pick(window[0], window[2]), pick(window[1], window[3])]
+            })
+            .collect();
+        let want = reference_area(&subject, &corners).to_f64() / 100.0;
+        let w = window.map(|v| v as f64 / 10.0);
+        let input = window_input(w, tenths(&subject));
+        let (sh, lb) = (sh_result(&input), lb_result(&input));
+        assert!(close(shoelace(&sh), want), "SH case {case}: {input:?}");
+        assert!(close(shoelace(&lb), want), "LB case {case}: {input:?}");
+        let clip = tenths(&corners);
+        assert!(
+            all_inside(&sh, &clip) && all_inside(&lb, &clip),
+            "case {case}"
+        );
+    }
 }
 
 #[test]
@@ -712,13 +769,23 @@ fn random_subjects_against_convex_polygons_give_the_exact_area() {
     }
 }
 
+/// The cycle `points` without the vertices in `corners` that repeat the vertex before them.
+#[allow(clippy::float_cmp, reason = "a repeated vertex is the very same point")]
+fn without_repeated(points: &[[f64; 2]], corners: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let n = points.len();
+    (0..n)
+        .filter(|&i| !(corners.contains(&points[i]) && points[(i + n - 1) % n] == points[i]))
+        .map(|i| points[i])
+        .collect()
+}
+
 #[test]
 fn a_subject_inside_comes_back_unchanged() {
     let mut rng = Rng(0x001A_51DE);
     for case in 0..1000 {
         let window = random_window(&mut rng, 6);
         let count = rng.range(3, 12) as usize;
-        // Strictly inside for Liang-Barsky's exact comparison; on the boundary too for SH.
+        // Every other subject strictly inside, the others with vertices on the boundary too.
         let strict = case % 2 == 0;
         let inset = i64::from(strict);
         let subject: Vec<[i64; 2]> = (0..count)
@@ -739,18 +806,14 @@ fn a_subject_inside_comes_back_unchanged() {
         if strict {
             assert_eq!(lb, rotated, "LB case {case}");
         } else {
-            // An edge that ends in a window corner also outputs that corner: a repeated vertex.
-            let mut deduplicated = lb.clone();
-            deduplicated.dedup();
-            let mut want = rotated.clone();
-            want.dedup();
-            if deduplicated.len() > 1 && deduplicated.first() == deduplicated.last() {
-                deduplicated.pop();
-            }
-            if want.len() > 1 && want.first() == want.last() {
-                want.pop();
-            }
-            assert_eq!(deduplicated, want, "LB case {case}: {lb:?}");
+            // An edge that runs into a window corner also outputs that corner as the corner of
+            // the region it would enter next: the corner comes twice. Nothing else may repeat.
+            let corners = half(&window_corners(window));
+            assert_eq!(
+                without_repeated(&lb, &corners),
+                without_repeated(&rotated, &corners),
+                "LB case {case}: {lb:?}"
+            );
         }
     }
     // A convex clip polygon, too.

@@ -113,7 +113,7 @@ pub fn hexagon_example() -> PolygonClipInput {
 /// One clip edge, directed so that the clip region lies to its left.
 #[derive(Debug, Clone)]
 struct ClipEdge {
-    /// `left`, `top`, ... for a window; `edge 1`, ... for a clip polygon.
+    /// `left edge`, `top edge`, ... for a window; `edge 1`, ... for a clip polygon.
     name: &'static str,
     /// Heading of its column in the table of stages.
     header: &'static str,
@@ -274,10 +274,10 @@ impl SutherlandHodgmanStepper {
                 return Err(InputError::field("window", "is not a rectangle"));
             };
             [
-                ("left", "after left", upper_left, lower_left),
-                ("top", "after top", upper_right, upper_left),
-                ("right", "after right", lower_right, upper_right),
-                ("bottom", "after bottom", lower_left, lower_right),
+                ("left edge", "after left", upper_left, lower_left),
+                ("top edge", "after top", upper_right, upper_left),
+                ("right edge", "after right", lower_right, upper_right),
+                ("bottom edge", "after bottom", lower_left, lower_right),
             ]
             .into_iter()
             .map(|(name, header, a, b)| ClipEdge { name, header, a, b })
@@ -617,8 +617,8 @@ impl SutherlandHodgmanStepper {
                 self.fixed.edges.len()
             ),
             Last::Began => format!(
-                "Stage {}: clip the {} input vertices against the {} edge {} -> {}; inside is to its \
-                 left. Q starts empty.",
+                "Stage {}: clip the {} input vertices against the {} {} -> {}; inside is to its left. \
+                 Q starts empty.",
                 self.stage + 1,
                 self.input.len(),
                 edge.name,
@@ -678,8 +678,8 @@ impl SutherlandHodgmanStepper {
                 text
             }
             Last::Finished if self.stage + 1 < self.fixed.edges.len() => format!(
-                "Q is empty after the {} edge: the subject lies outside it, so the clipped polygon \
-                 is empty and the remaining edges are skipped.",
+                "Q is empty after the {}: the subject lies outside it, so the clipped polygon is \
+                 empty and the remaining edges are skipped.",
                 edge.name
             ),
             Last::Finished => format!(
@@ -712,7 +712,7 @@ impl SutherlandHodgmanStepper {
         );
         scene.text(
             middle - normal * unit * 1.0,
-            format!("{} edge", edge.name),
+            edge.name,
             Anchor::Center,
             Role::Current,
         );
@@ -737,7 +737,7 @@ impl SutherlandHodgmanStepper {
             vec![format!("P{}", i + 1), point_text(v), z, side.to_owned()]
         });
         Table {
-            title: format!("Input of stage {} ({} edge)", self.stage + 1, edge.name),
+            title: format!("Input of stage {} ({})", self.stage + 1, edge.name),
             columns: vec!["", "vertex", "z", "side"],
             rows,
             highlight,
