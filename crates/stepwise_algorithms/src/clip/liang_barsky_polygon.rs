@@ -428,6 +428,18 @@ impl LiangBarskyPolygonStepper {
         }
     }
 
+    /// The last test of an edge: the corner of the region entered at `tOut2`.
+    fn corner_step(&mut self, out: &mut Vec<LbItem>, step: Step) -> StepEvent {
+        self.next = self.after_edge();
+        self.last = step;
+        if let Some(at) = self.current.corner {
+            self.emit(out, at, VertexKind::Corner);
+            StepEvent::new(8, Milestone::Write)
+        } else {
+            StepEvent::new(8, Milestone::Line)
+        }
+    }
+
     fn emit(&mut self, out: &mut Vec<LbItem>, at: DVec2, kind: VertexKind) {
         self.output.push(OutVertex {
             at,
@@ -482,9 +494,8 @@ impl Stepper for LiangBarskyPolygonStepper {
                 let current = self.current;
                 let mut decided = current.decided().skip(index);
                 let Some((at, kind)) = decided.next() else {
-                    // Not reached: Decide and Output move on when no vertex is left.
-                    self.next = Step::Corner;
-                    return self.step(out);
+                    // Not reached (Decide and Output move on when no vertex is left); go on safely.
+                    return Some(self.corner_step(out, Step::Corner));
                 };
                 self.emit(out, at, kind);
                 self.next = if decided.next().is_some() {
@@ -499,15 +510,7 @@ impl Stepper for LiangBarskyPolygonStepper {
                 };
                 (line, Milestone::Write)
             }
-            Step::Corner => {
-                self.next = self.after_edge();
-                if let Some(at) = self.current.corner {
-                    self.emit(out, at, VertexKind::Corner);
-                    (8, Milestone::Write)
-                } else {
-                    (8, Milestone::Line)
-                }
-            }
+            Step::Corner => return Some(self.corner_step(out, step)),
             Step::Finish => {
                 out.push(LbItem::Done);
                 self.next = Step::Done;
