@@ -30,6 +30,8 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<clip::cyrus_beck::CyrusBeck>::boxed(),
         Registered::<clip::liang_barsky::LiangBarsky>::boxed(),
         Registered::<polygon::convexity::Convexity>::boxed(),
+        Registered::<clip::sutherland_hodgman::SutherlandHodgman>::boxed(),
+        Registered::<clip::liang_barsky_polygon::LiangBarskyPolygon>::boxed(),
         Registered::<clip::cohen_sutherland_3d::CohenSutherland3d>::boxed(),
         Registered::<clip::liang_barsky_3d::LiangBarsky3d>::boxed(),
         Registered::<clip::homogeneous::Homogeneous>::boxed(),

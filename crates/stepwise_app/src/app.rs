@@ -130,6 +130,11 @@ impl StepwiseApp {
         self.view().meta().id
     }
 
+    /// The direction the user has turned a scene in space to (`None`: the scene's own).
+    pub fn orbit(&self) -> Option<stepwise_core::Orbit> {
+        self.canvas.orbit
+    }
+
     /// The current step of the shown run (0 when the input is invalid).
     pub fn step_index(&self) -> usize {
         self.view().run().map_or(0, Run::step_index)

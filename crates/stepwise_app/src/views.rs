@@ -8,7 +8,8 @@ use egui::Ui;
 use stepwise_algorithms::clip::{
     cohen_sutherland::CohenSutherland, cohen_sutherland_3d::CohenSutherland3d,
     cyrus_beck::CyrusBeck, homogeneous::Homogeneous, liang_barsky::LiangBarsky,
-    liang_barsky_3d::LiangBarsky3d,
+    liang_barsky_3d::LiangBarsky3d, liang_barsky_polygon::LiangBarskyPolygon,
+    sutherland_hodgman::SutherlandHodgman,
 };
 use stepwise_algorithms::polygon::{
     PolygonInput, convexity::Convexity, left_edge_scan::LeftEdgeScan, parity_fill::ParityFill,
@@ -175,6 +176,8 @@ pub fn registry() -> Vec<Box<dyn View>> {
         AlgorithmView::<CyrusBeck>::boxed(),
         AlgorithmView::<LiangBarsky>::boxed(),
         AlgorithmView::<Convexity>::boxed(),
+        AlgorithmView::<SutherlandHodgman>::boxed(),
+        AlgorithmView::<LiangBarskyPolygon>::boxed(),
         AlgorithmView::<CohenSutherland3d>::boxed(),
         AlgorithmView::<LiangBarsky3d>::boxed(),
         AlgorithmView::<Homogeneous>::boxed(),

@@ -296,3 +296,68 @@ fn gif_export_renders_one_frame_per_milestone() {
         .expect("decodes");
     assert_eq!(frames.len(), milestones);
 }
+
+/// Presses at `from`, moves in small steps at a human pace and releases at `to`.
+fn drag(harness: &mut Harness<'_, StepwiseApp>, from: egui::Pos2, to: egui::Pos2) {
+    let press = |pos, pressed| egui::Event::PointerButton {
+        pos,
+        button: egui::PointerButton::Primary,
+        pressed,
+        modifiers: egui::Modifiers::NONE,
+    };
+    harness
+        .input_mut()
+        .events
+        .push(egui::Event::PointerMoved(from));
+    harness.run();
+    harness.input_mut().events.push(press(from, true));
+    harness.run();
+    for i in 1..=8 {
+        let at = from + (to - from) * (i as f32 / 8.0);
+        harness
+            .input_mut()
+            .events
+            .push(egui::Event::PointerMoved(at));
+        harness.run();
+    }
+    harness.input_mut().events.push(press(to, false));
+    harness.run();
+}
+
+#[test]
+fn scenes_in_space_turn_by_dragging_and_stay_turned_while_stepping() {
+    for id in [
+        "clip.cohen_sutherland_3d",
+        "clip.liang_barsky_3d",
+        "clip.homogeneous",
+    ] {
+        let mut harness = harness(Some(&format!("#{id}")));
+        assert_eq!(harness.state().orbit(), None);
+        drag(
+            &mut harness,
+            egui::pos2(420.0, 420.0),
+            egui::pos2(520.0, 380.0),
+        );
+        let turned = harness.state().orbit().expect("the drag turned the view");
+        assert_eq!(
+            harness.state().step_index(),
+            0,
+            "{id}: dragging does not step"
+        );
+        let default = stepwise_core::Orbit::default();
+        assert!(
+            (turned.yaw - default.yaw).abs() > 0.1 || (turned.pitch - default.pitch).abs() > 0.1,
+            "{id}: {turned:?}"
+        );
+        harness.key_press(Key::ArrowRight);
+        harness.run();
+        harness.key_press(Key::ArrowRight);
+        harness.run();
+        assert_eq!(harness.state().step_index(), 2, "{id}");
+        assert_eq!(
+            harness.state().orbit(),
+            Some(turned),
+            "{id}: stepping keeps the view"
+        );
+    }
+}

@@ -21,8 +21,16 @@ fn json(output: &Output) -> Value {
     serde_json::from_slice(&output.stdout).expect("stdout is JSON")
 }
 
-const IDS: [&str; 8] = [
+const IDS: [&str; 16] = [
+    "clip.cohen_sutherland",
+    "clip.cyrus_beck",
+    "clip.liang_barsky",
     "polygon.convexity",
+    "clip.sutherland_hodgman",
+    "clip.liang_barsky_polygon",
+    "clip.cohen_sutherland_3d",
+    "clip.liang_barsky_3d",
+    "clip.homogeneous",
     "line.dda",
     "line.bresenham",
     "circle.midpoint",
@@ -51,7 +59,8 @@ fn list_shows_every_algorithm_with_its_title() {
 #[test]
 fn describe_gives_section_example_and_listing() {
     let sections = [
-        "5.3.1", "6.1.1", "6.1.2", "6.2", "6.3", "6.4.1", "6.4.4", "6.4.5",
+        "5.2.2", "5.2.3", "5.2.3", "5.3.1", "5.3.2", "5.3.3", "5.4.1", "5.4.2", "5.5", "6.1.1",
+        "6.1.2", "6.2", "6.3", "6.4.1", "6.4.4", "6.4.5",
     ];
     for (id, section) in IDS.iter().zip(sections) {
         let description = json(&stepwise(&["describe", id]));
@@ -139,6 +148,87 @@ fn every_step_reports_a_prefix_of_the_final_output() {
             previous_len = pixels.len();
         }
         assert_eq!(previous_len, final_pixels.len());
+    }
+}
+
+/// The clippers decide once: before that their output is `null` (or a list of pieces growing to
+/// the final one), after it the final output.
+#[test]
+fn clipper_outputs_are_null_until_decided() {
+    let inputs = [
+        (
+            "clip.cohen_sutherland",
+            r#"{"window": [0, 0, 12, 8], "from": [-6, -2], "to": [14, 9]}"#,
+        ),
+        (
+            "clip.cyrus_beck",
+            r#"{"clip": [[2, 0], [9, 0], [12, 4], [9, 9], [3, 9], [0, 4]], "from": [-2, 1], "to": [13, 8]}"#,
+        ),
+        (
+            "clip.liang_barsky",
+            r#"{"window": [0, 0, 12, 8], "from": [-3, 6], "to": [3, 12]}"#,
+        ),
+        (
+            "clip.sutherland_hodgman",
+            r#"{"window": [-1, -1, 1, 1], "polygon": [[0.5, -1.5], [-2, -1.5], [-2, 2], [1.5, 2], [1.5, 0], [0.5, 0], [0.5, 1.5], [-1.5, 1.5], [-1.5, 0.5]]}"#,
+        ),
+        (
+            "clip.liang_barsky_polygon",
+            r#"{"window": [0, 0, 12, 8], "polygon": [[8, 5], [15, 6], [10, 11]]}"#,
+        ),
+        (
+            "clip.cohen_sutherland_3d",
+            r#"{"volume": "perspective", "zmin": -0.25, "from": [-1.5, 0.5, -1.2], "to": [0.5, -0.2, -0.1]}"#,
+        ),
+        (
+            "clip.liang_barsky_3d",
+            r#"{"volume": "parallel", "from": [-1.5, 0.5, -1.2], "to": [0.5, -0.2, 0.4]}"#,
+        ),
+        (
+            "clip.homogeneous",
+            r#"{"zmin": -0.5, "from": [1, 3, -4, 6], "to": [-1, -3, 4, -6]}"#,
+        ),
+    ];
+    for (id, input) in inputs {
+        let last = json(&stepwise(&["run", id, "--input", input]));
+        let total = last["total_steps"].as_u64().expect("a count");
+        let final_output = last["output"].clone();
+        assert!(
+            final_output
+                .as_object()
+                .is_some_and(|o| o.values().any(|v| !v.is_null())),
+            "{id}: {final_output}"
+        );
+        let mut decided = false;
+        for step in 0..=total {
+            let report = json(&stepwise(&[
+                "run",
+                id,
+                "--input",
+                input,
+                "--step",
+                &step.to_string(),
+            ]));
+            let output = &report["output"];
+            if *output == final_output {
+                decided = true;
+            } else {
+                assert!(!decided, "{id} step {step}: changed after deciding");
+                // Undecided: every field null, or a list growing towards the final one.
+                let undecided = output.as_object().is_some_and(|o| {
+                    o.iter().all(|(key, value)| {
+                        value.is_null()
+                            || value.as_array().is_some_and(|items| {
+                                final_output[key]
+                                    .as_array()
+                                    .is_some_and(|all| all.starts_with(items))
+                            })
+                    })
+                });
+                assert!(undecided, "{id} step {step}: {output}");
+            }
+        }
+        assert!(decided, "{id}");
     }
 }
 
@@ -236,6 +326,96 @@ fn circle_output_is_distinct_pixels() {
 
 /// Bad command lines and a word the message must contain.
 const BAD_INPUTS: &[(&[&str], &str)] = &[
+    (
+        &[
+            "run",
+            "clip.cohen_sutherland",
+            "--input",
+            r#"{"window": [0, 0, 0, 5], "from": [0, 0], "to": [1, 1]}"#,
+        ],
+        "empty or inverted",
+    ),
+    (
+        &[
+            "run",
+            "clip.liang_barsky",
+            "--input",
+            r#"{"window": [4, 0, 1, 5], "from": [0, 0], "to": [1, 1]}"#,
+        ],
+        "empty or inverted",
+    ),
+    (
+        &[
+            "run",
+            "clip.cyrus_beck",
+            "--input",
+            r#"{"clip": [[0, 0], [4, 2], [0, 4], [1, 2]], "from": [0, 0], "to": [1, 1]}"#,
+        ],
+        "`clip[3]`",
+    ),
+    (
+        &[
+            "run",
+            "clip.cyrus_beck",
+            "--input",
+            r#"{"clip": [[0, 0], [0, 4], [4, 4], [4, 0]], "from": [0, 0], "to": [1, 1]}"#,
+        ],
+        "clockwise",
+    ),
+    (
+        &[
+            "run",
+            "clip.sutherland_hodgman",
+            "--input",
+            r#"{"clip": [[0, 0], [4, 2], [0, 4], [1, 2]], "polygon": [[0, 0], [1, 0], [0, 1]]}"#,
+        ],
+        "`clip",
+    ),
+    (
+        &[
+            "run",
+            "clip.liang_barsky_polygon",
+            "--input",
+            r#"{"window": [0, 0, 4, 4], "polygon": [[0, 0], [1, 0]]}"#,
+        ],
+        "`polygon`",
+    ),
+    (
+        &[
+            "run",
+            "clip.cohen_sutherland",
+            "--input",
+            r#"{"window": [0, 0, 4, 4], "from": [NaN, 0], "to": [1, 1]}"#,
+        ],
+        "malformed JSON",
+    ),
+    (
+        &[
+            "run",
+            "clip.liang_barsky_3d",
+            "--input",
+            r#"{"volume": "perspective", "from": [0, 0, -0.5], "to": [1, 1, -0.5]}"#,
+        ],
+        "`zmin`",
+    ),
+    (
+        &[
+            "run",
+            "clip.cohen_sutherland_3d",
+            "--input",
+            r#"{"volume": "cube", "from": [0, 0, -0.5], "to": [1, 1, -0.5]}"#,
+        ],
+        "`volume`",
+    ),
+    (
+        &[
+            "run",
+            "clip.homogeneous",
+            "--input",
+            r#"{"zmin": -0.5, "from": [0, 0], "to": [1, 1, -0.5]}"#,
+        ],
+        "`from`",
+    ),
     (
         &["run", "line.dda", "--input", r#"{"from": [0, 0]}"#],
         "`to`",

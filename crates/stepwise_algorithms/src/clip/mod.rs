@@ -6,18 +6,14 @@
 //! validation, the rectangle and convex-polygon types, and the scene pieces every clipper draws (the
 //! window with its region codes, the parameter axis of the parametric clippers).
 
-// The polygon clippers use the rest of the shared pieces.
-#![allow(
-    dead_code,
-    reason = "shared pieces for the clippers being added one by one"
-)]
-
 pub mod cohen_sutherland;
 pub mod cohen_sutherland_3d;
 pub mod cyrus_beck;
 pub mod homogeneous;
 pub mod liang_barsky;
 pub mod liang_barsky_3d;
+pub mod liang_barsky_polygon;
+pub mod sutherland_hodgman;
 pub mod volume;
 
 use serde::{Deserialize, Serialize};
@@ -375,6 +371,11 @@ pub fn polygon_presets() -> Vec<(&'static str, PolygonClipInput)> {
     let window = Some([0.0, 0.0, 12.0, 8.0]);
     vec![
         (
+            "script example (5.3.2)",
+            sutherland_hodgman::script_example(),
+        ),
+        ("window enclosed", liang_barsky_polygon::enclosing_example()),
+        (
             "concave, splits in two",
             PolygonClipInput {
                 window,
@@ -405,21 +406,7 @@ pub fn polygon_presets() -> Vec<(&'static str, PolygonClipInput)> {
                 polygon: vec![[-3.0, -2.0], [15.0, -2.0], [15.0, 10.0], [-3.0, 10.0]],
             },
         ),
-        (
-            "convex clip polygon",
-            PolygonClipInput {
-                window: None,
-                clip: Some(cyrus_beck::presets::HEXAGON.to_vec()),
-                polygon: vec![
-                    [-2.0, 2.0],
-                    [6.0, -3.0],
-                    [14.0, 2.0],
-                    [14.0, 10.0],
-                    [6.0, 3.0],
-                    [-2.0, 10.0],
-                ],
-            },
-        ),
+        ("convex clip polygon", sutherland_hodgman::hexagon_example()),
     ]
 }
 
@@ -490,6 +477,64 @@ pub(crate) fn draw_regions(scene: &mut Scene, rect: &Rect) {
             Role::Guide,
         );
     }
+}
+
+/// The part of the line through `a` and `b` that crosses `view`, for drawing a clip edge or a
+/// polygon edge extended (`None` when `a = b` or the line misses the view).
+pub(crate) fn line_across(view: WorldRect, a: DVec2, b: DVec2) -> Option<(DVec2, DVec2)> {
+    let d = b - a;
+    let (mut low, mut high) = (f64::NEG_INFINITY, f64::INFINITY);
+    for (start, step, min, max) in [
+        (a.x, d.x, view.min.x, view.max.x),
+        (a.y, d.y, view.min.y, view.max.y),
+    ] {
+        if step == 0.0 {
+            if start < min || start > max {
+                return None;
+            }
+        } else {
+            let (t0, t1) = ((min - start) / step, (max - start) / step);
+            low = low.max(t0.min(t1));
+            high = high.min(t0.max(t1));
+        }
+    }
+    (low.is_finite() && high.is_finite() && low <= high).then(|| (a + d * low, a + d * high))
+}
+
+/// Rows a table shows at most: a projector shows no more.
+pub(crate) const MAX_TABLE_ROWS: usize = 64;
+
+/// The rows of a table of `total` rows made by `row`, cut to [`MAX_TABLE_ROWS`] around `highlight`
+/// (rows saying how many were left out stand in for the rest), with the highlight's index among
+/// the rows returned. Only the rows shown are formatted.
+pub(crate) fn windowed_rows(
+    total: usize,
+    highlight: Option<usize>,
+    columns: usize,
+    row: impl Fn(usize) -> Vec<String>,
+) -> (Vec<Vec<String>>, Option<usize>) {
+    let keep = MAX_TABLE_ROWS.min(total);
+    let first = highlight
+        .map_or(0, |h| h.saturating_sub(keep / 2))
+        .min(total - keep);
+    let gap = |count: usize, what: &str| {
+        let mut cells = vec![format!("... {count} {what}")];
+        cells.resize(columns.max(1), String::new());
+        cells
+    };
+    let mut rows = Vec::with_capacity(keep + 2);
+    if first > 0 {
+        rows.push(gap(first, "earlier"));
+    }
+    rows.extend((first..first + keep).map(row));
+    if first + keep < total {
+        rows.push(gap(total - first - keep, "more"));
+    }
+    let offset = usize::from(first > 0);
+    let shown = highlight
+        .filter(|h| (first..first + keep).contains(h))
+        .map(|h| h - first + offset);
+    (rows, shown)
 }
 
 /// A mark on the parameter axis.
@@ -588,19 +633,6 @@ pub(crate) fn parameter_axis(
     let bottom = baseline - row * 1.4;
     let view = scene.view;
     scene.view = WorldRect::from_corners(DVec2::new(view.min.x, view.min.y.min(bottom)), view.max);
-}
-
-/// The row of a parametric clipper's table for one edge: its name, the sign of N.D with the class it
-/// gives, and t.
-#[allow(dead_code, reason = "kept for the 3D clippers, which share it")]
-pub(crate) fn classify(n_dot_d: f64, num_value: f64) -> (&'static str, Option<f64>) {
-    if n_dot_d < 0.0 {
-        ("PE", Some(num_value / -n_dot_d))
-    } else if n_dot_d > 0.0 {
-        ("PL", Some(num_value / -n_dot_d))
-    } else {
-        ("parallel", None)
-    }
 }
 
 #[cfg(test)]
