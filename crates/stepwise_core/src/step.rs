@@ -67,11 +67,15 @@ impl std::fmt::Display for VarValue {
 
 /// Formats a real number compactly: integers without a fraction, others with up to four decimals.
 pub(crate) fn format_real(value: f64) -> String {
+    // -0 (from a product with a negative zero) reads as a different number; show 0.
+    let value = if value == 0.0 { 0.0 } else { value };
     if value.fract() == 0.0 && value.abs() < 1e15 {
         format!("{value:.0}")
     } else {
         let text = format!("{value:.4}");
-        text.trim_end_matches('0').trim_end_matches('.').to_owned()
+        let text = text.trim_end_matches('0').trim_end_matches('.');
+        // A tiny negative number rounds to "-0".
+        if text == "-0" { "0" } else { text }.to_owned()
     }
 }
 
