@@ -18,6 +18,7 @@
 //! ```
 
 pub mod clip;
+pub mod hidden;
 pub mod polygon;
 pub mod raster;
 

@@ -250,6 +250,11 @@ impl Draw<'_> {
         match shape {
             Shape::Grid { min, max } => self.grid(*min, *max),
             Shape::Cells { cells, role } => self.cells(cells, *role),
+            Shape::Shades {
+                cells,
+                values,
+                role,
+            } => self.shades(cells, values, *role),
             Shape::Segment {
                 from,
                 to,
@@ -334,6 +339,23 @@ impl Draw<'_> {
         self.painter.add(EguiShape::mesh(mesh));
         self.painter
             .add(EguiShape::closed_line(screen, self.stroke(role, 2.0)));
+    }
+
+    fn shades(&self, cells: &[[i64; 2]], values: &[f32], role: Role) {
+        let zoom = self.canvas.zoom;
+        let inset = if zoom >= 12.0 { 1.0 } else { 0.0 };
+        let half = (zoom / 2.0 - inset).max(0.5);
+        let cull = self.rect.expand(zoom);
+        for (&[x, y], value) in cells.iter().zip(values) {
+            let center = self.screen(DVec2::new(x as f64, y as f64));
+            if cull.contains(center) {
+                self.painter.rect_filled(
+                    Rect::from_center_size(center, Vec2::splat(half * 2.0)),
+                    0.0,
+                    color(self.palette.shade(role, *value)),
+                );
+            }
+        }
     }
 
     fn cells(&self, cells: &[[i64; 2]], role: Role) {

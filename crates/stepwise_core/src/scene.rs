@@ -30,6 +30,9 @@ pub enum Role {
     Guide,
     /// Plain text.
     Label,
+    /// The n-th of several objects told apart by colour (the polygons of a hidden-surface scene);
+    /// the eight colours repeat.
+    Series(u8),
 }
 
 /// An axis-aligned rectangle in world coordinates (y grows upwards).
@@ -151,6 +154,16 @@ pub enum Shape {
         /// Vertices in order.
         points: Vec<DVec2>,
         /// Its meaning.
+        role: Role,
+    },
+    /// Unit cells shaded from the background (value 0) to the role's colour (value 1): a depth
+    /// buffer, an intensity image.
+    Shades {
+        /// The cells' integer centres.
+        cells: Vec<[i64; 2]>,
+        /// One value in `[0, 1]` per cell.
+        values: Vec<f32>,
+        /// The colour at value 1.
         role: Role,
     },
     /// Text placed in the world.
@@ -551,6 +564,8 @@ pub struct Palette {
     pub guide: Rgba,
     /// Text.
     pub label: Rgba,
+    /// Colours of [`Role::Series`], distinct for the common colour-vision deficiencies.
+    pub series: [Rgba; 8],
 }
 
 impl Palette {
@@ -569,6 +584,17 @@ impl Palette {
         negative: [213, 94, 0, 255],
         guide: [120, 120, 130, 255],
         label: [25, 25, 30, 255],
+        // Okabe-Ito's colour-blind-safe set (with a grey), darkened a little for white paper.
+        series: [
+            [0, 114, 178, 255],
+            [213, 94, 0, 255],
+            [0, 158, 115, 255],
+            [204, 121, 167, 255],
+            [86, 180, 233, 255],
+            [230, 159, 0, 255],
+            [120, 120, 120, 255],
+            [180, 160, 0, 255],
+        ],
     };
 
     /// Light text on near-black, for dark rooms.
@@ -585,6 +611,17 @@ impl Palette {
         negative: [240, 128, 40, 255],
         guide: [150, 150, 160, 255],
         label: [235, 235, 240, 255],
+        // Okabe-Ito's colour-blind-safe set (with a grey), as is on dark backgrounds.
+        series: [
+            [86, 180, 233, 255],
+            [230, 159, 0, 255],
+            [0, 158, 115, 255],
+            [204, 121, 167, 255],
+            [0, 114, 178, 255],
+            [213, 94, 0, 255],
+            [170, 170, 170, 255],
+            [240, 228, 66, 255],
+        ],
     };
 
     /// High contrast on white, for projectors: black lines, saturated fills, darker grid.
@@ -601,6 +638,17 @@ impl Palette {
         negative: [200, 70, 0, 255],
         guide: [70, 70, 80, 255],
         label: [0, 0, 0, 255],
+        // Okabe-Ito's colour-blind-safe set (with a grey), darkened a little for white paper.
+        series: [
+            [0, 114, 178, 255],
+            [213, 94, 0, 255],
+            [0, 158, 115, 255],
+            [204, 121, 167, 255],
+            [86, 180, 233, 255],
+            [230, 159, 0, 255],
+            [120, 120, 120, 255],
+            [180, 160, 0, 255],
+        ],
     };
 
     /// High contrast on black, for dark rooms with a projector.
@@ -617,6 +665,17 @@ impl Palette {
         negative: [255, 140, 40, 255],
         guide: [200, 200, 210, 255],
         label: [255, 255, 255, 255],
+        // Okabe-Ito's colour-blind-safe set (with a grey), as is on dark backgrounds.
+        series: [
+            [86, 180, 233, 255],
+            [230, 159, 0, 255],
+            [0, 158, 115, 255],
+            [204, 121, 167, 255],
+            [0, 114, 178, 255],
+            [213, 94, 0, 255],
+            [170, 170, 170, 255],
+            [240, 228, 66, 255],
+        ],
     };
 
     /// The colour of a role.
@@ -633,7 +692,22 @@ impl Palette {
             Role::Negative => self.negative,
             Role::Guide => self.guide,
             Role::Label => self.label,
+            Role::Series(n) => self.series[n as usize % 8],
         }
+    }
+
+    /// The colour `value` of the way from the background to `role`'s colour (clamped to `[0, 1]`).
+    pub fn shade(&self, role: Role, value: f32) -> Rgba {
+        let value = value.clamp(0.0, 1.0);
+        let (from, to) = (self.background, self.color(role));
+        let mix =
+            |a: u8, b: u8| (f32::from(a) + (f32::from(b) - f32::from(a)) * value).round() as u8;
+        [
+            mix(from[0], to[0]),
+            mix(from[1], to[1]),
+            mix(from[2], to[2]),
+            255,
+        ]
     }
 }
 

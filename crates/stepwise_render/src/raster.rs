@@ -122,6 +122,11 @@ impl Canvas<'_> {
         match shape {
             Shape::Grid { min, max } => self.grid(*min, *max),
             Shape::Cells { cells, role } => self.cells(cells, *role),
+            Shape::Shades {
+                cells,
+                values,
+                role,
+            } => self.shades(cells, values, *role),
             Shape::Segment {
                 from,
                 to,
@@ -197,6 +202,20 @@ impl Canvas<'_> {
         let mut paint = paint(self.palette.color(role));
         paint.anti_alias = false;
         for &[x, y] in cells {
+            let (corner, side) = self.layout.cell_square(x, y);
+            if let Some(rect) =
+                Rect::from_xywh(corner.x as f32, corner.y as f32, side as f32, side as f32)
+            {
+                self.pixmap
+                    .fill_rect(rect, &paint, Transform::identity(), None);
+            }
+        }
+    }
+
+    fn shades(&mut self, cells: &[[i64; 2]], values: &[f32], role: Role) {
+        for (&[x, y], value) in cells.iter().zip(values) {
+            let mut paint = paint(self.palette.shade(role, *value));
+            paint.anti_alias = false;
             let (corner, side) = self.layout.cell_square(x, y);
             if let Some(rect) =
                 Rect::from_xywh(corner.x as f32, corner.y as f32, side as f32, side as f32)

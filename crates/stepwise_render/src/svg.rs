@@ -72,6 +72,11 @@ impl SvgWriter<'_> {
         match shape {
             Shape::Grid { min, max } => self.grid(*min, *max),
             Shape::Cells { cells, role } => self.cells(cells, *role),
+            Shape::Shades {
+                cells,
+                values,
+                role,
+            } => self.shades(cells, values, *role),
             Shape::Segment {
                 from,
                 to,
@@ -207,6 +212,19 @@ impl SvgWriter<'_> {
             );
         }
         self.out.push_str("</g>\n");
+    }
+
+    fn shades(&mut self, cells: &[[i64; 2]], values: &[f32], role: Role) {
+        for (&[x, y], value) in cells.iter().zip(values) {
+            let (corner, side) = self.layout.cell_square(x, y);
+            let _ = writeln!(
+                self.out,
+                r#"<rect x="{:.2}" y="{:.2}" width="{side:.2}" height="{side:.2}" fill="{}"/>"#,
+                corner.x,
+                corner.y,
+                css(self.palette.shade(role, *value))
+            );
+        }
     }
 
     fn line(&mut self, from: DVec2, to: DVec2, role: Role, width: f64, dashed: bool) {
