@@ -18,6 +18,7 @@
 //! ```
 
 pub mod clip;
+pub mod color;
 pub mod polygon;
 pub mod raster;
 
