@@ -255,6 +255,7 @@ impl Draw<'_> {
                 values,
                 role,
             } => self.shades(cells, values, *role),
+            Shape::Swatches { cells, colors } => self.swatches(cells, colors),
             Shape::Segment {
                 from,
                 to,
@@ -342,17 +343,25 @@ impl Draw<'_> {
     }
 
     fn shades(&self, cells: &[[i64; 2]], values: &[f32], role: Role) {
+        let colors: Vec<Rgba> = values
+            .iter()
+            .map(|value| self.palette.shade(role, *value))
+            .collect();
+        self.swatches(cells, &colors);
+    }
+
+    fn swatches(&self, cells: &[[i64; 2]], colors: &[Rgba]) {
         let zoom = self.canvas.zoom;
-        let inset = if zoom >= 12.0 { 1.0 } else { 0.0 };
-        let half = (zoom / 2.0 - inset).max(0.5);
+        // No gaps: swatches form a continuous image (a chart, a buffer).
+        let half = (zoom / 2.0).max(0.5);
         let cull = self.rect.expand(zoom);
-        for (&[x, y], value) in cells.iter().zip(values) {
+        for (&[x, y], rgba) in cells.iter().zip(colors) {
             let center = self.screen(DVec2::new(x as f64, y as f64));
             if cull.contains(center) {
                 self.painter.rect_filled(
                     Rect::from_center_size(center, Vec2::splat(half * 2.0)),
                     0.0,
-                    color(self.palette.shade(role, *value)),
+                    color(*rgba),
                 );
             }
         }

@@ -166,6 +166,14 @@ pub enum Shape {
         /// The colour at value 1.
         role: Role,
     },
+    /// Unit cells in true colours (a chromaticity chart, a colour swatch): drawn as given, not
+    /// themed, since the colour is the content.
+    Swatches {
+        /// The cells' integer centres.
+        cells: Vec<[i64; 2]>,
+        /// One sRGB colour per cell.
+        colors: Vec<Rgba>,
+    },
     /// Text placed in the world.
     Text {
         /// Position.

@@ -127,6 +127,7 @@ impl Canvas<'_> {
                 values,
                 role,
             } => self.shades(cells, values, *role),
+            Shape::Swatches { cells, colors } => self.swatches(cells, colors),
             Shape::Segment {
                 from,
                 to,
@@ -213,8 +214,16 @@ impl Canvas<'_> {
     }
 
     fn shades(&mut self, cells: &[[i64; 2]], values: &[f32], role: Role) {
-        for (&[x, y], value) in cells.iter().zip(values) {
-            let mut paint = paint(self.palette.shade(role, *value));
+        let colors: Vec<Rgba> = values
+            .iter()
+            .map(|value| self.palette.shade(role, *value))
+            .collect();
+        self.swatches(cells, &colors);
+    }
+
+    fn swatches(&mut self, cells: &[[i64; 2]], colors: &[Rgba]) {
+        for (&[x, y], rgba) in cells.iter().zip(colors) {
+            let mut paint = paint(*rgba);
             paint.anti_alias = false;
             let (corner, side) = self.layout.cell_square(x, y);
             if let Some(rect) =

@@ -77,6 +77,7 @@ impl SvgWriter<'_> {
                 values,
                 role,
             } => self.shades(cells, values, *role),
+            Shape::Swatches { cells, colors } => self.swatches(cells, colors),
             Shape::Segment {
                 from,
                 to,
@@ -215,14 +216,22 @@ impl SvgWriter<'_> {
     }
 
     fn shades(&mut self, cells: &[[i64; 2]], values: &[f32], role: Role) {
-        for (&[x, y], value) in cells.iter().zip(values) {
+        let colors: Vec<Rgba> = values
+            .iter()
+            .map(|value| self.palette.shade(role, *value))
+            .collect();
+        self.swatches(cells, &colors);
+    }
+
+    fn swatches(&mut self, cells: &[[i64; 2]], colors: &[Rgba]) {
+        for (&[x, y], rgba) in cells.iter().zip(colors) {
             let (corner, side) = self.layout.cell_square(x, y);
             let _ = writeln!(
                 self.out,
                 r#"<rect x="{:.2}" y="{:.2}" width="{side:.2}" height="{side:.2}" fill="{}"/>"#,
                 corner.x,
                 corner.y,
-                css(self.palette.shade(role, *value))
+                css(*rgba)
             );
         }
     }
