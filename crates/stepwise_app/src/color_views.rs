@@ -1,0 +1,278 @@
+//! Input editors for the colour algorithms (script chapter 2): colours as sliders with presets,
+//! tristimulus values, and monitor primaries dragged on the chromaticity chart.
+
+use egui::Ui;
+use stepwise_algorithms::color::calibration::{CalibrationInput, Primaries};
+use stepwise_algorithms::color::hsv_to_rgb::HsvInput;
+use stepwise_algorithms::color::{CHART_SCALE, Formula, RgbInput, XyzInput};
+use stepwise_core::DVec2;
+
+use crate::link::{Link, reals_param, reals_value};
+use crate::views::{EditableInput, Handle};
+
+fn triple(link: &Link, key: &str) -> Result<[f64; 3], String> {
+    let v = reals_param(link, key, 3)?;
+    Ok([v[0], v[1], v[2]])
+}
+
+fn pair(link: &Link, key: &str) -> Result<[f64; 2], String> {
+    let v = reals_param(link, key, 2)?;
+    Ok([v[0], v[1]])
+}
+
+/// A slider from 0 to 1 with its name.
+fn unit_ui(ui: &mut Ui, label: &str, value: &mut f64) -> bool {
+    ui.label(label);
+    let changed = ui
+        .add(egui::Slider::new(value, 0.0..=1.0).max_decimals(3))
+        .changed();
+    ui.end_row();
+    changed
+}
+
+impl EditableInput for RgbInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        vec![("rgb".to_owned(), reals_value(&self.rgb))]
+    }
+
+    fn from_link(link: &Link) -> Result<Self, String> {
+        Ok(Self {
+            rgb: triple(link, "rgb")?,
+        })
+    }
+
+    fn handles(&self) -> Vec<Handle> {
+        Vec::new()
+    }
+
+    fn drag(&mut self, _index: usize, _world: DVec2) {}
+
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
+        let mut changed = false;
+        ui.horizontal_wrapped(|ui| {
+            ui.label("presets");
+            for (name, rgb) in stepwise_algorithms::color::presets::ALL {
+                if ui.button(name).clicked() {
+                    self.rgb = rgb;
+                    changed = true;
+                }
+            }
+        });
+        egui::Grid::new("rgb_input").show(ui, |ui| {
+            for (value, name) in self.rgb.iter_mut().zip(["red r", "green g", "blue b"]) {
+                changed |= unit_ui(ui, name, value);
+            }
+        });
+        changed
+    }
+}
+
+impl EditableInput for HsvInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        vec![("hsv".to_owned(), reals_value(&self.hsv))]
+    }
+
+    fn from_link(link: &Link) -> Result<Self, String> {
+        Ok(Self {
+            hsv: triple(link, "hsv")?,
+        })
+    }
+
+    fn handles(&self) -> Vec<Handle> {
+        Vec::new()
+    }
+
+    fn drag(&mut self, _index: usize, _world: DVec2) {}
+
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
+        let mut changed = false;
+        egui::Grid::new("hsv_input").show(ui, |ui| {
+            ui.label("hue h (degrees, -1 undefined)");
+            changed |= ui
+                .add(egui::Slider::new(&mut self.hsv[0], -1.0..=360.0).max_decimals(2))
+                .changed();
+            ui.end_row();
+            let [_, s, v] = &mut self.hsv;
+            changed |= unit_ui(ui, "saturation s", s);
+            changed |= unit_ui(ui, "value v", v);
+        });
+        // The script's rule: no hue without saturation and none missing with it.
+        if self.hsv[1] == 0.0 && self.hsv[0] != -1.0 {
+            ui.label("s = 0 needs h = -1 (undefined)");
+        }
+        changed
+    }
+}
+
+impl EditableInput for XyzInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        vec![
+            ("xyz".to_owned(), reals_value(&self.xyz)),
+            ("white".to_owned(), reals_value(&self.white)),
+            ("formula".to_owned(), self.formula.name().to_owned()),
+        ]
+    }
+
+    fn from_link(link: &Link) -> Result<Self, String> {
+        let formula = match link.param("formula").unwrap_or("cie1976") {
+            "lecture" => Formula::Lecture,
+            "cie1976" => Formula::Cie1976,
+            other => return Err(format!("unknown formula `{other}` (lecture or cie1976)")),
+        };
+        Ok(Self {
+            xyz: triple(link, "xyz")?,
+            white: triple(link, "white")?,
+            formula,
+        })
+    }
+
+    fn handles(&self) -> Vec<Handle> {
+        Vec::new()
+    }
+
+    fn drag(&mut self, _index: usize, _world: DVec2) {}
+
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
+        let mut changed = false;
+        egui::Grid::new("xyz_input").show(ui, |ui| {
+            for (label, values) in [("colour X Y Z", &mut self.xyz), ("white Xw Yw Zw", &mut self.white)] {
+                ui.label(label);
+                ui.horizontal(|ui| {
+                    for value in values.iter_mut() {
+                        changed |= ui
+                            .add(
+                                egui::DragValue::new(value)
+                                    .speed(0.5)
+                                    .range(0.0..=1000.0)
+                                    .max_decimals(3),
+                            )
+                            .changed();
+                    }
+                });
+                ui.end_row();
+            }
+            ui.label("formula");
+            ui.horizontal(|ui| {
+                for (formula, text) in [
+                    (Formula::Lecture, "lecture: 25 (100 Y/Yw)^(1/3) - 16"),
+                    (Formula::Cie1976, "CIE 1976 (linear toe)"),
+                ] {
+                    changed |= ui
+                        .selectable_value(&mut self.formula, formula, text)
+                        .changed();
+                }
+            });
+            ui.end_row();
+        });
+        changed
+    }
+}
+
+/// A chromaticity in the chart's world coordinates.
+fn chart_at(xy: [f64; 2]) -> DVec2 {
+    DVec2::new(xy[0], xy[1]) * CHART_SCALE
+}
+
+/// A world point on the chart as a chromaticity, kept inside the chart's square.
+fn chart_xy(world: DVec2) -> [f64; 2] {
+    let xy = world / CHART_SCALE;
+    let snap = |v: f64| ((v * 1000.0).round() / 1000.0).clamp(0.001, 0.9);
+    [snap(xy.x), snap(xy.y)]
+}
+
+impl EditableInput for CalibrationInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        vec![
+            ("r".to_owned(), reals_value(&self.primaries.r)),
+            ("g".to_owned(), reals_value(&self.primaries.g)),
+            ("b".to_owned(), reals_value(&self.primaries.b)),
+            ("w".to_owned(), reals_value(&self.white)),
+        ]
+    }
+
+    fn from_link(link: &Link) -> Result<Self, String> {
+        Ok(Self {
+            primaries: Primaries {
+                r: pair(link, "r")?,
+                g: pair(link, "g")?,
+                b: pair(link, "b")?,
+            },
+            white: pair(link, "w")?,
+        })
+    }
+
+    fn handles(&self) -> Vec<Handle> {
+        vec![
+            Handle {
+                name: "R",
+                at: chart_at(self.primaries.r),
+            },
+            Handle {
+                name: "G",
+                at: chart_at(self.primaries.g),
+            },
+            Handle {
+                name: "B",
+                at: chart_at(self.primaries.b),
+            },
+            Handle {
+                name: "white",
+                at: chart_at(self.white),
+            },
+        ]
+    }
+
+    fn drag(&mut self, index: usize, world: DVec2) {
+        let xy = chart_xy(world);
+        match index {
+            0 => self.primaries.r = xy,
+            1 => self.primaries.g = xy,
+            2 => self.primaries.b = xy,
+            3 => self.white = xy,
+            _ => {}
+        }
+    }
+
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
+        use stepwise_algorithms::color::calibration::presets;
+        let mut changed = false;
+        ui.horizontal_wrapped(|ui| {
+            ui.label("presets");
+            for (name, input) in [
+                ("sRGB, D65", presets::srgb()),
+                ("NTSC, C", presets::ntsc()),
+                ("short persistence", presets::short_persistence()),
+                ("long persistence", presets::long_persistence()),
+            ] {
+                if ui.button(name).clicked() {
+                    *self = input;
+                    changed = true;
+                }
+            }
+        });
+        egui::Grid::new("calibration_input").show(ui, |ui| {
+            for (label, xy) in [
+                ("red (x, y)", &mut self.primaries.r),
+                ("green (x, y)", &mut self.primaries.g),
+                ("blue (x, y)", &mut self.primaries.b),
+                ("white (x, y)", &mut self.white),
+            ] {
+                ui.label(label);
+                ui.horizontal(|ui| {
+                    for value in xy.iter_mut() {
+                        changed |= ui
+                            .add(
+                                egui::DragValue::new(value)
+                                    .speed(0.002)
+                                    .range(0.0..=1.0)
+                                    .max_decimals(4),
+                            )
+                            .changed();
+                    }
+                });
+                ui.end_row();
+            }
+        });
+        changed
+    }
+}
