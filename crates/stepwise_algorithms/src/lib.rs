@@ -28,6 +28,14 @@ use stepwise_core::{Algorithm, Registered};
 /// Every algorithm, in the order of the lecture script.
 pub fn registry() -> Vec<Box<dyn Algorithm>> {
     vec![
+        Registered::<color::cie_chart::CieChart>::boxed(),
+        Registered::<color::calibration::Calibration>::boxed(),
+        Registered::<color::rgb_to_cmy::RgbToCmy>::boxed(),
+        Registered::<color::rgb_to_hsv::RgbToHsv>::boxed(),
+        Registered::<color::hsv_to_rgb::HsvToRgb>::boxed(),
+        Registered::<color::rgb_to_yiq::RgbToYiq>::boxed(),
+        Registered::<color::xyz_to_lab::XyzToLab>::boxed(),
+        Registered::<color::xyz_to_luv::XyzToLuv>::boxed(),
         Registered::<clip::cohen_sutherland::CohenSutherland>::boxed(),
         Registered::<clip::cyrus_beck::CyrusBeck>::boxed(),
         Registered::<clip::liang_barsky::LiangBarsky>::boxed(),

@@ -97,7 +97,7 @@ impl EditableInput for HsvInput {
             changed |= unit_ui(ui, "value v", v);
         });
         // The script's rule: no hue without saturation and none missing with it.
-        if self.hsv[1] == 0.0 && self.hsv[0] != -1.0 {
+        if self.hsv[1] == 0.0 && self.hsv[0] >= 0.0 {
             ui.label("s = 0 needs h = -1 (undefined)");
         }
         changed
@@ -135,7 +135,10 @@ impl EditableInput for XyzInput {
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         let mut changed = false;
         egui::Grid::new("xyz_input").show(ui, |ui| {
-            for (label, values) in [("colour X Y Z", &mut self.xyz), ("white Xw Yw Zw", &mut self.white)] {
+            for (label, values) in [
+                ("colour X Y Z", &mut self.xyz),
+                ("white Xw Yw Zw", &mut self.white),
+            ] {
                 ui.label(label);
                 ui.horizontal(|ui| {
                     for value in values.iter_mut() {
@@ -274,5 +277,26 @@ impl EditableInput for CalibrationInput {
             }
         });
         changed
+    }
+}
+
+impl EditableInput for stepwise_algorithms::color::cie_chart::ChartInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        Vec::new()
+    }
+
+    fn from_link(_link: &Link) -> Result<Self, String> {
+        Ok(Self::default())
+    }
+
+    fn handles(&self) -> Vec<Handle> {
+        Vec::new()
+    }
+
+    fn drag(&mut self, _index: usize, _world: DVec2) {}
+
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
+        ui.label("The chart is built from the CIE 1931 tables; it needs no input.");
+        false
     }
 }

@@ -4,6 +4,7 @@
 mod app;
 mod canvas;
 pub mod clip_views;
+pub mod color_views;
 pub mod export;
 pub mod link;
 mod platform;

@@ -11,6 +11,10 @@ use stepwise_algorithms::clip::{
     liang_barsky_3d::LiangBarsky3d, liang_barsky_polygon::LiangBarskyPolygon,
     sutherland_hodgman::SutherlandHodgman,
 };
+use stepwise_algorithms::color::{
+    calibration::Calibration, cie_chart::CieChart, hsv_to_rgb::HsvToRgb, rgb_to_cmy::RgbToCmy,
+    rgb_to_hsv::RgbToHsv, rgb_to_yiq::RgbToYiq, xyz_to_lab::XyzToLab, xyz_to_luv::XyzToLuv,
+};
 use stepwise_algorithms::polygon::{
     PolygonInput, convexity::Convexity, left_edge_scan::LeftEdgeScan, parity_fill::ParityFill,
     presets, scanline::PolygonScanline,
@@ -172,6 +176,14 @@ where
 /// Every view, in the order of the script.
 pub fn registry() -> Vec<Box<dyn View>> {
     vec![
+        AlgorithmView::<CieChart>::boxed(),
+        AlgorithmView::<Calibration>::boxed(),
+        AlgorithmView::<RgbToCmy>::boxed(),
+        AlgorithmView::<RgbToHsv>::boxed(),
+        AlgorithmView::<HsvToRgb>::boxed(),
+        AlgorithmView::<RgbToYiq>::boxed(),
+        AlgorithmView::<XyzToLab>::boxed(),
+        AlgorithmView::<XyzToLuv>::boxed(),
         AlgorithmView::<CohenSutherland>::boxed(),
         AlgorithmView::<CyrusBeck>::boxed(),
         AlgorithmView::<LiangBarsky>::boxed(),

@@ -58,28 +58,32 @@ fn every_view_opens_steps_and_steps_back() {
         let mut harness = harness(Some(&format!("#{id}")));
         assert_eq!(harness.state().selected_id(), id);
         assert_eq!(harness.state().notice(), None, "{id}");
-        for _ in 0..5 {
+        // Five steps forward and two back, or as many as a short run has.
+        let forward = harness.state().total_steps().min(5);
+        assert!(forward >= 3, "{id}: a run of at least three steps");
+        let back = forward - 2;
+        for _ in 0..forward {
             harness.get_by_label("Step").click();
             harness.run();
         }
-        assert_eq!(harness.state().step_index(), 5, "{id}");
-        assert!(shows_counter(&harness, 5), "{id}: counter");
+        assert_eq!(harness.state().step_index(), forward, "{id}");
+        assert!(shows_counter(&harness, forward), "{id}: counter");
         assert!(shows_highlighted_line(&harness), "{id}: highlighted line");
         assert_eq!(
             harness.state().highlighted_line(),
-            executed_line(id, 5),
-            "{id}: at step 5"
+            executed_line(id, forward),
+            "{id}: at step {forward}"
         );
         for _ in 0..2 {
             harness.get_by_label("Step back").click();
             harness.run();
         }
-        assert_eq!(harness.state().step_index(), 3, "{id}");
-        assert!(shows_counter(&harness, 3), "{id}: counter");
+        assert_eq!(harness.state().step_index(), back, "{id}");
+        assert!(shows_counter(&harness, back), "{id}: counter");
         assert!(shows_highlighted_line(&harness), "{id}: highlighted line");
         assert_eq!(
             harness.state().highlighted_line(),
-            executed_line(id, 3),
+            executed_line(id, back),
             "{id}: the highlight follows the step"
         );
     }

@@ -21,7 +21,15 @@ fn json(output: &Output) -> Value {
     serde_json::from_slice(&output.stdout).expect("stdout is JSON")
 }
 
-const IDS: [&str; 16] = [
+const IDS: [&str; 24] = [
+    "color.cie_chart",
+    "color.calibration",
+    "color.rgb_to_cmy",
+    "color.rgb_to_hsv",
+    "color.hsv_to_rgb",
+    "color.rgb_to_yiq",
+    "color.xyz_to_lab",
+    "color.xyz_to_luv",
     "clip.cohen_sutherland",
     "clip.cyrus_beck",
     "clip.liang_barsky",
@@ -59,8 +67,9 @@ fn list_shows_every_algorithm_with_its_title() {
 #[test]
 fn describe_gives_section_example_and_listing() {
     let sections = [
-        "5.2.2", "5.2.3", "5.2.3", "5.3.1", "5.3.2", "5.3.3", "5.4.1", "5.4.2", "5.5", "6.1.1",
-        "6.1.2", "6.2", "6.3", "6.4.1", "6.4.4", "6.4.5",
+        "2.4.2", "2.4.4", "2.5.2", "2.5.3", "2.5.3", "2.5.4", "2.5.5", "2.5.5", "5.2.2", "5.2.3",
+        "5.2.3", "5.3.1", "5.3.2", "5.3.3", "5.4.1", "5.4.2", "5.5", "6.1.1", "6.1.2", "6.2",
+        "6.3", "6.4.1", "6.4.4", "6.4.5",
     ];
     for (id, section) in IDS.iter().zip(sections) {
         let description = json(&stepwise(&["describe", id]));
@@ -232,6 +241,68 @@ fn clipper_outputs_are_null_until_decided() {
     }
 }
 
+/// The colour conversions' JSON formats, end to end.
+#[test]
+fn colour_conversions_speak_the_documented_formats() {
+    let output =
+        |id: &str, input: &str| json(&stepwise(&["run", id, "--input", input]))["output"].clone();
+    let hsv = output("color.rgb_to_hsv", r#"{"rgb": [1, 0.5, 0]}"#);
+    assert_eq!(hsv["hsv"], serde_json::json!([30.0, 1.0, 1.0]));
+    let grey = output("color.rgb_to_hsv", r#"{"rgb": [0.5, 0.5, 0.5]}"#);
+    assert_eq!(grey["hsv"][0], -1.0, "undefined hue");
+    let rgb = output("color.hsv_to_rgb", r#"{"hsv": [30, 1, 1]}"#);
+    assert_eq!(rgb["rgb"], serde_json::json!([1.0, 0.5, 0.0]));
+    let cmy = output("color.rgb_to_cmy", r#"{"rgb": [1, 0.5, 0]}"#);
+    assert_eq!(cmy["cmy"], serde_json::json!([0.0, 0.5, 1.0]));
+    let yiq = output("color.rgb_to_yiq", r#"{"rgb": [1, 1, 1]}"#);
+    assert!(
+        (yiq["yiq"][0].as_f64().expect("Y") - 1.0).abs() < 1e-3,
+        "{yiq}"
+    );
+    let lab = output(
+        "color.xyz_to_lab",
+        r#"{"xyz": [95.047, 100, 108.883], "white": [95.047, 100, 108.883], "formula": "cie1976"}"#,
+    );
+    assert!(
+        (lab["lab"][0].as_f64().expect("L") - 100.0).abs() < 1e-9,
+        "{lab}"
+    );
+    let luv = output(
+        "color.xyz_to_luv",
+        r#"{"xyz": [0, 0, 0], "white": [95.047, 100, 108.883], "formula": "cie1976"}"#,
+    );
+    assert_eq!(luv["luv"][0], 0.0, "{luv}");
+    let srgb = output(
+        "color.calibration",
+        r#"{"primaries": {"r": [0.64, 0.33], "g": [0.30, 0.60], "b": [0.15, 0.06]}, "white": [0.3127, 0.3290]}"#,
+    );
+    let m = &srgb["rgb_to_xyz"];
+    assert!(
+        (m[0][0].as_f64().expect("m00") - 0.4124).abs() < 1e-3,
+        "{m}"
+    );
+    assert!(
+        (m[1][1].as_f64().expect("m11") - 0.7152).abs() < 1e-3,
+        "{m}"
+    );
+    let chart = output("color.cie_chart", "{}");
+    assert!(
+        chart["spectral_locus"]
+            .as_array()
+            .is_some_and(|l| l.len() >= 81)
+    );
+    assert!(chart["white_points"]["D65"].is_array());
+    let temperatures: Vec<f64> = chart["planckian_locus"]
+        .as_array()
+        .expect("locus")
+        .iter()
+        .filter_map(|row| row[0].as_f64())
+        .collect();
+    for t in [2000.0, 2856.0, 4000.0, 6500.0, 10000.0] {
+        assert!(temperatures.contains(&t), "{t} K missing");
+    }
+}
+
 #[test]
 fn events_describe_each_step_up_to_the_reported_one() {
     let report = json(&stepwise(&[
@@ -326,6 +397,42 @@ fn circle_output_is_distinct_pixels() {
 
 /// Bad command lines and a word the message must contain.
 const BAD_INPUTS: &[(&[&str], &str)] = &[
+    (
+        &[
+            "run",
+            "color.rgb_to_hsv",
+            "--input",
+            r#"{"rgb": [0.5, 1.2, 0]}"#,
+        ],
+        "`rgb[1]`",
+    ),
+    (
+        &[
+            "run",
+            "color.rgb_to_yiq",
+            "--input",
+            r#"{"rgb": [0.5, -0.1, 0]}"#,
+        ],
+        "`rgb[1]`",
+    ),
+    (
+        &[
+            "run",
+            "color.hsv_to_rgb",
+            "--input",
+            r#"{"hsv": [120, 0, 0.5]}"#,
+        ],
+        "`hsv[0]`",
+    ),
+    (
+        &[
+            "run",
+            "color.xyz_to_lab",
+            "--input",
+            r#"{"xyz": [40, 30, 20], "white": [95.05, 100, 108.9]}"#,
+        ],
+        "`formula`",
+    ),
     (
         &[
             "run",
