@@ -182,7 +182,8 @@ impl StepwiseApp {
     /// Opens a share link. A bad link leaves a short message and the default view.
     pub fn open_link(&mut self, hash: &str) {
         match self.try_open_link(hash) {
-            Ok(()) => {}
+            Ok(None) => {}
+            Ok(Some(notice)) => self.notice = Some(notice),
             Err(message) => {
                 self.notice = Some(format!(
                     "Could not open the link: {message}. Showing the default view."
@@ -198,9 +199,10 @@ impl StepwiseApp {
         self.canvas.orbit = None;
     }
 
-    fn try_open_link(&mut self, hash: &str) -> Result<(), String> {
+    /// Opens a link; a link whose step lies past the end opens at the last step, with a notice.
+    fn try_open_link(&mut self, hash: &str) -> Result<Option<String>, String> {
         let Some(link) = Link::parse(hash)? else {
-            return Ok(());
+            return Ok(None);
         };
         let index = self
             .views
@@ -214,13 +216,13 @@ impl StepwiseApp {
             let step = link.step.unwrap_or(0);
             if step > total {
                 run.seek(total);
-                return Err(format!(
-                    "step {step} is past the end ({total}); showing the last step"
-                ));
+                return Ok(Some(format!(
+                    "The link's step {step} is past the end of this run ({total}); showing the last step."
+                )));
             }
             run.seek(step);
         }
-        Ok(())
+        Ok(None)
     }
 
     /// Exports the current state as from the export window's Save button, with its settings (a GIF

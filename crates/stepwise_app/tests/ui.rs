@@ -365,3 +365,18 @@ fn scenes_in_space_turn_by_dragging_and_stay_turned_while_stepping() {
         );
     }
 }
+
+#[test]
+fn a_step_past_the_end_opens_the_last_step_of_that_algorithm() {
+    let harness = harness(Some("#clip.cohen_sutherland?step=100000"));
+    assert_eq!(harness.state().selected_id(), "clip.cohen_sutherland");
+    assert_eq!(harness.state().step_index(), harness.state().total_steps());
+    assert!(
+        harness
+            .state()
+            .notice()
+            .is_some_and(|n| n.contains("past the end")),
+        "{:?}",
+        harness.state().notice()
+    );
+}
