@@ -6,6 +6,7 @@ mod canvas;
 pub mod clip_views;
 pub mod color_views;
 pub mod export;
+pub mod hidden_views;
 pub mod link;
 mod platform;
 mod settings;

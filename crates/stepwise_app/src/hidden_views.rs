@@ -1,0 +1,212 @@
+//! Input editors for the hidden-surface algorithms (script chapter 7): the image size and the
+//! polygons as text, one polygon per line.
+
+use egui::Ui;
+use stepwise_algorithms::hidden::{MAX_BUFFER_SIDE, PolygonSpec, SceneInput};
+use stepwise_core::DVec2;
+
+use crate::link::{Link, parse_reals, reals_param, reals_value};
+use crate::views::{EditableInput, Handle};
+
+/// Polygons as text: one polygon per line (or separated by `|` in links), vertices `x,y,z`
+/// separated by `;`.
+pub fn polygons_text(polygons: &[PolygonSpec], separator: &str) -> String {
+    polygons
+        .iter()
+        .map(|polygon| {
+            polygon
+                .vertices
+                .iter()
+                .map(|v| reals_value(v))
+                .collect::<Vec<_>>()
+                .join(";")
+        })
+        .collect::<Vec<_>>()
+        .join(separator)
+}
+
+/// Reads polygons written by [`polygons_text`] (lines or `|` both separate polygons).
+pub fn parse_polygons(text: &str) -> Result<Vec<PolygonSpec>, String> {
+    text.split(['\n', '|'])
+        .map(str::trim)
+        .filter(|line| !line.is_empty())
+        .enumerate()
+        .map(|(index, line)| {
+            let vertices = line
+                .split(';')
+                .map(str::trim)
+                .filter(|v| !v.is_empty())
+                .map(|vertex| {
+                    parse_reals(vertex, 3)
+                        .map(|v| [v[0], v[1], v[2]])
+                        .ok_or_else(|| {
+                            format!("polygon {index}: vertex `{vertex}` is not three numbers x,y,z")
+                        })
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            Ok(PolygonSpec { vertices })
+        })
+        .collect()
+}
+
+/// Link parameters shared by every scene input: `w`, `h`, `p` (polygons) and `viewer`.
+pub fn scene_params(
+    width: u32,
+    height: u32,
+    polygons: &[PolygonSpec],
+    viewer: Option<&[f64; 3]>,
+) -> Vec<(String, String)> {
+    let mut params = vec![
+        ("w".to_owned(), width.to_string()),
+        ("h".to_owned(), height.to_string()),
+        ("p".to_owned(), polygons_text(polygons, "|")),
+    ];
+    if let Some(viewer) = viewer {
+        params.push(("viewer".to_owned(), reals_value(viewer)));
+    }
+    params
+}
+
+/// The scene fields of a link.
+#[allow(
+    clippy::type_complexity,
+    reason = "the four fields every scene input shares, read once for all of them"
+)]
+pub fn scene_from_link(
+    link: &Link,
+) -> Result<(u32, u32, Vec<PolygonSpec>, Option<[f64; 3]>), String> {
+    let size = |key: &str| {
+        link.param(key)
+            .ok_or_else(|| format!("the link lacks `{key}`"))?
+            .parse::<u32>()
+            .map_err(|_| format!("`{key}` is not a whole number"))
+    };
+    let polygons = parse_polygons(link.param("p").ok_or("the link lacks `p` (the polygons)")?)?;
+    let viewer = if link.param("viewer").is_some() {
+        let v = reals_param(link, "viewer", 3)?;
+        Some([v[0], v[1], v[2]])
+    } else {
+        None
+    };
+    Ok((size("w")?, size("h")?, polygons, viewer))
+}
+
+/// The image size and the polygon text editor; returns whether anything changed. The text is kept
+/// while it does not parse, with the reason shown, so typing never loses work.
+pub fn scene_fields_ui(
+    ui: &mut Ui,
+    width: &mut u32,
+    height: &mut u32,
+    polygons: &mut Vec<PolygonSpec>,
+) -> bool {
+    let mut changed = false;
+    egui::Grid::new("scene_size").show(ui, |ui| {
+        ui.label("image");
+        ui.horizontal(|ui| {
+            changed |= ui
+                .add(
+                    egui::DragValue::new(width)
+                        .range(1..=MAX_BUFFER_SIDE)
+                        .prefix("W "),
+                )
+                .changed();
+            changed |= ui
+                .add(
+                    egui::DragValue::new(height)
+                        .range(1..=MAX_BUFFER_SIDE)
+                        .prefix("H "),
+                )
+                .changed();
+        });
+        ui.end_row();
+    });
+    ui.label("polygons, one per line: x,y,z; x,y,z; ...");
+    let id = ui.id().with("polygons_text");
+    let current = polygons_text(polygons, "\n");
+    let mut text = ui.data_mut(|d| {
+        d.get_temp::<(String, String)>(id)
+            .filter(|(shown_for, _)| *shown_for == current)
+            .map_or_else(|| current.clone(), |(_, text)| text)
+    });
+    let response = ui.add(
+        egui::TextEdit::multiline(&mut text)
+            .code_editor()
+            .desired_rows(4)
+            .desired_width(f32::INFINITY),
+    );
+    if response.changed() {
+        match parse_polygons(&text) {
+            Ok(parsed) if !parsed.is_empty() => {
+                *polygons = parsed;
+                changed = true;
+            }
+            Ok(_) => {}
+            Err(message) => {
+                ui.colored_label(ui.visuals().warn_fg_color, message);
+            }
+        }
+    } else if let Err(message) = parse_polygons(&text) {
+        ui.colored_label(ui.visuals().warn_fg_color, message);
+    }
+    // Remember the text against the polygons it was typed for.
+    let shown_for = if changed {
+        polygons_text(polygons, "\n")
+    } else {
+        current
+    };
+    ui.data_mut(|d| d.insert_temp(id, (shown_for, text)));
+    changed
+}
+
+impl EditableInput for SceneInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        scene_params(
+            self.width,
+            self.height,
+            &self.polygons,
+            self.viewer.as_ref(),
+        )
+    }
+
+    fn from_link(link: &Link) -> Result<Self, String> {
+        let (width, height, polygons, viewer) = scene_from_link(link)?;
+        Ok(Self {
+            width,
+            height,
+            polygons,
+            viewer,
+        })
+    }
+
+    fn handles(&self) -> Vec<Handle> {
+        Vec::new()
+    }
+
+    fn drag(&mut self, _index: usize, _world: DVec2) {}
+
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
+        scene_fields_ui(ui, &mut self.width, &mut self.height, &mut self.polygons)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn polygons_round_trip_through_text() {
+        let polygons = vec![
+            PolygonSpec {
+                vertices: vec![[0.0, 0.0, 1.0], [4.5, 0.0, 2.0], [0.0, 3.0, -1.25]],
+            },
+            PolygonSpec {
+                vertices: vec![[1.0, 1.0, 5.0], [2.0, 1.0, 5.0], [2.0, 2.0, 5.0]],
+            },
+        ];
+        for separator in ["\n", "|"] {
+            let text = polygons_text(&polygons, separator);
+            assert_eq!(parse_polygons(&text).expect("parses"), polygons);
+        }
+        assert!(parse_polygons("1,2;3,4,5").is_err());
+    }
+}
