@@ -10,6 +10,10 @@
 //! bounded size), the validated [`Face`] with its plane `A x + B y + C z + D = 0`, the id buffer
 //! output, and scene helpers.
 
+pub mod appel;
+pub mod backface;
+pub mod polyhedra;
+
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 use stepwise_core::{DVec2, DVec3, InputError, Role, Scene, Shape3};
