@@ -52,6 +52,8 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<polygon::parity_fill::ParityFill>::boxed(),
         Registered::<polygon::left_edge_scan::LeftEdgeScan>::boxed(),
         Registered::<polygon::scanline::PolygonScanline>::boxed(),
+        Registered::<hidden::backface::Backface>::boxed(),
+        Registered::<hidden::appel::Appel>::boxed(),
     ]
 }
 

@@ -2,6 +2,9 @@
 //! polygons as text, one polygon per line.
 
 use egui::Ui;
+use stepwise_algorithms::hidden::appel::AppelInput;
+use stepwise_algorithms::hidden::backface::BackfaceInput;
+use stepwise_algorithms::hidden::polyhedra::Polyhedron;
 use stepwise_algorithms::hidden::{MAX_BUFFER_SIDE, PolygonSpec, SceneInput};
 use stepwise_core::DVec2;
 
@@ -186,6 +189,160 @@ impl EditableInput for SceneInput {
 
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         scene_fields_ui(ui, &mut self.width, &mut self.height, &mut self.polygons)
+    }
+}
+
+/// The link form of a polyhedron input: `solid=<name>` or `faces=<polygons>`.
+fn solid_params(
+    polyhedron: Option<Polyhedron>,
+    faces: Option<&Vec<PolygonSpec>>,
+) -> Vec<(String, String)> {
+    let mut params = Vec::new();
+    if let Some(polyhedron) = polyhedron {
+        params.push(("solid".to_owned(), polyhedron.name().to_owned()));
+    }
+    if let Some(faces) = faces {
+        params.push(("faces".to_owned(), polygons_text(faces, "|")));
+    }
+    params
+}
+
+#[allow(
+    clippy::type_complexity,
+    reason = "the two alternative fields of the polyhedron inputs"
+)]
+fn solid_from_link(link: &Link) -> Result<(Option<Polyhedron>, Option<Vec<PolygonSpec>>), String> {
+    let polyhedron = link
+        .param("solid")
+        .map(|name| {
+            Polyhedron::ALL
+                .iter()
+                .copied()
+                .find(|p| p.name() == name)
+                .ok_or_else(|| format!("unknown solid `{name}`"))
+        })
+        .transpose()?;
+    let faces = link.param("faces").map(parse_polygons).transpose()?;
+    if polyhedron.is_none() && faces.is_none() {
+        return Err(
+            "the link lacks `solid` (cube, icosahedron, boxes, l_block) or `faces`".to_owned(),
+        );
+    }
+    Ok((polyhedron, faces))
+}
+
+/// Buttons for the built-in solids.
+fn solid_ui(
+    ui: &mut Ui,
+    polyhedron: &mut Option<Polyhedron>,
+    faces: &mut Option<Vec<PolygonSpec>>,
+) -> bool {
+    let mut changed = false;
+    ui.horizontal_wrapped(|ui| {
+        ui.label("solid");
+        for candidate in Polyhedron::ALL {
+            let selected = *polyhedron == Some(candidate);
+            if ui.selectable_label(selected, candidate.name()).clicked() && !selected {
+                *polyhedron = Some(candidate);
+                *faces = None;
+                changed = true;
+            }
+        }
+    });
+    if faces.is_some() {
+        ui.label("your own faces (from the link)");
+    }
+    changed
+}
+
+impl EditableInput for BackfaceInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        let mut params = solid_params(self.polyhedron, self.faces.as_ref());
+        if let Some(direction) = &self.direction {
+            params.push(("r".to_owned(), reals_value(direction)));
+        }
+        params
+    }
+
+    fn from_link(link: &Link) -> Result<Self, String> {
+        let (polyhedron, faces) = solid_from_link(link)?;
+        let direction = if link.param("r").is_some() {
+            let v = reals_param(link, "r", 3)?;
+            Some([v[0], v[1], v[2]])
+        } else {
+            None
+        };
+        Ok(Self {
+            polyhedron,
+            faces,
+            direction,
+        })
+    }
+
+    fn handles(&self) -> Vec<Handle> {
+        Vec::new()
+    }
+
+    fn drag(&mut self, _index: usize, _world: DVec2) {}
+
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
+        let mut changed = false;
+        ui.horizontal_wrapped(|ui| {
+            ui.label("presets");
+            for (name, input) in stepwise_algorithms::hidden::backface::presets() {
+                if ui.button(name).clicked() {
+                    *self = input;
+                    changed = true;
+                }
+            }
+        });
+        changed |= solid_ui(ui, &mut self.polyhedron, &mut self.faces);
+        ui.horizontal(|ui| {
+            ui.label("projection direction R");
+            let direction = self.direction.get_or_insert([0.0, 0.0, 1.0]);
+            for (value, prefix) in direction.iter_mut().zip(["x ", "y ", "z "]) {
+                changed |= ui
+                    .add(
+                        egui::DragValue::new(value)
+                            .speed(0.02)
+                            .prefix(prefix)
+                            .max_decimals(3),
+                    )
+                    .changed();
+            }
+        });
+        changed
+    }
+}
+
+impl EditableInput for AppelInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        solid_params(self.polyhedron, self.faces.as_ref())
+    }
+
+    fn from_link(link: &Link) -> Result<Self, String> {
+        let (polyhedron, faces) = solid_from_link(link)?;
+        Ok(Self { polyhedron, faces })
+    }
+
+    fn handles(&self) -> Vec<Handle> {
+        Vec::new()
+    }
+
+    fn drag(&mut self, _index: usize, _world: DVec2) {}
+
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
+        let mut changed = false;
+        ui.horizontal_wrapped(|ui| {
+            ui.label("presets");
+            for (name, input) in stepwise_algorithms::hidden::appel::presets() {
+                if ui.button(name).clicked() {
+                    *self = input;
+                    changed = true;
+                }
+            }
+        });
+        changed | solid_ui(ui, &mut self.polyhedron, &mut self.faces)
     }
 }
 

@@ -15,6 +15,7 @@ use stepwise_algorithms::color::{
     calibration::Calibration, cie_chart::CieChart, hsv_to_rgb::HsvToRgb, rgb_to_cmy::RgbToCmy,
     rgb_to_hsv::RgbToHsv, rgb_to_yiq::RgbToYiq, xyz_to_lab::XyzToLab, xyz_to_luv::XyzToLuv,
 };
+use stepwise_algorithms::hidden::{appel::Appel, backface::Backface};
 use stepwise_algorithms::polygon::{
     PolygonInput, convexity::Convexity, left_edge_scan::LeftEdgeScan, parity_fill::ParityFill,
     presets, scanline::PolygonScanline,
@@ -200,6 +201,8 @@ pub fn registry() -> Vec<Box<dyn View>> {
         AlgorithmView::<ParityFill>::boxed(),
         AlgorithmView::<LeftEdgeScan>::boxed(),
         AlgorithmView::<PolygonScanline>::boxed(),
+        AlgorithmView::<Backface>::boxed(),
+        AlgorithmView::<Appel>::boxed(),
     ]
 }
 

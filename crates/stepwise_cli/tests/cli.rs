@@ -21,7 +21,7 @@ fn json(output: &Output) -> Value {
     serde_json::from_slice(&output.stdout).expect("stdout is JSON")
 }
 
-const IDS: [&str; 24] = [
+const IDS: [&str; 26] = [
     "color.cie_chart",
     "color.calibration",
     "color.rgb_to_cmy",
@@ -46,6 +46,8 @@ const IDS: [&str; 24] = [
     "polygon.parity_fill",
     "edge.left_scan",
     "polygon.scanline",
+    "hidden.backface",
+    "hidden.appel",
 ];
 
 #[test]
@@ -69,7 +71,7 @@ fn describe_gives_section_example_and_listing() {
     let sections = [
         "2.4.2", "2.4.4", "2.5.2", "2.5.3", "2.5.3", "2.5.4", "2.5.5", "2.5.5", "5.2.2", "5.2.3",
         "5.2.3", "5.3.1", "5.3.2", "5.3.3", "5.4.1", "5.4.2", "5.5", "6.1.1", "6.1.2", "6.2",
-        "6.3", "6.4.1", "6.4.4", "6.4.5",
+        "6.3", "6.4.1", "6.4.4", "6.4.5", "7.1.1", "7.1.2",
     ];
     for (id, section) in IDS.iter().zip(sections) {
         let description = json(&stepwise(&["describe", id]));

@@ -442,8 +442,9 @@ impl Orbit {
         // Turn about y, then tilt about the screen's x axis.
         let x = cos_yaw * point.x - sin_yaw * point.z;
         let z = sin_yaw * point.x + cos_yaw * point.z;
-        let y = cos_pitch * point.y + sin_pitch * z;
-        let depth = -(cos_pitch * z - sin_pitch * point.y);
+        // Tilting by +pitch brings the top (+y) towards the viewer (+z): seen from above.
+        let y = cos_pitch * point.y - sin_pitch * z;
+        let depth = -(sin_pitch * point.y + cos_pitch * z);
         (DVec2::new(x, y), depth)
     }
 }
@@ -722,6 +723,21 @@ impl Palette {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_positive_pitch_looks_down_from_above() {
+        let orbit = Orbit {
+            yaw: 0.0,
+            pitch: 0.5,
+        };
+        let (top, _) = orbit.project(DVec3::Y);
+        let (near, near_depth) = orbit.project(DVec3::Z);
+        let (_, far_depth) = orbit.project(-DVec3::Z);
+        assert!(top.y > 0.0);
+        // From above, what is nearer to the viewer (+z) sits lower on the screen.
+        assert!(near.y < 0.0, "{near}");
+        assert!(near_depth < far_depth);
+    }
 
     #[test]
     fn rect_around_points() {

@@ -429,16 +429,23 @@ pub fn face_name(id: usize) -> String {
     format!("P{id}")
 }
 
+/// A point of the script's left-handed camera system in the scene's right-handed space: z is
+/// mirrored, so that the initial view (looking along the space's -z) is the camera's view along +z
+/// with x to the right.
+pub fn to_space(p: DVec3) -> DVec3 {
+    DVec3::new(p.x, p.y, -p.z)
+}
+
 /// Draws the faces in space, translucent in their colours, with their names at their centroids.
 pub fn draw_faces(scene: &mut Scene, faces: &[Face]) {
     for face in faces {
         scene.push3(Shape3::Polygon {
-            points: face.vertices.clone(),
+            points: face.vertices.iter().copied().map(to_space).collect(),
             role: face_role(face.id),
         });
         let centroid = face.vertices.iter().copied().sum::<DVec3>() / face.vertices.len() as f64;
         scene.push3(Shape3::Text {
-            at: centroid,
+            at: to_space(centroid),
             text: face_name(face.id),
             role: Role::Label,
         });
