@@ -10,6 +10,9 @@
 //! bounded size), the validated [`Face`] with its plane `A x + B y + C z + D = 0`, the id buffer
 //! output, and scene helpers.
 
+pub mod depth_sort;
+pub mod zbuffer;
+
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 use stepwise_core::{DVec2, DVec3, InputError, Role, Scene, Shape3};
@@ -87,6 +90,36 @@ impl Plane {
     pub fn depth_at(&self, x: f64, y: f64) -> Option<f64> {
         (self.normal.z != 0.0)
             .then(|| (-self.d - self.normal.x * x - self.normal.y * y) / self.normal.z)
+    }
+
+    /// The same plane in lowest terms when its coefficients are integers after a small power-of-two
+    /// factor (`72y + 72z - 1296` becomes `y + z - 18`, `1.25x + 5y - 5z - 10` becomes
+    /// `x + 4y - 4z - 8`), so that panels show readable equations and test values; otherwise the
+    /// plane unchanged. Only a positive factor is removed: every point keeps its side.
+    #[must_use]
+    pub fn reduced(&self) -> Self {
+        let coefficients = [self.normal.x, self.normal.y, self.normal.z, self.d];
+        let largest = coefficients.iter().fold(0.0_f64, |m, c| m.max(c.abs()));
+        if largest == 0.0 || !largest.is_finite() {
+            return *self;
+        }
+        for factor in [1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0] {
+            let scaled = coefficients.map(|c| c * factor);
+            let integral = scaled
+                .iter()
+                .all(|c| (c - c.round()).abs() <= 1e-12 * largest * factor);
+            if !integral || largest * factor > 1e12 {
+                continue;
+            }
+            let rounded = scaled.map(|c| c.round() as i64);
+            let divisor = rounded.iter().fold(0_i64, |g, c| gcd(g, c.abs())).max(1);
+            let [a, b, c, d] = rounded.map(|c| (c / divisor) as f64);
+            return Self {
+                normal: DVec3::new(a, b, c),
+                d,
+            };
+        }
+        *self
     }
 
     /// The equation as the panels show it, e.g. `15x - 8y - 13z + 6 = 0`.
@@ -501,6 +534,13 @@ pub fn nearest_at(faces: &[Face], x: f64, y: f64, margin: f64) -> Option<Option<
     }
 }
 
+fn gcd(mut a: i64, mut b: i64) -> i64 {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
+}
+
 fn segment_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
     let ab = b - a;
     let t = if ab.length_squared() == 0.0 {
@@ -527,6 +567,30 @@ mod tests {
         let n = p.plane.normal * scale;
         assert!((n - DVec3::new(15.0, -8.0, -13.0)).length() < 1e-9, "{n}");
         assert!((p.plane.d * scale - 6.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn planes_reduce_to_lowest_terms() {
+        let plane = |a: f64, b: f64, c: f64, d: f64| Plane {
+            normal: DVec3::new(a, b, c),
+            d,
+        };
+        assert_eq!(
+            plane(0.0, 72.0, 72.0, -1296.0).reduced().equation(),
+            "y + z - 18 = 0"
+        );
+        assert_eq!(
+            plane(1.25, 5.0, -5.0, -10.0).reduced().equation(),
+            "x + 4y - 4z - 8 = 0"
+        );
+        assert_eq!(
+            plane(15.0, -8.0, -13.0, 6.000_000_000_000_001)
+                .reduced()
+                .equation(),
+            "15x - 8y - 13z + 6 = 0"
+        );
+        let irrational = plane(std::f64::consts::PI, 1.0, 2.0, 3.0);
+        assert_eq!(irrational.reduced(), irrational);
     }
 
     #[test]
