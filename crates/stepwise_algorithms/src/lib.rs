@@ -54,6 +54,8 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<polygon::scanline::PolygonScanline>::boxed(),
         Registered::<hidden::backface::Backface>::boxed(),
         Registered::<hidden::appel::Appel>::boxed(),
+        Registered::<hidden::zbuffer::ZBuffer>::boxed(),
+        Registered::<hidden::depth_sort::DepthSort>::boxed(),
     ]
 }
 

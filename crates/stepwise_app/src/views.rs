@@ -15,7 +15,9 @@ use stepwise_algorithms::color::{
     calibration::Calibration, cie_chart::CieChart, hsv_to_rgb::HsvToRgb, rgb_to_cmy::RgbToCmy,
     rgb_to_hsv::RgbToHsv, rgb_to_yiq::RgbToYiq, xyz_to_lab::XyzToLab, xyz_to_luv::XyzToLuv,
 };
-use stepwise_algorithms::hidden::{appel::Appel, backface::Backface};
+use stepwise_algorithms::hidden::{
+    appel::Appel, backface::Backface, depth_sort::DepthSort, zbuffer::ZBuffer,
+};
 use stepwise_algorithms::polygon::{
     PolygonInput, convexity::Convexity, left_edge_scan::LeftEdgeScan, parity_fill::ParityFill,
     presets, scanline::PolygonScanline,
@@ -203,6 +205,8 @@ pub fn registry() -> Vec<Box<dyn View>> {
         AlgorithmView::<PolygonScanline>::boxed(),
         AlgorithmView::<Backface>::boxed(),
         AlgorithmView::<Appel>::boxed(),
+        AlgorithmView::<ZBuffer>::boxed(),
+        AlgorithmView::<DepthSort>::boxed(),
     ]
 }
 
