@@ -161,6 +161,20 @@ pub fn scene_fields_ui(
     changed
 }
 
+/// Scenes that show the algorithm `algorithm_id` well, its own first, then the others'.
+fn scene_presets(algorithm_id: &str) -> Vec<(&'static str, SceneInput)> {
+    use stepwise_algorithms::hidden::{depth_sort, zbuffer};
+    let mut presets = Vec::new();
+    if algorithm_id == "hidden.depth_sort" {
+        presets.extend(depth_sort::presets::all());
+        presets.extend(zbuffer::presets::all());
+    } else {
+        presets.extend(zbuffer::presets::all());
+        presets.extend(depth_sort::presets::all());
+    }
+    presets
+}
+
 impl EditableInput for SceneInput {
     fn to_params(&self) -> Vec<(String, String)> {
         scene_params(
@@ -187,8 +201,18 @@ impl EditableInput for SceneInput {
 
     fn drag(&mut self, _index: usize, _world: DVec2) {}
 
-    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
-        scene_fields_ui(ui, &mut self.width, &mut self.height, &mut self.polygons)
+    fn fields_ui(&mut self, ui: &mut Ui, algorithm_id: &str) -> bool {
+        let mut changed = false;
+        ui.horizontal_wrapped(|ui| {
+            ui.label("presets");
+            for (name, input) in scene_presets(algorithm_id) {
+                if ui.button(name).clicked() {
+                    *self = input;
+                    changed = true;
+                }
+            }
+        });
+        changed | scene_fields_ui(ui, &mut self.width, &mut self.height, &mut self.polygons)
     }
 }
 
