@@ -13,7 +13,7 @@ use common::{Rng, cyclic_triple, random_scene};
 use stepwise_algorithms::hidden::bsp::{
     Bsp, BspInput, BspItem, BspStepper, BspTree, Class, Piece, RootChoice, Side, presets,
 };
-use stepwise_algorithms::hidden::{PolygonSpec, nearest_at};
+use stepwise_algorithms::hidden::{PolygonSpec, Viewer, nearest_at};
 use stepwise_core::{AlgorithmSpec, DVec3, Registered, Stepper};
 
 const W: u32 = 32;
@@ -173,6 +173,17 @@ fn the_order_is_a_painters_order_for_random_viewers() {
             "case {case}: every piece drawn once"
         );
         splits += stepper.tree().splits();
+        // The stepper's traversal and the tree's own order agree.
+        let tree = stepper.tree();
+        let names: Vec<&str> = tree
+            .order(&Viewer::At(DVec3::from_array(viewer)))
+            .iter()
+            .map(|&node| tree.pieces[tree.nodes[node].piece].name.as_str())
+            .collect();
+        assert_eq!(
+            names,
+            order.iter().map(|p| p.name.as_str()).collect::<Vec<_>>()
+        );
         informative += check_painter_order(
             &mut rng,
             &order,
