@@ -56,6 +56,8 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<hidden::appel::Appel>::boxed(),
         Registered::<hidden::zbuffer::ZBuffer>::boxed(),
         Registered::<hidden::depth_sort::DepthSort>::boxed(),
+        Registered::<hidden::bsp::Bsp>::boxed(),
+        Registered::<hidden::warnock::Warnock>::boxed(),
     ]
 }
 

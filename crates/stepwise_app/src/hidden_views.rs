@@ -4,7 +4,9 @@
 use egui::Ui;
 use stepwise_algorithms::hidden::appel::AppelInput;
 use stepwise_algorithms::hidden::backface::BackfaceInput;
+use stepwise_algorithms::hidden::bsp::{BspInput, RootChoice};
 use stepwise_algorithms::hidden::polyhedra::Polyhedron;
+use stepwise_algorithms::hidden::warnock::{SplitRule, WarnockInput};
 use stepwise_algorithms::hidden::{MAX_BUFFER_SIDE, PolygonSpec, SceneInput};
 use stepwise_core::DVec2;
 
@@ -367,6 +369,182 @@ impl EditableInput for AppelInput {
             }
         });
         changed | solid_ui(ui, &mut self.polyhedron, &mut self.faces)
+    }
+}
+
+/// Dragged viewer positions snap to half units.
+fn snap_half(value: f64) -> f64 {
+    ((value * 2.0).round() / 2.0).clamp(-1e5, 1e5)
+}
+
+impl EditableInput for BspInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        let mut params = scene_params(
+            self.width,
+            self.height,
+            &self.polygons,
+            self.viewer.as_ref(),
+        );
+        if self.root == RootChoice::FewestSplits {
+            params.push(("root".to_owned(), "fewest_splits".to_owned()));
+        }
+        params
+    }
+
+    fn from_link(link: &Link) -> Result<Self, String> {
+        let (width, height, polygons, viewer) = scene_from_link(link)?;
+        let root = match link.param("root").unwrap_or("first") {
+            "first" => RootChoice::First,
+            "fewest_splits" => RootChoice::FewestSplits,
+            other => {
+                return Err(format!(
+                    "unknown root choice `{other}` (first or fewest_splits)"
+                ));
+            }
+        };
+        Ok(Self {
+            width,
+            height,
+            polygons,
+            viewer,
+            root,
+        })
+    }
+
+    /// The viewer, in the top view's coordinates (x across, z up the picture).
+    fn handles(&self) -> Vec<Handle> {
+        self.viewer
+            .map(|[x, _, z]| {
+                vec![Handle {
+                    name: "viewer",
+                    at: DVec2::new(x, z),
+                }]
+            })
+            .unwrap_or_default()
+    }
+
+    fn drag(&mut self, index: usize, world: DVec2) {
+        if let (0, Some(viewer)) = (index, self.viewer.as_mut()) {
+            viewer[0] = snap_half(world.x);
+            viewer[2] = snap_half(world.y);
+        }
+    }
+
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
+        let mut changed = false;
+        ui.horizontal_wrapped(|ui| {
+            ui.label("presets");
+            for (name, input) in stepwise_algorithms::hidden::bsp::presets::all() {
+                if ui.button(name).clicked() {
+                    *self = input;
+                    changed = true;
+                }
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.label("root");
+            changed |= ui
+                .selectable_value(&mut self.root, RootChoice::First, "first polygon")
+                .changed();
+            changed |= ui
+                .selectable_value(&mut self.root, RootChoice::FewestSplits, "fewest splits")
+                .changed();
+        });
+        ui.horizontal(|ui| {
+            ui.label("viewer");
+            match self.viewer.as_mut() {
+                Some(viewer) => {
+                    for (value, prefix) in viewer.iter_mut().zip(["x ", "y ", "z "]) {
+                        changed |= ui
+                            .add(egui::DragValue::new(value).speed(0.25).prefix(prefix))
+                            .changed();
+                    }
+                    if ui.button("far along -z").clicked() {
+                        self.viewer = None;
+                        changed = true;
+                    }
+                }
+                None => {
+                    ui.label("far along -z");
+                    if ui
+                        .button("place a viewer (drag it on the top view)")
+                        .clicked()
+                    {
+                        self.viewer = Some([f64::from(self.width) / 2.0, 0.0, -4.0]);
+                        changed = true;
+                    }
+                }
+            }
+        });
+        changed | scene_fields_ui(ui, &mut self.width, &mut self.height, &mut self.polygons)
+    }
+}
+
+impl EditableInput for WarnockInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        let mut params = scene_params(
+            self.width,
+            self.height,
+            &self.polygons,
+            self.viewer.as_ref(),
+        );
+        if self.split == SplitRule::Vertices {
+            params.push(("split".to_owned(), "vertices".to_owned()));
+        }
+        params
+    }
+
+    fn from_link(link: &Link) -> Result<Self, String> {
+        let (width, height, polygons, viewer) = scene_from_link(link)?;
+        let split = match link.param("split").unwrap_or("quadrants") {
+            "quadrants" => SplitRule::Quadrants,
+            "vertices" => SplitRule::Vertices,
+            other => {
+                return Err(format!(
+                    "unknown split rule `{other}` (quadrants or vertices)"
+                ));
+            }
+        };
+        Ok(Self {
+            width,
+            height,
+            polygons,
+            viewer,
+            split,
+        })
+    }
+
+    fn handles(&self) -> Vec<Handle> {
+        Vec::new()
+    }
+
+    fn drag(&mut self, _index: usize, _world: DVec2) {}
+
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
+        let mut changed = false;
+        ui.horizontal_wrapped(|ui| {
+            ui.label("presets");
+            for (name, input) in stepwise_algorithms::hidden::warnock::presets::all() {
+                if ui.button(name).clicked() {
+                    *self = input;
+                    changed = true;
+                }
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.label("subdivide");
+            changed |= ui
+                .selectable_value(&mut self.split, SplitRule::Quadrants, "into quadrants")
+                .changed();
+            changed |= ui
+                .selectable_value(
+                    &mut self.split,
+                    SplitRule::Vertices,
+                    "around a vertex (Fig. 7.15)",
+                )
+                .changed();
+        });
+        changed | scene_fields_ui(ui, &mut self.width, &mut self.height, &mut self.polygons)
     }
 }
 

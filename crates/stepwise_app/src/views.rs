@@ -16,7 +16,8 @@ use stepwise_algorithms::color::{
     rgb_to_hsv::RgbToHsv, rgb_to_yiq::RgbToYiq, xyz_to_lab::XyzToLab, xyz_to_luv::XyzToLuv,
 };
 use stepwise_algorithms::hidden::{
-    appel::Appel, backface::Backface, depth_sort::DepthSort, zbuffer::ZBuffer,
+    appel::Appel, backface::Backface, bsp::Bsp, depth_sort::DepthSort, warnock::Warnock,
+    zbuffer::ZBuffer,
 };
 use stepwise_algorithms::polygon::{
     PolygonInput, convexity::Convexity, left_edge_scan::LeftEdgeScan, parity_fill::ParityFill,
@@ -207,6 +208,8 @@ pub fn registry() -> Vec<Box<dyn View>> {
         AlgorithmView::<Appel>::boxed(),
         AlgorithmView::<ZBuffer>::boxed(),
         AlgorithmView::<DepthSort>::boxed(),
+        AlgorithmView::<Bsp>::boxed(),
+        AlgorithmView::<Warnock>::boxed(),
     ]
 }
 

@@ -21,7 +21,7 @@ fn json(output: &Output) -> Value {
     serde_json::from_slice(&output.stdout).expect("stdout is JSON")
 }
 
-const IDS: [&str; 28] = [
+const IDS: [&str; 30] = [
     "color.cie_chart",
     "color.calibration",
     "color.rgb_to_cmy",
@@ -50,6 +50,8 @@ const IDS: [&str; 28] = [
     "hidden.appel",
     "hidden.zbuffer",
     "hidden.depth_sort",
+    "hidden.bsp",
+    "hidden.warnock",
 ];
 
 #[test]
@@ -73,7 +75,7 @@ fn describe_gives_section_example_and_listing() {
     let sections = [
         "2.4.2", "2.4.4", "2.5.2", "2.5.3", "2.5.3", "2.5.4", "2.5.5", "2.5.5", "5.2.2", "5.2.3",
         "5.2.3", "5.3.1", "5.3.2", "5.3.3", "5.4.1", "5.4.2", "5.5", "6.1.1", "6.1.2", "6.2",
-        "6.3", "6.4.1", "6.4.4", "6.4.5", "7.1.1", "7.1.2", "7.2.1", "7.2.2",
+        "6.3", "6.4.1", "6.4.4", "6.4.5", "7.1.1", "7.1.2", "7.2.1", "7.2.2", "7.2.3", "7.2.4",
     ];
     for (id, section) in IDS.iter().zip(sections) {
         let description = json(&stepwise(&["describe", id]));

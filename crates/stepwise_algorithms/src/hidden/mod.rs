@@ -12,8 +12,10 @@
 
 pub mod appel;
 pub mod backface;
+pub mod bsp;
 pub mod depth_sort;
 pub mod polyhedra;
+pub mod warnock;
 pub mod zbuffer;
 
 use serde::{Deserialize, Serialize};
