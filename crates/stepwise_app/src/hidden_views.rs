@@ -452,27 +452,24 @@ impl EditableInput for BspInput {
         });
         ui.horizontal(|ui| {
             ui.label("viewer");
-            match self.viewer.as_mut() {
-                Some(viewer) => {
-                    for (value, prefix) in viewer.iter_mut().zip(["x ", "y ", "z "]) {
-                        changed |= ui
-                            .add(egui::DragValue::new(value).speed(0.25).prefix(prefix))
-                            .changed();
-                    }
-                    if ui.button("far along -z").clicked() {
-                        self.viewer = None;
-                        changed = true;
-                    }
+            if let Some(viewer) = self.viewer.as_mut() {
+                for (value, prefix) in viewer.iter_mut().zip(["x ", "y ", "z "]) {
+                    changed |= ui
+                        .add(egui::DragValue::new(value).speed(0.25).prefix(prefix))
+                        .changed();
                 }
-                None => {
-                    ui.label("far along -z");
-                    if ui
-                        .button("place a viewer (drag it on the top view)")
-                        .clicked()
-                    {
-                        self.viewer = Some([f64::from(self.width) / 2.0, 0.0, -4.0]);
-                        changed = true;
-                    }
+                if ui.button("far along -z").clicked() {
+                    self.viewer = None;
+                    changed = true;
+                }
+            } else {
+                ui.label("far along -z");
+                if ui
+                    .button("place a viewer (drag it on the top view)")
+                    .clicked()
+                {
+                    self.viewer = Some([f64::from(self.width) / 2.0, 0.0, -4.0]);
+                    changed = true;
                 }
             }
         });
