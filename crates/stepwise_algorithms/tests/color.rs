@@ -1,7 +1,8 @@
 //! The colour chapter against its peers: Python's `colorsys` for HSV, colour-science 0.4.6 for
 //! L*a*b*, L*u*v*, the calibration matrix, Planck's locus and dominant wavelengths (fixtures in
 //! `tests/fixtures/`, written by `color_fixtures.py`), and the CIE's published numbers for the
-//! tables.
+//! tables; the constructions (the chart's dominant wavelength, its colours pixel by pixel, the
+//! hexcone's colours, spectra and XYZ space) against the data functions and direct sums.
 
 #![allow(
     clippy::float_cmp,
@@ -10,15 +11,19 @@
 
 use serde_json::{Value, json};
 use stepwise_algorithms::color::calibration::{self, Calibration, calibrate};
+use stepwise_algorithms::color::chart_colors::{ChartColors, GamutHandling, chart_color};
 use stepwise_algorithms::color::cie_chart::CieChart;
+use stepwise_algorithms::color::hexcone_colors::{HexconeColors, hexcone_hs};
 use stepwise_algorithms::color::hsv_to_rgb::{HsvToRgb, hsv_to_rgb};
 use stepwise_algorithms::color::rgb_to_cmy::RgbToCmy;
 use stepwise_algorithms::color::rgb_to_hsv::{RgbToHsv, rgb_to_hsv};
 use stepwise_algorithms::color::rgb_to_yiq::{RgbToYiq, rgb_to_yiq};
+use stepwise_algorithms::color::spectrum::Spectrum;
+use stepwise_algorithms::color::xyz_space::XyzSpace;
 use stepwise_algorithms::color::xyz_to_lab::{XyzToLab, xyz_to_lab};
 use stepwise_algorithms::color::xyz_to_luv::{XyzToLuv, xyz_to_luv};
 use stepwise_algorithms::color::{
-    CIE_EPSILON, D65_WHITE_XYZ, Formula, chromaticity, data, lightness,
+    CIE_EPSILON, D65_WHITE_XYZ, Formula, chromaticity, data, lightness, srgb_transfer, to_byte,
 };
 use stepwise_core::{Algorithm, AlgorithmSpec, InputError, Registered, Run};
 
@@ -90,6 +95,34 @@ fn algorithms() -> Vec<(Box<dyn Algorithm>, Value)> {
             serde_json::to_value(calibration::presets::ntsc()).expect("serialisable"),
         ),
         (Registered::<CieChart>::boxed(), json!({})),
+        (
+            Registered::<CieChart>::boxed(),
+            json!({"point": [0.3, 0.5]}),
+        ),
+        (
+            Registered::<CieChart>::boxed(),
+            json!({"point": [0.35, 0.2], "white": "A"}),
+        ),
+        (
+            Registered::<ChartColors>::boxed(),
+            json!({"resolution": 2, "gamut": "desaturate"}),
+        ),
+        (
+            Registered::<HexconeColors>::boxed(),
+            json!({"resolution": 3, "value": 0.5}),
+        ),
+        (
+            Registered::<Spectrum>::boxed(),
+            json!({"source": "blackbody", "temperature": 3000.0}),
+        ),
+        (
+            Registered::<Spectrum>::boxed(),
+            json!({"source": "A", "vision": "scotopic"}),
+        ),
+        (
+            Registered::<XyzSpace>::boxed(),
+            json!({"point": [0.2, 0.3]}),
+        ),
     ]
 }
 
@@ -772,4 +805,586 @@ fn bad_inputs_are_refused_naming_the_field() {
 
     let chart = Registered::<CieChart>::boxed();
     assert_eq!(refusal(chart.as_ref(), &json!({"step": 5})).0, "step");
+}
+
+// ---------------------------------------------------------------------------------------------
+// The dominant wavelength in the chart
+
+fn dominant_of(input: &Value) -> Value {
+    final_output(Registered::<CieChart>::boxed().as_ref(), input)["dominant"].clone()
+}
+
+#[test]
+fn the_charts_dominant_wavelength_agrees_with_colour_science() {
+    let data_cs = fixture(COLOUR_FIXTURE);
+    let cases = data_cs["dominant"].as_array().expect("cases");
+    let mut purples = 0;
+    for case in cases {
+        let xy = vec2(&case["xy"]);
+        let white = vec2(&case["white"]);
+        assert_eq!(white, data::standard_white("D65").expect("listed"));
+        let wavelength = case["wavelength"].as_f64().expect("a number");
+        let purity = case["purity"].as_f64().expect("a number");
+        let ours = dominant_of(&json!({"point": xy}));
+        let complementary = ours["complementary"].as_bool().expect("a bool");
+        let nm = ours["wavelength"].as_f64().expect("a number");
+        assert_eq!(
+            complementary,
+            wavelength < 0.0,
+            "{xy:?}: {ours} vs {wavelength}"
+        );
+        // colour-science reports the nearest 1 nm sample, negative for a complementary one.
+        assert!(
+            (nm - wavelength.abs()).abs() <= 0.5 + 1e-9,
+            "{xy:?}: {ours}"
+        );
+        // Its purple line joins 360 and 830 nm, the chart's 380 and 780 nm.
+        let tolerance = if complementary { 2e-3 } else { 1e-12 };
+        let p = ours["purity"].as_f64().expect("a number");
+        assert!(close(p, purity, tolerance), "{xy:?}: {p} vs {purity}");
+        if !complementary {
+            let boundary = vec2(&ours["boundary"]);
+            let theirs = vec2(&case["boundary"]);
+            assert!(
+                close(boundary[0], theirs[0], 1e-9) && close(boundary[1], theirs[1], 1e-9),
+                "{xy:?}: {boundary:?} vs {theirs:?}"
+            );
+        }
+        purples += usize::from(complementary);
+    }
+    assert!(purples > 20, "{purples} purples");
+}
+
+#[test]
+fn the_construction_steps_through_its_lines() {
+    let chart = Registered::<CieChart>::boxed();
+    let lines = |input: &Value| -> Vec<u16> {
+        let events = start(chart.as_ref(), input).events();
+        let first = events
+            .iter()
+            .position(|e| e.line == 5)
+            .expect("a construction");
+        events[first..].iter().map(|e| e.line).collect()
+    };
+    // A green: P and W, d, B, its wavelength, the purity, done.
+    assert_eq!(lines(&json!({"point": [0.3, 0.5]})), [5, 6, 7, 8, 10, 11]);
+    // A purple: the purple line, then the complementary wavelength.
+    assert_eq!(
+        lines(&json!({"point": [0.35, 0.2]})),
+        [5, 6, 7, 8, 9, 10, 11]
+    );
+    let run = start(chart.as_ref(), &json!({"point": [0.35, 0.2]}));
+    assert_eq!(run.listing().len(), 12);
+    let events = run.events();
+    let purity = events.iter().find(|e| e.line == 10).expect("the purity");
+    assert_eq!(purity.milestone, 1);
+    assert!(
+        purity.narration.starts_with("purity = |P - W| / |B - W|"),
+        "{}",
+        purity.narration
+    );
+    let complementary = events.iter().find(|e| e.line == 9).expect("λc");
+    assert!(complementary.narration.contains("complementary"));
+    assert!(complementary.variables["λc"].is_number());
+    // The chart alone keeps its listing, output and steps.
+    let plain = start(chart.as_ref(), &json!({}));
+    assert_eq!(plain.listing().len(), 6);
+    assert_eq!(plain.events().last().map(|e| e.line), Some(5));
+    assert!(
+        final_output(chart.as_ref(), &json!({}))
+            .get("dominant")
+            .is_none()
+    );
+    // The boundary point is labelled with its wavelength in the scene.
+    let mut run = start(chart.as_ref(), &json!({"point": [0.3, 0.5]}));
+    run.seek(run.total_steps());
+    let scene = format!("{:?}", run.scene().shapes);
+    let nm = dominant_of(&json!({"point": [0.3, 0.5]}))["wavelength"]
+        .as_f64()
+        .expect("a number");
+    assert!(scene.contains(&format!("λd = {nm:.1} nm")), "{nm}");
+    assert!(scene.contains("purity"));
+}
+
+#[test]
+fn other_white_points_and_imaginary_colours() {
+    let point = [0.3, 0.5];
+    for name in ["A", "B", "C", "D65"] {
+        let white = data::standard_white(name).expect("listed");
+        let ours = dominant_of(&json!({"point": point, "white": name}));
+        let direct = chromaticity::dominant_wavelength(point, white).expect("a hue");
+        assert_eq!(ours["wavelength"], json!(direct.wavelength_nm), "{name}");
+        assert_eq!(ours["purity"], json!(direct.purity), "{name}");
+    }
+    // Seen from A, the green's hue moves toward the blue end: A is yellowish.
+    let from_a = dominant_of(&json!({"point": point, "white": "A"}))["wavelength"]
+        .as_f64()
+        .expect("a number");
+    let from_d65 = dominant_of(&json!({"point": point}))["wavelength"]
+        .as_f64()
+        .expect("a number");
+    assert!(from_a < from_d65, "{from_a} vs {from_d65}");
+    // Outside the horseshoe: allowed, said so, purity above 1.
+    let chart = Registered::<CieChart>::boxed();
+    let imaginary = json!({"point": [0.05, 0.9]});
+    let events = start(chart.as_ref(), &imaginary).events();
+    let first = events.iter().find(|e| e.line == 5).expect("the point");
+    assert!(
+        first.narration.contains("not a real colour"),
+        "{}",
+        first.narration
+    );
+    let purity = dominant_of(&imaginary)["purity"]
+        .as_f64()
+        .expect("a number");
+    assert!(purity > 1.0, "{purity}");
+    // Refused: the white point itself, coordinates out of range, unknown whites.
+    let (field, problem) = refusal(chart.as_ref(), &json!({"point": [0.3127, 0.329]}));
+    assert_eq!(field, "point");
+    assert!(problem.contains("no dominant wavelength"), "{problem}");
+    assert_eq!(
+        refusal(chart.as_ref(), &json!({"point": [1.2, 0.3]})).0,
+        "point[0]"
+    );
+    assert_eq!(
+        refusal(chart.as_ref(), &json!({"point": [0.7, 0.5]})).0,
+        "point"
+    );
+    assert_eq!(
+        refusal(
+            chart.as_ref(),
+            &json!({"point": [0.3, 0.3], "white": "D50"})
+        )
+        .0,
+        "white"
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// The chart's colours
+
+#[test]
+fn primaries_and_white_map_to_pure_display_values() {
+    let srgb = calibrate(&calibration::presets::srgb()).expect("valid");
+    let white = data::standard_white("D65").expect("listed");
+    for gamut in [GamutHandling::Clip, GamutHandling::Desaturate] {
+        let cases = [
+            ([0.64, 0.33], [1.0, 0.0, 0.0]),
+            ([0.30, 0.60], [0.0, 1.0, 0.0]),
+            ([0.15, 0.06], [0.0, 0.0, 1.0]),
+            (white, [1.0, 1.0, 1.0]),
+        ];
+        for (xy, expected) in cases {
+            let color = chart_color(xy, &srgb.xyz_to_rgb, gamut).expect("y > 0");
+            assert!(!color.out_of_gamut, "{xy:?}");
+            for (ours, theirs) in color.scaled.iter().zip(expected) {
+                assert!(close(*ours, theirs, 1e-12), "{xy:?}: {color:?}");
+            }
+            assert_eq!(color.bytes, expected.map(to_byte), "{xy:?}");
+        }
+    }
+    // sRGB's transfer function: the two pieces meet, and 0.5 displays as 188.
+    assert!(close(srgb_transfer(0.003_130_8), 0.040_449_936, 1e-8));
+    assert_eq!(to_byte(srgb_transfer(0.5)), 188);
+    assert_eq!(to_byte(srgb_transfer(1.0)), 255);
+}
+
+#[test]
+fn desaturating_keeps_the_dominant_wavelength_and_clipping_does_not_need_to() {
+    let srgb = calibrate(&calibration::presets::srgb()).expect("valid");
+    let white = data::standard_white("D65").expect("listed");
+    let mut out_of_gamut = 0;
+    for nm in [470.0, 490.0, 505.0, 520.0, 540.0, 570.0, 600.0] {
+        let locus = chromaticity::locus_xy(nm).expect("in range");
+        // A little inside the locus, toward the white point.
+        let xy = [
+            locus[0] + 0.1 * (white[0] - locus[0]),
+            locus[1] + 0.1 * (white[1] - locus[1]),
+        ];
+        let color = chart_color(xy, &srgb.xyz_to_rgb, GamutHandling::Desaturate).expect("y > 0");
+        assert!(color.in_gamut.iter().all(|c| *c >= 0.0));
+        assert!(color.scaled.iter().copied().fold(0.0, f64::max) == 1.0);
+        if !color.out_of_gamut {
+            continue;
+        }
+        out_of_gamut += 1;
+        // Just enough white: the smallest component becomes 0, so the colour lands on the
+        // triangle's edge.
+        let min = color.in_gamut.iter().copied().fold(f64::INFINITY, f64::min);
+        assert!(min == 0.0, "{nm}: {color:?}");
+        let shown = calibration::apply(&srgb.rgb_to_xyz, color.in_gamut);
+        let shown = data::chromaticity(shown).expect("bright");
+        let before = chromaticity::dominant_wavelength(xy, white).expect("a hue");
+        let after = chromaticity::dominant_wavelength(shown, white).expect("a hue");
+        assert!(
+            (before.wavelength_nm - after.wavelength_nm).abs() < 1e-6,
+            "{nm}: {before:?} vs {after:?}"
+        );
+        assert!(after.purity < before.purity, "{nm}");
+        // Clipping keeps the same components where none was negative.
+        let clipped = chart_color(xy, &srgb.xyz_to_rgb, GamutHandling::Clip).expect("y > 0");
+        assert_eq!(clipped.linear, color.linear);
+        assert!(clipped.in_gamut.contains(&0.0));
+    }
+    assert!(out_of_gamut >= 5, "{out_of_gamut}");
+}
+
+#[test]
+fn the_chart_colours_every_real_colour_and_only_those() {
+    let algorithm = Registered::<ChartColors>::boxed();
+    let mut run = start(algorithm.as_ref(), &json!({}));
+    let total = run.total_steps();
+    assert!(total < 100_000, "{total} steps");
+    let phases = run.events().iter().filter(|e| e.milestone == 2).count();
+    // One phase per row of 90, and the end.
+    assert_eq!(phases, 91);
+    run.seek(total);
+    let output = run.output();
+    assert_eq!(output["cells_per_unit"], json!(100));
+    let pixels = output["pixels"].as_array().expect("pixels");
+    let mut inside = 0;
+    for j in 0..90 {
+        for i in 0..80 {
+            let xy = [f64::from(i) / 100.0, f64::from(j) / 100.0];
+            inside += usize::from(chromaticity::inside_spectral_locus(xy));
+        }
+    }
+    assert_eq!(pixels.len(), inside);
+    assert!(inside > 2500, "{inside}");
+    let srgb = calibrate(&calibration::presets::srgb()).expect("valid");
+    let mut by_cell = std::collections::BTreeMap::new();
+    for pixel in pixels {
+        let cell = [
+            pixel["cell"][0].as_i64().expect("i"),
+            pixel["cell"][1].as_i64().expect("j"),
+        ];
+        let xy = vec2(&pixel["xy"]);
+        assert_eq!(xy, [cell[0] as f64 / 100.0, cell[1] as f64 / 100.0]);
+        assert!(chromaticity::inside_spectral_locus(xy), "{cell:?}");
+        let rgb: Vec<u8> = pixel["rgb"]
+            .as_array()
+            .expect("rgb")
+            .iter()
+            .map(|c| u8::try_from(c.as_u64().expect("a byte")).expect("a byte"))
+            .collect();
+        let expected = chart_color(xy, &srgb.xyz_to_rgb, GamutHandling::Clip).expect("y > 0");
+        assert_eq!(rgb, expected.bytes, "{cell:?}");
+        // The brightest colour of its chromaticity: one component is full.
+        assert_eq!(rgb.iter().max(), Some(&255), "{cell:?}");
+        by_cell.insert(cell, rgb);
+    }
+    assert_eq!(by_cell[&[64, 33]], [255, 0, 0]);
+    assert_eq!(by_cell[&[30, 60]], [0, 255, 0]);
+    assert_eq!(by_cell[&[15, 6]], [0, 0, 255]);
+    assert!(!by_cell.contains_key(&[60, 10]), "below the purple line");
+    // The scene puts the swatches on the cells, in their colours.
+    let scene = run.scene();
+    let swatches = scene.shapes.iter().find_map(|shape| match shape {
+        stepwise_core::Shape::Swatches { cells, colors } => Some((cells, colors)),
+        _ => None,
+    });
+    let (cells, colors) = swatches.expect("swatches");
+    assert_eq!(cells.len(), inside);
+    let red = cells
+        .iter()
+        .position(|c| *c == [64, 33])
+        .expect("the red cell");
+    assert_eq!(colors[red], [255, 0, 0, 255]);
+}
+
+#[test]
+fn a_chart_pixel_takes_its_steps_in_order() {
+    let algorithm = Registered::<ChartColors>::boxed();
+    let run = start(algorithm.as_ref(), &json!({"resolution": 1}));
+    let events = run.events();
+    // The first row (y = 0) lies below the locus: a phase, then two steps per cell.
+    let first_row: Vec<u16> = events.iter().take(1 + 2 * 8).map(|e| e.line).collect();
+    let mut expected = vec![0];
+    expected.extend([1, 2].repeat(8));
+    assert_eq!(first_row, expected);
+    // A cell inside: xy, inside?, XYZ, RGB, gamut, scale, transfer, write.
+    let write = events.iter().position(|e| e.line == 8).expect("a pixel");
+    let lines: Vec<u16> = events[write - 7..=write].iter().map(|e| e.line).collect();
+    assert_eq!(lines, [1, 2, 3, 4, 5, 6, 7, 8]);
+    assert_eq!(events[write].milestone, 1);
+    assert!(events[write].narration.starts_with("Write pixel"));
+    assert_eq!(events.last().map(|e| e.line), Some(9));
+    let chart = Registered::<ChartColors>::boxed();
+    assert_eq!(
+        refusal(chart.as_ref(), &json!({"resolution": 0})).0,
+        "resolution"
+    );
+    assert_eq!(
+        refusal(chart.as_ref(), &json!({"resolution": 51})).0,
+        "resolution"
+    );
+    assert_eq!(
+        refusal(chart.as_ref(), &json!({"primaries": "xyz"})).0,
+        "primaries"
+    );
+    assert_eq!(
+        refusal(chart.as_ref(), &json!({"gamut": "wrap"})).0,
+        "gamut"
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// The hexcone's colours
+
+#[test]
+fn the_hexcone_face_is_coloured_by_hsv_to_rgb() {
+    let algorithm = Registered::<HexconeColors>::boxed();
+    let output = final_output(algorithm.as_ref(), &json!({"resolution": 8}));
+    let pixels = output["pixels"].as_array().expect("pixels");
+    let mut by_cell = std::collections::BTreeMap::new();
+    for pixel in pixels {
+        let cell = [
+            pixel["cell"][0].as_i64().expect("i"),
+            pixel["cell"][1].as_i64().expect("j"),
+        ];
+        let hsv = vec3(&pixel["hsv"]);
+        let [h, s] = hexcone_hs([cell[0] as f64 / 8.0, cell[1] as f64 / 8.0]).expect("inside");
+        assert_eq!([hsv[0], hsv[1]], [h, s], "{cell:?}");
+        let rgb = hsv_to_rgb(hsv);
+        assert_eq!(pixel["rgb"], json!(rgb.map(to_byte)), "{cell:?}");
+        if s > 1e-9 {
+            let back = rgb_to_hsv(rgb);
+            let difference = (back[0] - h).rem_euclid(360.0);
+            assert!(!(1e-9..=360.0 - 1e-9).contains(&difference), "{cell:?}");
+            assert!(close(back[1], s, 1e-12), "{cell:?}");
+        }
+        by_cell.insert(cell, pixel["rgb"].clone());
+    }
+    assert_eq!(by_cell[&[8, 0]], json!([255, 0, 0]));
+    assert_eq!(by_cell[&[-8, 0]], json!([0, 255, 255]));
+    assert_eq!(by_cell[&[0, 0]], json!([255, 255, 255]));
+    assert_eq!(by_cell[&[4, 0]], json!([255, 128, 128]));
+    assert!(!by_cell.contains_key(&[8, 1]), "outside the hexagon");
+    // Straight up from the centre: halfway along the rim edge from yellow to green, h = 90°, and
+    // s = 0.75 / (√3 / 2).
+    let up = pixels
+        .iter()
+        .find(|p| p["cell"] == json!([0, 6]))
+        .expect("a pixel");
+    let hsv = vec3(&up["hsv"]);
+    assert!(
+        close(hsv[0], 90.0, 1e-9) && close(hsv[1], 0.75 / 0.75_f64.sqrt(), 1e-12),
+        "{hsv:?}"
+    );
+    // Every cell of the hexagon, and only those.
+    let inside = (-8..=8)
+        .flat_map(|i| (-6..=6).map(move |j| [i, j]))
+        .filter(|[i, j]| hexcone_hs([f64::from(*i) / 8.0, f64::from(*j) / 8.0]).is_some())
+        .count();
+    assert_eq!(pixels.len(), inside);
+    let hexcone = Registered::<HexconeColors>::boxed();
+    assert_eq!(refusal(hexcone.as_ref(), &json!({"value": 0.0})).0, "value");
+    assert_eq!(
+        refusal(hexcone.as_ref(), &json!({"resolution": 1})).0,
+        "resolution"
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// Spectra
+
+fn spectrum_output(input: &Value) -> Value {
+    final_output(Registered::<Spectrum>::boxed().as_ref(), input)
+}
+
+#[test]
+fn a_black_bodys_colour_is_plancks_xy() {
+    for kelvin in [1000.0, 1500.0, 2856.0, 4000.0, 6500.0, 10_000.0, 25_000.0] {
+        let output = spectrum_output(&json!({"source": "blackbody", "temperature": kelvin}));
+        let xy = vec2(&output["xy"]);
+        let planck = data::planck_xy(kelvin);
+        assert!(
+            close(xy[0], planck[0], 1e-9) && close(xy[1], planck[1], 1e-9),
+            "{kelvin} K: {xy:?} vs {planck:?}"
+        );
+        // By day the flux is K Y: ȳ is V.
+        let flux = output["flux"].as_f64().expect("a number");
+        let y = vec3(&output["xyz"])[1];
+        assert!(close(flux, data::K_M * y, 1e-9 * flux), "{kelvin} K");
+        assert!(close(
+            flux,
+            data::luminous_flux(|nm| Some(data::planck(nm, kelvin))),
+            1e-9 * flux
+        ));
+        assert_eq!(output["flux_unit"], json!("lm/m^2"));
+    }
+}
+
+#[test]
+fn the_flux_integrals_match_direct_sums() {
+    // Equal energy, 1 W/nm: 683 lm/W times the sum of V over the table's 1 nm rows.
+    let direct: f64 = data::cmf_table().iter().map(|row| row.y).sum();
+    let e = spectrum_output(&json!({"source": "E"}));
+    let flux = e["flux"].as_f64().expect("a number");
+    assert!(close(flux, 683.0 * direct, 1e-9), "{flux}");
+    assert!(close(flux, 72_983.275, 1e-2), "{flux}");
+    // The script's limits, 380-780 nm, change it by 4.6e-6.
+    let script: f64 = data::cmf_table()
+        .iter()
+        .filter(|row| (380.0..=780.0).contains(&row.nm))
+        .map(|row| row.y)
+        .sum();
+    assert!(close((direct - script) / direct, 4.6e-6, 1e-7));
+    // E's chromaticity is (1/3, 1/3) up to the table's rounding.
+    let xy = vec2(&e["xy"]);
+    assert!(
+        close(xy[0], 1.0 / 3.0, 2e-4) && close(xy[1], 1.0 / 3.0, 2e-4),
+        "{xy:?}"
+    );
+    // D65 by day.
+    let d65 = data::illuminant_d65();
+    let direct: f64 = (360..=780)
+        .map(|nm| {
+            let nm = f64::from(nm);
+            d65.at(nm).expect("tabulated") * data::cmf(nm).expect("tabulated")[1]
+        })
+        .sum();
+    let flux = spectrum_output(&json!({"source": "D65"}))["flux"]
+        .as_f64()
+        .expect("a number");
+    assert!(close(flux, 683.0 * direct, 1e-9 * flux), "{flux}");
+    // A by night: 1700 lm/W and V', which is tabulated from 380 to 780 nm.
+    let a = data::illuminant_a();
+    let direct: f64 = (380..=780)
+        .map(|nm| {
+            let nm = f64::from(nm);
+            a.at(nm).expect("tabulated") * data::scotopic_v().at(nm).expect("tabulated")
+        })
+        .sum();
+    let flux = spectrum_output(&json!({"source": "A", "vision": "scotopic"}))["flux"]
+        .as_f64()
+        .expect("a number");
+    assert!(close(flux, 1700.0 * direct, 1e-9 * flux), "{flux}");
+    assert!(close(flux, data::scotopic_flux(|nm| a.at(nm)), 1e-9 * flux));
+}
+
+#[test]
+fn the_spectrum_steps_band_by_band() {
+    let algorithm = Registered::<Spectrum>::boxed();
+    let run = start(algorithm.as_ref(), &json!({"source": "D65"}));
+    let events = run.events();
+    let count = |line| events.iter().filter(|e| e.line == line).count();
+    // 360-830 nm in 47 bands of 10 nm (the last takes 830 nm too), for the flux and for XYZ.
+    assert_eq!(
+        (count(0), count(1), count(2), count(3), count(4)),
+        (1, 47, 47, 1, 1)
+    );
+    let scotopic = start(
+        algorithm.as_ref(),
+        &json!({"source": "D65", "vision": "scotopic"}),
+    );
+    assert_eq!(scotopic.events().iter().filter(|e| e.line == 1).count(), 40);
+    // The flux grows band by band and is written by the last band.
+    let fluxes: Vec<f64> = events
+        .iter()
+        .filter(|e| e.line == 1)
+        .map(|e| e.variables["Φ"].as_f64().expect("a number"))
+        .collect();
+    assert!(fluxes.windows(2).all(|w| w[1] >= w[0]));
+    let writes: Vec<u16> = events
+        .iter()
+        .filter(|e| e.milestone == 1)
+        .map(|e| e.line)
+        .collect();
+    assert_eq!(writes, [1, 2, 3]);
+    // The band being summed is shaded.
+    let mut run = run;
+    run.seek(20);
+    let polygons = run
+        .scene()
+        .shapes
+        .iter()
+        .filter(|s| matches!(s, stepwise_core::Shape::Polygon { .. }))
+        .count();
+    assert_eq!(polygons, 19);
+    let spectrum = Registered::<Spectrum>::boxed();
+    assert_eq!(
+        refusal(spectrum.as_ref(), &json!({"temperature": 500.0})).0,
+        "temperature"
+    );
+    assert_eq!(
+        refusal(
+            spectrum.as_ref(),
+            &json!({"source": "D65", "temperature": 6500.0})
+        )
+        .0,
+        "temperature"
+    );
+    assert_eq!(
+        refusal(spectrum.as_ref(), &json!({"source": "sun"})).0,
+        "source"
+    );
+    assert_eq!(
+        refusal(spectrum.as_ref(), &json!({"vision": "mesopic"})).0,
+        "vision"
+    );
+}
+
+// ---------------------------------------------------------------------------------------------
+// XYZ space
+
+#[test]
+fn the_plane_points_are_the_charts_chromaticities() {
+    let algorithm = Registered::<XyzSpace>::boxed();
+    let output = final_output(algorithm.as_ref(), &json!({"point": [0.2, 0.3]}));
+    let vectors = output["vectors"].as_array().expect("vectors");
+    let plane = output["plane"].as_array().expect("plane");
+    let chart = output["chart"].as_array().expect("chart");
+    assert_eq!((vectors.len(), plane.len(), chart.len()), (41, 41, 41));
+    for k in 0..41 {
+        let nm = 380.0 + 10.0 * k as f64;
+        let v: Vec<f64> = (0..4).map(|c| vectors[k][c].as_f64().expect("n")).collect();
+        let p: Vec<f64> = (0..4).map(|c| plane[k][c].as_f64().expect("n")).collect();
+        assert_eq!((v[0], p[0]), (nm, nm));
+        assert_eq!(v[1..], data::cmf(nm).expect("in range"));
+        assert!(close(p[1] + p[2] + p[3], 1.0, 1e-12), "{nm}: {p:?}");
+        // The plane point lies on the ray: a multiple of the vector.
+        let t = p[2] / v[2];
+        assert!(
+            close(p[1], t * v[1], 1e-12) && close(p[3], t * v[3], 1e-12),
+            "{nm}"
+        );
+        let xy = chromaticity::locus_xy(nm).expect("in range");
+        assert!(
+            close(p[1], xy[0], 1e-15) && close(p[2], xy[1], 1e-15),
+            "{nm}"
+        );
+        assert_eq!(chart[k], json!([nm, p[1], p[2]]));
+    }
+    let point = vec3(&output["point"]);
+    assert!(close(point[0] + point[1] + point[2], 1.0, 1e-15));
+    assert_eq!([point[0], point[1]], [0.2, 0.3]);
+    // The scene is in space, with the plane as a face once it is drawn.
+    let mut run = start(algorithm.as_ref(), &json!({}));
+    run.seek(41);
+    let scene = run.scene();
+    let space = scene.space.as_ref().expect("a scene in space");
+    assert!(
+        !space
+            .shapes
+            .iter()
+            .any(|s| matches!(s, stepwise_core::Shape3::Polygon { .. }))
+    );
+    run.seek(42);
+    let space = run.scene().space.expect("a scene in space");
+    assert!(
+        space
+            .shapes
+            .iter()
+            .any(|s| matches!(s, stepwise_core::Shape3::Polygon { .. }))
+    );
+    assert!(
+        final_output(algorithm.as_ref(), &json!({}))
+            .get("point")
+            .is_none()
+    );
+    assert_eq!(
+        refusal(algorithm.as_ref(), &json!({"point": [0.8, 0.5]})).0,
+        "point"
+    );
 }

@@ -21,7 +21,7 @@ use stepwise_core::{
 };
 
 use super::trace::{Recorder, Snapshot, TraceStepper};
-use super::{CHAPTER, chart_frame, chart_point, check_finite, draw_locus, draw_triangle, maybe};
+use super::{CHAPTER, chart_frame, chart_point, check_xy, draw_locus, draw_triangle, maybe};
 use super::{num, triple};
 
 /// The registry entry.
@@ -158,33 +158,6 @@ fn chromaticity_matrix(primaries: [[f64; 2]; 3]) -> Matrix3 {
     };
     let (r, g, b) = (column(0), column(1), column(2));
     [[r[0], g[0], b[0]], [r[1], g[1], b[1]], [r[2], g[2], b[2]]]
-}
-
-/// Checks a chromaticity: finite, both coordinates in [0, 1], x + y at most 1.
-fn check_xy(field: &str, xy: [f64; 2]) -> Result<(), InputError> {
-    for (i, value) in xy.iter().enumerate() {
-        let field = format!("{field}[{i}]");
-        check_finite(&field, *value)?;
-        if !(0.0..=1.0).contains(value) {
-            return Err(InputError::field(
-                field,
-                format!(
-                    "{} is outside [0, 1]; chromaticity coordinates lie between 0 and 1",
-                    num(*value)
-                ),
-            ));
-        }
-    }
-    if xy[0] + xy[1] > 1.0 {
-        return Err(InputError::field(
-            field,
-            format!(
-                "x + y = {} exceeds 1, so z = 1 - x - y would be negative",
-                num(xy[0] + xy[1])
-            ),
-        ));
-    }
-    Ok(())
 }
 
 /// Validates the input and computes the calibration.

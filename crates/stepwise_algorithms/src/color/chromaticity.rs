@@ -120,9 +120,12 @@ fn farthest_crossing(from: [f64; 2], d: [f64; 2]) -> Option<(f64, [f64; 2], Opti
         let offset = [a[1] - from[0], a[2] - from[1]];
         let t = cross(offset, e) / denominator;
         let s = cross(offset, d) / denominator;
-        if t <= 0.0 || !(0.0..=1.0).contains(&s) {
+        // A ray through a sample point meets both segments there at s = 1 and s = 0; rounding may
+        // put those just outside [0, 1], so allow a little slack and clamp.
+        if t <= 0.0 || !(-1e-9..=1.0 + 1e-9).contains(&s) {
             continue;
         }
+        let s = s.clamp(0.0, 1.0);
         let point = [a[1] + s * e[0], a[2] + s * e[1]];
         let nm = (!purple).then(|| a[0] + s * (b[0] - a[0]));
         if best.is_none_or(|(best_t, _, _)| t > best_t) {
@@ -232,6 +235,31 @@ mod tests {
             ];
             let half = dominant_wavelength(half, white).expect("a hue");
             assert!((half.purity - 0.5).abs() < 1e-9, "{nm}");
+        }
+    }
+
+    #[test]
+    fn a_ray_through_a_sample_point_finds_it() {
+        // The ray from D65 through a point on the way to the 520 nm sample passes exactly
+        // through the sample, where two boundary segments meet.
+        let white = [0.3127, 0.3290];
+        for nm in [470.0, 490.0, 505.0, 520.0, 540.0, 570.0, 600.0] {
+            let locus = locus_xy(nm).expect("in range");
+            for fraction in [0.05, 0.1, 0.5, 0.9] {
+                let xy = [
+                    locus[0] + fraction * (white[0] - locus[0]),
+                    locus[1] + fraction * (white[1] - locus[1]),
+                ];
+                let dominant = dominant_wavelength(xy, white).expect("a hue");
+                assert!(
+                    (dominant.wavelength_nm - nm).abs() < 1e-6,
+                    "{nm} {fraction}"
+                );
+                assert!(
+                    (dominant.purity - (1.0 - fraction)).abs() < 1e-9,
+                    "{nm} {fraction}"
+                );
+            }
         }
     }
 

@@ -3,6 +3,14 @@
 //! inside, then the black body's colours from 1000 K to 25000 K (the Planckian locus), and last the
 //! triangles of the script's phosphors and of sRGB.
 //!
+//! Given a `point`, the chart then constructs its dominant wavelength against a white point (D65
+//! unless `white` names A, B or C): the ray from the white point through the point leaves the chart
+//! at a boundary point B; on the spectral locus, B's wavelength is the dominant one; on the purple
+//! line, which has no wavelength, the opposite ray gives the complementary wavelength instead. The
+//! excitation purity is |P - W| / |B - W|. A point outside the horseshoe is accepted: no light has
+//! that chromaticity (the narration says so), but the construction is the same and gives a purity
+//! above 1.
+//!
 //! ```
 //! use stepwise_algorithms::color::cie_chart::CieChart;
 //! use stepwise_core::Registered;
@@ -10,24 +18,130 @@
 //! let mut run = Registered::<CieChart>::boxed().start_text("{}").expect("no input needed");
 //! run.seek(run.total_steps());
 //! assert_eq!(run.output()["spectral_locus"].as_array().map(Vec::len), Some(81));
+//!
+//! let mut run = Registered::<CieChart>::boxed()
+//!     .start_text(r#"{"point": [0.3, 0.5]}"#)
+//!     .expect("a chromaticity");
+//! run.seek(run.total_steps());
+//! let dominant = &run.output()["dominant"];
+//! assert_eq!(dominant["complementary"], false);
+//! assert!((540.0..560.0).contains(&dominant["wavelength"].as_f64().expect("a number")));
 //! ```
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value, json};
-use stepwise_core::{AlgorithmSpec, InputError, Listing, Meta, Milestone, Role, Scene, StepInfo};
+use stepwise_core::{
+    AlgorithmSpec, Anchor, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, StepInfo,
+    VarValue,
+};
 
-use super::chromaticity::{GAMUTS, chart_spectral_locus, purple_line};
-use super::data::{PLANCKIAN_TEMPERATURES, WhitePoint, planckian_locus, white_points};
+use super::chromaticity::{
+    Dominant, GAMUTS, chart_spectral_locus, dominant_wavelength, inside_spectral_locus, purple_line,
+};
+use super::data::{
+    PLANCKIAN_TEMPERATURES, WhitePoint, planckian_locus, standard_white, white_points,
+};
 use super::trace::{Recorder, Snapshot, TraceStepper};
-use super::{CHAPTER, chart_frame, chart_point, draw_triangle, num};
+use super::{CHAPTER, chart_frame, chart_point, check_xy, draw_triangle, num};
 
 /// The registry entry.
 pub struct CieChart;
 
-/// The chart needs no input: `{}`.
-#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
+/// The white points a colour's dominant wavelength can be seen against.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ChartWhite {
+    /// Daylight, (0.3127, 0.3290).
+    #[default]
+    D65,
+    /// The incandescent lamp, (0.44758, 0.40745).
+    A,
+    /// Afternoon sunlight, (0.34842, 0.35161).
+    B,
+    /// Overcast daylight, (0.31006, 0.31616).
+    C,
+}
+
+impl ChartWhite {
+    /// The name as the input spells it.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::D65 => "D65",
+            Self::A => "A",
+            Self::B => "B",
+            Self::C => "C",
+        }
+    }
+
+    /// The standard chromaticity (colour-science's table, as the chart draws it).
+    pub fn xy(self) -> [f64; 2] {
+        standard_white(self.name()).unwrap_or([1.0 / 3.0; 2])
+    }
+}
+
+/// Input: nothing (`{}`) for the chart alone; a `point` to construct its dominant wavelength, seen
+/// against `white` (D65 when left out).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct ChartInput {}
+pub struct ChartInput {
+    /// A chromaticity (x, y) to analyse: both in [0, 1], x + y at most 1, not the white point.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub point: Option<[f64; 2]>,
+    /// The white point of the construction: `D65` (the default), `A`, `B` or `C`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub white: Option<ChartWhite>,
+}
+
+impl ChartInput {
+    /// The white point the construction uses.
+    pub fn white(&self) -> ChartWhite {
+        self.white.unwrap_or_default()
+    }
+
+    /// Checks the point and constructs its dominant wavelength (`None` without a point).
+    pub fn validated(&self) -> Result<Option<Dominant>, InputError> {
+        let Some(point) = self.point else {
+            return Ok(None);
+        };
+        check_xy("point", point)?;
+        let white = self.white().xy();
+        dominant_wavelength(point, white).map(Some).ok_or_else(|| {
+            InputError::field(
+                "point",
+                format!(
+                    "({}, {}) is the white point {}: a grey has no dominant wavelength",
+                    num(point[0]),
+                    num(point[1]),
+                    self.white().name()
+                ),
+            )
+        })
+    }
+}
+
+/// Chromaticities that show the construction.
+pub mod presets {
+    use super::{ChartInput, ChartWhite};
+
+    fn at(point: [f64; 2], white: Option<ChartWhite>) -> ChartInput {
+        ChartInput {
+            point: Some(point),
+            white,
+        }
+    }
+
+    /// Every preset with its name: the chart alone, a green, an orange and a purple against D65,
+    /// the green against the incandescent lamp A, and an imaginary colour outside the horseshoe.
+    pub fn all() -> [(&'static str, ChartInput); 6] {
+        [
+            ("chart only", ChartInput::default()),
+            ("green", at([0.3, 0.5], None)),
+            ("orange", at([0.5, 0.4], None)),
+            ("purple", at([0.35, 0.2], None)),
+            ("green under A", at([0.3, 0.5], Some(ChartWhite::A))),
+            ("imaginary", at([0.05, 0.9], None)),
+        ]
+    }
+}
 
 const LISTING: Listing = Listing::new(&[
     "for λ = 380, 385, ..., 780 nm:  (x, y) of (x̄(λ), ȳ(λ), z̄(λ))    -- the spectral locus",
@@ -35,6 +149,22 @@ const LISTING: Listing = Listing::new(&[
     "for W in A, B, C, D65:  mark the white point W",
     "for T = 1000 ... 25000 K:  (x, y) of Planck's spectrum at T    -- the Planckian locus",
     "for each set of primaries:  draw its triangle                 -- the gamuts",
+    "done",
+]);
+
+/// The listing when a point is analysed: the chart, then the construction.
+const LISTING_POINT: Listing = Listing::new(&[
+    "for λ = 380, 385, ..., 780 nm:  (x, y) of (x̄(λ), ȳ(λ), z̄(λ))    -- the spectral locus",
+    "join 380 nm to 780 nm                                         -- the purple line",
+    "for W in A, B, C, D65:  mark the white point W",
+    "for T = 1000 ... 25000 K:  (x, y) of Planck's spectrum at T    -- the Planckian locus",
+    "for each set of primaries:  draw its triangle                 -- the gamuts",
+    "P = the colour's (x, y);  W = the chosen white point",
+    "d = P - W                                   -- from the white through the colour",
+    "B = W + t d with the largest t > 0 on the boundary   -- where the ray leaves the chart",
+    "if B is on the spectral locus:  λd = B's wavelength       -- the dominant wavelength",
+    "else:  C = where W - t d meets the locus;  λc = C's wavelength   -- complementary",
+    "purity = |P - W| / |B - W|                  -- excitation purity",
     "done",
 ]);
 
@@ -51,10 +181,202 @@ pub enum ChartItem {
     Planck([f64; 3]),
     /// A gamut: index into [`GAMUTS`].
     Gamut(usize),
+    /// The point's dominant (or complementary) wavelength and purity.
+    Dominant(Dominant),
+}
+
+/// The dominant-wavelength construction for a point, as far as it has got.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Construction {
+    /// The colour P.
+    pub point: [f64; 2],
+    /// The white point W.
+    pub white: ChartWhite,
+    /// The result (computed up front; `stage` says how much of it the steps have shown).
+    pub dominant: Dominant,
+    /// Lines of the construction done: 1 P and W, 2 d, 3 B, 4 the wavelength (or the purple
+    /// line), 5 the complementary wavelength, 6 the purity.
+    pub stage: u8,
+}
+
+impl Construction {
+    fn white_xy(&self) -> [f64; 2] {
+        self.white.xy()
+    }
+
+    fn d(&self) -> [f64; 2] {
+        let w = self.white_xy();
+        [self.point[0] - w[0], self.point[1] - w[1]]
+    }
+
+    /// t of the boundary point along W + t d.
+    fn t(&self) -> f64 {
+        1.0 / self.dominant.purity
+    }
+
+    fn pair(xy: [f64; 2]) -> String {
+        format!("({}, {})", num(xy[0]), num(xy[1]))
+    }
+
+    fn vars(&self, info: StepInfo) -> StepInfo {
+        let text =
+            |shown: bool, value: String| VarValue::Text(if shown { value } else { "?".to_owned() });
+        let real = |shown: bool, value: f64| {
+            if shown {
+                VarValue::Real(value)
+            } else {
+                VarValue::Text("?".to_owned())
+            }
+        };
+        let d = self.dominant;
+        let wavelength = if d.complementary {
+            self.stage >= 5
+        } else {
+            self.stage >= 4
+        };
+        info.var("P", text(self.stage >= 1, Self::pair(self.point)))
+            .var(
+                "W",
+                text(
+                    self.stage >= 1,
+                    format!("{} {}", self.white.name(), Self::pair(self.white_xy())),
+                ),
+            )
+            .var("d", text(self.stage >= 2, Self::pair(self.d())))
+            .var("t", real(self.stage >= 3, self.t()))
+            .var("B", text(self.stage >= 3, Self::pair(d.boundary)))
+            .var(
+                if d.complementary { "λc" } else { "λd" },
+                real(wavelength, d.wavelength_nm),
+            )
+            .var("purity", real(self.stage >= 6, d.purity))
+    }
+
+    fn draw(&self, scene: &mut Scene) {
+        let d = self.dominant;
+        let w = chart_point(self.white_xy());
+        let p = chart_point(self.point);
+        let b = chart_point(d.boundary);
+        let outward = (b - w).normalize_or_zero();
+        scene.point(w, self.white.name(), Role::Midpoint);
+        if self.stage >= 2 {
+            scene.segment(w, p, Role::Guide);
+        }
+        if self.stage >= 3 {
+            scene.dashed(p, b, Role::Guide);
+            let label = if d.complementary {
+                "purple line".to_owned()
+            } else if self.stage >= 4 {
+                format!("λd = {:.1} nm", d.wavelength_nm)
+            } else {
+                "B".to_owned()
+            };
+            scene.point(b, "", Role::Current);
+            scene.text(b + outward * 2.0, label, anchor_for(outward), Role::Current);
+        }
+        if d.complementary && self.stage >= 5 {
+            let c = chart_point(d.locus);
+            let inward = (c - w).normalize_or_zero();
+            scene.dashed(w, c, Role::Guide);
+            scene.point(c, "", Role::Current);
+            scene.text(
+                c + inward * 2.0,
+                format!("λc = {:.1} nm (complementary)", d.wavelength_nm),
+                anchor_for(inward),
+                Role::Current,
+            );
+        }
+        let label = if self.stage >= 6 {
+            format!("P  purity {}", num(d.purity))
+        } else {
+            "P".to_owned()
+        };
+        scene.point(p, label, Role::Chosen);
+    }
+
+    fn narration(&self) -> String {
+        let d = self.dominant;
+        match self.stage {
+            1 => {
+                let seen = format!(
+                    "The colour P = {} seen against {} = {}.",
+                    Self::pair(self.point),
+                    self.white.name(),
+                    Self::pair(self.white_xy())
+                );
+                if inside_spectral_locus(self.point) {
+                    seen
+                } else {
+                    format!(
+                        "{seen} P lies outside the horseshoe: no light has this chromaticity, so it \
+                         is not a real colour; the construction still works, with a purity above 1."
+                    )
+                }
+            }
+            2 => format!(
+                "d = P - W = {}: the direction from the white through the colour.",
+                Self::pair(self.d())
+            ),
+            3 => format!(
+                "The ray W + t d leaves the chart at t = {}: B = {}, on the {}.",
+                num(self.t()),
+                Self::pair(d.boundary),
+                if d.complementary {
+                    "purple line"
+                } else {
+                    "spectral locus"
+                }
+            ),
+            4 if d.complementary => "B lies on the purple line: mixtures of violet and red have \
+                 no wavelength of their own, so look the other way."
+                .to_owned(),
+            4 => format!(
+                "B is the spectral colour of {:.1} nm: the dominant wavelength λd.",
+                d.wavelength_nm
+            ),
+            5 => format!(
+                "The opposite ray W - t d meets the locus at C = {}, {:.1} nm: the complementary \
+                 wavelength λc (P is a purple, the complement of {:.1} nm).",
+                Self::pair(d.locus),
+                d.wavelength_nm,
+                d.wavelength_nm
+            ),
+            _ => {
+                let near = distance(self.point, self.white_xy());
+                let far = distance(d.boundary, self.white_xy());
+                format!(
+                    "purity = |P - W| / |B - W| = {} / {} = {}{}",
+                    num(near),
+                    num(far),
+                    num(d.purity),
+                    if d.purity > 1.0 {
+                        ": above 1, beyond the boundary of real colours."
+                    } else {
+                        "."
+                    }
+                )
+            }
+        }
+    }
+}
+
+fn distance(a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}
+
+/// Text placed beyond a point in `direction` reads away from it.
+fn anchor_for(direction: DVec2) -> Anchor {
+    if direction.x < -0.3 {
+        Anchor::Right
+    } else if direction.x > 0.3 {
+        Anchor::Left
+    } else {
+        Anchor::Center
+    }
 }
 
 /// Where the construction is.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct ChartState {
     /// Items written so far.
     pub written: usize,
@@ -66,6 +388,8 @@ pub struct ChartState {
     pub planck: usize,
     /// Gamuts so far.
     pub gamuts: usize,
+    /// The dominant-wavelength construction, when a point is analysed.
+    pub construction: Option<Construction>,
 }
 
 /// Roles that keep the gamut triangles apart.
@@ -75,10 +399,15 @@ impl Snapshot for ChartState {
     type Item = ChartItem;
 
     fn vars(&self, info: StepInfo) -> StepInfo {
-        info.var("locus points", self.locus as i64)
+        let info = info
+            .var("locus points", self.locus as i64)
             .var("white points", self.whites as i64)
             .var("Planckian points", self.planck as i64)
-            .var("gamuts", self.gamuts as i64)
+            .var("gamuts", self.gamuts as i64);
+        match &self.construction {
+            Some(construction) => construction.vars(info),
+            None => info,
+        }
     }
 
     fn scene(&self, items: &[ChartItem]) -> Scene {
@@ -136,14 +465,73 @@ impl Snapshot for ChartState {
                     let gamut = GAMUTS[*k % GAMUTS.len()];
                     draw_triangle(&mut scene, gamut.primaries, GAMUT_ROLES[*k % 4], latest);
                 }
+                ChartItem::Dominant(_) => {}
             }
+        }
+        if let Some(construction) = self.construction.filter(|c| c.stage > 0) {
+            construction.draw(&mut scene);
         }
         scene
     }
 }
 
-/// Records the chart's construction step by step.
+/// Records the chart's construction step by step, then the dominant wavelength of the input's
+/// point (if any).
+pub fn run_with(input: &ChartInput) -> Result<TraceStepper<ChartState>, InputError> {
+    let dominant = input.validated()?;
+    let mut rec = chart_steps();
+    let mut st = rec.last_state();
+    let done_line = if let (Some(point), Some(dominant)) = (input.point, dominant) {
+        let mut construction = Construction {
+            point,
+            white: input.white(),
+            dominant,
+            stage: 0,
+        };
+        let mut advance = |rec: &mut Recorder<ChartState>, line: u16, stage: u8, item| {
+            construction.stage = stage;
+            st.construction = Some(construction);
+            let narration = construction.narration();
+            match item {
+                Some(item) => {
+                    st.written += 1;
+                    rec.write(line, Milestone::Write, narration, &st, vec![item]);
+                }
+                None => rec.line(line, narration, &st),
+            }
+        };
+        advance(&mut rec, 5, 1, None);
+        advance(&mut rec, 6, 2, None);
+        advance(&mut rec, 7, 3, None);
+        advance(&mut rec, 8, 4, None);
+        if dominant.complementary {
+            advance(&mut rec, 9, 5, None);
+        }
+        advance(&mut rec, 10, 6, Some(ChartItem::Dominant(dominant)));
+        (11, "The chart and the construction are complete.")
+    } else {
+        (5, "The chart is complete.")
+    };
+    rec.write(done_line.0, Milestone::Phase, done_line.1, &st, Vec::new());
+    Ok(rec.finish())
+}
+
+/// Records the chart's construction step by step (the chart alone, as for `{}`).
 pub fn run() -> TraceStepper<ChartState> {
+    let mut rec = chart_steps();
+    let st = rec.last_state();
+    rec.write(
+        5,
+        Milestone::Phase,
+        "The chart is complete.",
+        &st,
+        Vec::new(),
+    );
+    rec.finish()
+}
+
+/// The chart's steps up to (not including) "done".
+fn chart_steps() -> Recorder<ChartState> {
     let mut st = ChartState::default();
     let mut rec = Recorder::new(
         "Build the CIE 1931 chromaticity chart from the colour matching functions.",
@@ -235,14 +623,7 @@ pub fn run() -> TraceStepper<ChartState> {
             ChartItem::Gamut(k),
         );
     }
-    rec.write(
-        5,
-        Milestone::Phase,
-        "The chart is complete.",
-        &st,
-        Vec::new(),
-    );
-    rec.finish()
+    rec
 }
 
 impl AlgorithmSpec for CieChart {
@@ -257,21 +638,26 @@ impl AlgorithmSpec for CieChart {
     };
 
     fn example_input() -> ChartInput {
-        ChartInput {}
+        ChartInput::default()
     }
 
-    fn listing(_input: &ChartInput) -> Listing {
-        LISTING
+    fn listing(input: &ChartInput) -> Listing {
+        if input.point.is_some() {
+            LISTING_POINT
+        } else {
+            LISTING
+        }
     }
 
-    fn stepper(_input: &ChartInput) -> Result<Self::Stepper, InputError> {
-        Ok(run())
+    fn stepper(input: &ChartInput) -> Result<Self::Stepper, InputError> {
+        run_with(input)
     }
 
-    fn output(_input: &ChartInput, items: &[ChartItem]) -> Value {
+    fn output(input: &ChartInput, items: &[ChartItem]) -> Value {
         let mut locus = Vec::new();
         let mut whites = Map::new();
         let mut planck = Vec::new();
+        let mut dominant = Value::Null;
         for item in items {
             match item {
                 ChartItem::Locus(point) => locus.push(json!(point)),
@@ -279,13 +665,25 @@ impl AlgorithmSpec for CieChart {
                     whites.insert(white.name.to_owned(), json!(white.standard));
                 }
                 ChartItem::Planck(point) => planck.push(json!(point)),
+                ChartItem::Dominant(d) => {
+                    dominant = json!({
+                        "wavelength": d.wavelength_nm,
+                        "complementary": d.complementary,
+                        "purity": d.purity,
+                        "boundary": d.boundary,
+                    });
+                }
                 ChartItem::PurpleLine(_) | ChartItem::Gamut(_) => {}
             }
         }
-        json!({
+        let mut output = json!({
             "spectral_locus": locus,
             "white_points": whites,
             "planckian_locus": planck,
-        })
+        });
+        if input.point.is_some() {
+            output["dominant"] = dominant;
+        }
+        output
     }
 }

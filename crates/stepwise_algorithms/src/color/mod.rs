@@ -1,8 +1,12 @@
 //! Chapter 2, light and colour: the colorimetric data ([`data`], [`chromaticity`]) and the colour
-//! model conversions of 2.4.4 and 2.5 as steppers, one file per algorithm.
+//! model conversions of 2.4.4 and 2.5 as steppers, one file per algorithm; beside them the
+//! constructions: the CIE chart with a colour's dominant wavelength ([`cie_chart`]), the chart in
+//! XYZ space ([`xyz_space`]), a spectrum's luminous flux and colour ([`spectrum`]), and the chart's
+//! and the HSV hexcone's colours pixel by pixel ([`chart_colors`], [`hexcone_colors`]).
 //!
-//! Each conversion follows the script's formulas or listing line by line; a step is one line. The
-//! result is written once, by the last line, so an algorithm's output is `null` until then. Where
+//! Each conversion follows the script's formulas or listing line by line; a step is one line. A
+//! conversion's result is written once, by the last line, so its output is `null` until then; the
+//! constructions write as they go (points, pixels, sums), and their outputs grow. Where
 //! the script is wrong (the Luv `v'`, D65's white point, Planck's constants, ...) the algorithms do
 //! the right thing and `docs/errata.md` says what the script prints.
 
@@ -16,14 +20,18 @@
 )]
 
 pub mod calibration;
+pub mod chart_colors;
 pub mod chromaticity;
 pub mod cie_chart;
 pub mod data;
+pub mod hexcone_colors;
 pub mod hsv_to_rgb;
 pub mod rgb_to_cmy;
 pub mod rgb_to_hsv;
 pub mod rgb_to_yiq;
+pub mod spectrum;
 pub mod trace;
+pub mod xyz_space;
 pub mod xyz_to_lab;
 pub mod xyz_to_luv;
 
@@ -223,6 +231,26 @@ pub(crate) fn triple(values: [f64; 3]) -> String {
     )
 }
 
+/// A number of any size as the narration shows it: like [`num`] between 0.001 and a million,
+/// in scientific notation (four decimals) beyond.
+pub(crate) fn compact(value: f64) -> String {
+    if value != 0.0 && !(1e-3..1e6).contains(&value.abs()) {
+        format!("{value:.4e}")
+    } else {
+        num(value)
+    }
+}
+
+/// A triple of numbers of any size: `(1.2e-5, 0.5, 3)`.
+pub(crate) fn compact_triple(values: [f64; 3]) -> String {
+    format!(
+        "({}, {}, {})",
+        compact(values[0]),
+        compact(values[1]),
+        compact(values[2])
+    )
+}
+
 /// A variable that may not be computed yet: its value, or `?`.
 pub(crate) fn maybe(value: Option<f64>) -> VarValue {
     value.map_or_else(|| VarValue::Text("?".to_owned()), VarValue::Real)
@@ -323,25 +351,77 @@ pub(crate) fn space_scene() -> Scene {
 /// World units per unit of chromaticity in the chart scenes (0.8 of x spans 24 units).
 pub const CHART_SCALE: f64 = 30.0;
 
+/// Where a chromaticity chart sits in a scene: world units per unit of chromaticity and the world
+/// position of the chart's origin (x, y) = (0, 0). Lengths that belong to the drawing rather than
+/// to the chart (label offsets) grow with the scale, so a chart looks the same at any scale.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChartPlacement {
+    /// World units per unit of chromaticity.
+    pub scale: f64,
+    /// Where (0, 0) lies.
+    pub origin: DVec2,
+}
+
+impl ChartPlacement {
+    /// The placement of the chart scenes: [`CHART_SCALE`] with the origin at the world's origin.
+    pub const STANDARD: Self = Self::scaled(CHART_SCALE);
+
+    /// A chart at `scale` world units per unit of chromaticity with its origin at the world's.
+    pub const fn scaled(scale: f64) -> Self {
+        Self {
+            scale,
+            origin: DVec2::ZERO,
+        }
+    }
+
+    /// A chromaticity in world coordinates.
+    pub fn at(self, xy: [f64; 2]) -> DVec2 {
+        self.origin + DVec2::new(xy[0], xy[1]) * self.scale
+    }
+
+    /// A drawing length given for the standard scale, at this placement's scale.
+    pub fn length(self, standard: f64) -> f64 {
+        standard * (self.scale / CHART_SCALE)
+    }
+
+    /// A drawing offset given for the standard scale, at this placement's scale.
+    pub fn offset(self, x: f64, y: f64) -> DVec2 {
+        DVec2::new(self.length(x), self.length(y))
+    }
+
+    /// The part of the world the chart's frame and labels need.
+    pub fn view(self) -> WorldRect {
+        WorldRect::from_corners(self.origin + self.offset(-2.5, -2.0), self.at([0.85, 0.93]))
+    }
+}
+
 /// A chromaticity in the chart's world coordinates.
 pub(crate) fn chart_point(xy: [f64; 2]) -> DVec2 {
-    DVec2::new(xy[0], xy[1]) * CHART_SCALE
+    ChartPlacement::STANDARD.at(xy)
 }
 
 /// An empty chromaticity chart: axes from 0 to 0.8 (x) and 0 to 0.9 (y) with a tick every 0.1.
 pub(crate) fn chart_frame() -> Scene {
-    let mut scene = Scene::new(WorldRect::from_corners(
-        DVec2::new(-2.5, -2.0),
-        DVec2::new(0.85 * CHART_SCALE, 0.93 * CHART_SCALE),
-    ));
-    let origin = chart_point([0.0, 0.0]);
-    scene.segment(origin, chart_point([0.8, 0.0]), Role::Grid);
-    scene.segment(origin, chart_point([0.0, 0.9]), Role::Grid);
+    chart_frame_at(ChartPlacement::STANDARD)
+}
+
+/// An empty chromaticity chart at `chart`, showing just the chart.
+pub(crate) fn chart_frame_at(chart: ChartPlacement) -> Scene {
+    let mut scene = Scene::new(chart.view());
+    chart_axes(&mut scene, chart);
+    scene
+}
+
+/// The chart's axes with a grid line and a label every 0.1.
+pub(crate) fn chart_axes(scene: &mut Scene, chart: ChartPlacement) {
+    let origin = chart.at([0.0, 0.0]);
+    scene.segment(origin, chart.at([0.8, 0.0]), Role::Grid);
+    scene.segment(origin, chart.at([0.0, 0.9]), Role::Grid);
     for k in 1..=8 {
         let x = f64::from(k) / 10.0;
-        scene.segment(chart_point([x, 0.0]), chart_point([x, 0.9]), Role::Grid);
+        scene.segment(chart.at([x, 0.0]), chart.at([x, 0.9]), Role::Grid);
         scene.text(
-            chart_point([x, 0.0]) - DVec2::new(0.0, 0.8),
+            chart.at([x, 0.0]) - chart.offset(0.0, 0.8),
             format!("{x:.1}"),
             Anchor::Center,
             Role::Label,
@@ -349,47 +429,51 @@ pub(crate) fn chart_frame() -> Scene {
     }
     for k in 1..=9 {
         let y = f64::from(k) / 10.0;
-        scene.segment(chart_point([0.0, y]), chart_point([0.8, y]), Role::Grid);
+        scene.segment(chart.at([0.0, y]), chart.at([0.8, y]), Role::Grid);
         scene.text(
-            chart_point([0.0, y]) - DVec2::new(0.4, 0.0),
+            chart.at([0.0, y]) - chart.offset(0.4, 0.0),
             format!("{y:.1}"),
             Anchor::Right,
             Role::Label,
         );
     }
     scene.text(
-        chart_point([0.8, 0.0]) + DVec2::new(1.0, 0.0),
+        chart.at([0.8, 0.0]) + chart.offset(1.0, 0.0),
         "x",
         Anchor::Left,
         Role::Label,
     );
     scene.text(
-        chart_point([0.0, 0.9]) + DVec2::new(0.0, 0.8),
+        chart.at([0.0, 0.9]) + chart.offset(0.0, 0.8),
         "y",
         Anchor::Center,
         Role::Label,
     );
-    scene
 }
 
 /// The spectral locus (5 nm) as a solid outline closed by the dashed purple line, with a few
 /// wavelengths labelled.
 pub(crate) fn draw_locus(scene: &mut Scene) {
+    draw_locus_at(scene, ChartPlacement::STANDARD);
+}
+
+/// [`draw_locus`] at `chart`.
+pub(crate) fn draw_locus_at(scene: &mut Scene, chart: ChartPlacement) {
     let locus = chromaticity::chart_spectral_locus();
     for pair in locus.windows(2) {
         scene.segment(
-            chart_point([pair[0][1], pair[0][2]]),
-            chart_point([pair[1][1], pair[1][2]]),
+            chart.at([pair[0][1], pair[0][2]]),
+            chart.at([pair[1][1], pair[1][2]]),
             Role::Ideal,
         );
     }
     let [violet, red] = chromaticity::purple_line();
-    scene.dashed(chart_point(violet), chart_point(red), Role::Ideal);
+    scene.dashed(chart.at(violet), chart.at(red), Role::Ideal);
     for [nm, x, y] in &locus {
         let nm = *nm as u32;
         if [460, 480, 500, 520, 540, 560, 580, 600, 620].contains(&nm) {
             scene.text(
-                chart_point([*x, *y]) + DVec2::new(0.6, 0.3),
+                chart.at([*x, *y]) + chart.offset(0.6, 0.3),
                 format!("{nm}"),
                 Anchor::Left,
                 Role::Label,
@@ -400,18 +484,72 @@ pub(crate) fn draw_locus(scene: &mut Scene) {
 
 /// A triangle of primaries as an outline with its corners named.
 pub(crate) fn draw_triangle(scene: &mut Scene, primaries: [[f64; 2]; 3], role: Role, names: bool) {
+    draw_triangle_at(scene, primaries, role, names, ChartPlacement::STANDARD);
+}
+
+/// [`draw_triangle`] at `chart`.
+pub(crate) fn draw_triangle_at(
+    scene: &mut Scene,
+    primaries: [[f64; 2]; 3],
+    role: Role,
+    names: bool,
+    chart: ChartPlacement,
+) {
     for i in 0..3 {
         scene.segment(
-            chart_point(primaries[i]),
-            chart_point(primaries[(i + 1) % 3]),
+            chart.at(primaries[i]),
+            chart.at(primaries[(i + 1) % 3]),
             role,
         );
     }
     if names {
         for (xy, name) in primaries.iter().zip(["R", "G", "B"]) {
-            scene.point(chart_point(*xy), name, role);
+            scene.point(chart.at(*xy), name, role);
         }
     }
+}
+
+/// Checks a chromaticity: finite, both coordinates in [0, 1], x + y at most 1 (so that
+/// z = 1 - x - y is not negative).
+pub(crate) fn check_xy(field: &str, xy: [f64; 2]) -> Result<(), InputError> {
+    for (i, value) in xy.iter().enumerate() {
+        let field = format!("{field}[{i}]");
+        check_finite(&field, *value)?;
+        if !(0.0..=1.0).contains(value) {
+            return Err(InputError::field(
+                field,
+                format!(
+                    "{} is outside [0, 1]; chromaticity coordinates lie between 0 and 1",
+                    num(*value)
+                ),
+            ));
+        }
+    }
+    if xy[0] + xy[1] > 1.0 {
+        return Err(InputError::field(
+            field,
+            format!(
+                "x + y = {} exceeds 1, so z = 1 - x - y would be negative",
+                num(xy[0] + xy[1])
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// sRGB's transfer function (IEC 61966-2-1): a linear component in [0, 1] to the value a display
+/// is driven with, 12.92 c up to 0.0031308 and 1.055 c^(1/2.4) - 0.055 above.
+pub fn srgb_transfer(linear: f64) -> f64 {
+    if linear <= 0.003_130_8 {
+        12.92 * linear
+    } else {
+        1.055 * linear.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+/// A display value in [0, 1] (clamped) as an 8-bit code.
+pub fn to_byte(value: f64) -> u8 {
+    (value.clamp(0.0, 1.0) * 255.0).round() as u8
 }
 
 /// The plane of two opponent axes (a*, b* or u*, v*) with the colour's point and an L* scale

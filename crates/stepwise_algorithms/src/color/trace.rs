@@ -140,6 +140,11 @@ impl<S: Snapshot> Recorder<S> {
         });
     }
 
+    /// The state after the last recorded line (the initial state if none).
+    pub(crate) fn last_state(&self) -> S {
+        self.frames[self.frames.len() - 1].state.clone()
+    }
+
     /// The stepper at step 0.
     pub(crate) fn finish(self) -> TraceStepper<S> {
         TraceStepper {
