@@ -598,6 +598,9 @@ impl StepwiseApp {
         if let Some((index, world)) = response.dragged {
             self.view_mut().drag_handle(index, world);
         }
+        if let Some(world) = response.clicked {
+            self.view_mut().click(world);
+        }
     }
 
     fn player_ui(&mut self, ui: &mut Ui) {

@@ -17,6 +17,8 @@ pub struct CanvasResponse {
     pub dragged: Option<(usize, DVec2)>,
     /// The world position under the pointer.
     pub hovered: Option<DVec2>,
+    /// A click on the background (not a drag, not on a handle), in world coordinates.
+    pub clicked: Option<DVec2>,
 }
 
 /// Pan and zoom of the canvas.
@@ -158,6 +160,12 @@ impl Canvas {
         }
 
         self.navigate(ui, rect, &background, scene_orbit, &mut out);
+        if background.clicked()
+            && out.dragged.is_none()
+            && let Some(pointer) = background.interact_pointer_pos()
+        {
+            out.clicked = Some(self.to_world(rect, pointer));
+        }
 
         let painter = ui.painter_at(rect);
         painter.rect_filled(rect, 0.0, color(palette.background));

@@ -4,6 +4,11 @@
 use egui::Ui;
 use stepwise_algorithms::color::calibration::{CalibrationInput, Primaries};
 use stepwise_algorithms::color::hsv_to_rgb::HsvInput;
+use stepwise_algorithms::color::chart_colors::{ChartColorsInput, GamutHandling};
+use stepwise_algorithms::color::cie_chart::{ChartInput, ChartWhite};
+use stepwise_algorithms::color::hexcone_colors::HexconeColorsInput;
+use stepwise_algorithms::color::spectrum::{Source, SpectrumInput, Vision};
+use stepwise_algorithms::color::xyz_space::XyzSpaceInput;
 use stepwise_algorithms::color::{CHART_SCALE, Formula, RgbInput, XyzInput};
 use stepwise_core::DVec2;
 
@@ -280,13 +285,140 @@ impl EditableInput for CalibrationInput {
     }
 }
 
-impl EditableInput for stepwise_algorithms::color::cie_chart::ChartInput {
+/// An enum's name as its serde form spells it (`"fewest_splits"`, `"D65"`).
+fn enum_text<T: serde::Serialize>(value: &T) -> String {
+    serde_json::to_value(value)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_owned))
+        .unwrap_or_default()
+}
+
+/// An optional enum parameter read through its serde form.
+fn enum_param<T: serde::de::DeserializeOwned>(link: &Link, key: &str) -> Result<Option<T>, String> {
+    link.param(key)
+        .map(|text| {
+            serde_json::from_value(serde_json::Value::String(text.to_owned()))
+                .map_err(|_| format!("`{key}={text}` is not one of the choices"))
+        })
+        .transpose()
+}
+
+/// A chromaticity point parameter, if present.
+fn point_param(link: &Link, key: &str) -> Result<Option<[f64; 2]>, String> {
+    if link.param(key).is_some() {
+        pair(link, key).map(Some)
+    } else {
+        Ok(None)
+    }
+}
+
+impl EditableInput for ChartInput {
     fn to_params(&self) -> Vec<(String, String)> {
-        Vec::new()
+        let mut params = Vec::new();
+        if let Some(point) = &self.point {
+            params.push(("point".to_owned(), reals_value(point)));
+        }
+        if let Some(white) = &self.white {
+            params.push(("white".to_owned(), enum_text(white)));
+        }
+        params
     }
 
-    fn from_link(_link: &Link) -> Result<Self, String> {
-        Ok(Self::default())
+    fn from_link(link: &Link) -> Result<Self, String> {
+        Ok(Self {
+            point: point_param(link, "point")?,
+            white: enum_param(link, "white")?,
+        })
+    }
+
+    fn handles(&self) -> Vec<Handle> {
+        self.point
+            .map(|point| {
+                vec![Handle {
+                    name: "colour",
+                    at: chart_at(point),
+                }]
+            })
+            .unwrap_or_default()
+    }
+
+    fn drag(&mut self, index: usize, world: DVec2) {
+        if index == 0 {
+            self.point = Some(chart_xy(world));
+        }
+    }
+
+    fn click(&mut self, world: DVec2) -> bool {
+        let [x, y] = chart_xy(world);
+        // Only clicks on the chart's triangle of possible chromaticities pick a colour.
+        if x + y < 1.0 {
+            self.point = Some([x, y]);
+            true
+        } else {
+            false
+        }
+    }
+
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
+        let mut changed = false;
+        ui.label("Click the chart (or drag the colour) to find its dominant wavelength.");
+        ui.horizontal_wrapped(|ui| {
+            ui.label("presets");
+            for (name, input) in stepwise_algorithms::color::cie_chart::presets::all() {
+                if ui.button(name).clicked() {
+                    *self = input;
+                    changed = true;
+                }
+            }
+        });
+        ui.horizontal(|ui| {
+            ui.label("white point");
+            let mut white = self.white();
+            for candidate in [ChartWhite::D65, ChartWhite::A, ChartWhite::B, ChartWhite::C] {
+                if ui
+                    .selectable_value(&mut white, candidate, candidate.name())
+                    .changed()
+                {
+                    self.white = Some(white);
+                    changed = true;
+                }
+            }
+        });
+        if let Some(point) = self.point.as_mut() {
+            ui.horizontal(|ui| {
+                ui.label("colour (x, y)");
+                for value in point.iter_mut() {
+                    changed |= ui
+                        .add(
+                            egui::DragValue::new(value)
+                                .speed(0.002)
+                                .range(0.0..=1.0)
+                                .max_decimals(4),
+                        )
+                        .changed();
+                }
+                if ui.button("no colour").clicked() {
+                    self.point = None;
+                    changed = true;
+                }
+            });
+        }
+        changed
+    }
+}
+
+impl EditableInput for XyzSpaceInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        self.point
+            .iter()
+            .map(|p| ("point".to_owned(), reals_value(p)))
+            .collect()
+    }
+
+    fn from_link(link: &Link) -> Result<Self, String> {
+        Ok(Self {
+            point: point_param(link, "point")?,
+        })
     }
 
     fn handles(&self) -> Vec<Handle> {
@@ -296,7 +428,202 @@ impl EditableInput for stepwise_algorithms::color::cie_chart::ChartInput {
     fn drag(&mut self, _index: usize, _world: DVec2) {}
 
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
-        ui.label("The chart is built from the CIE 1931 tables; it needs no input.");
-        false
+        let mut changed = false;
+        ui.horizontal(|ui| {
+            let mut shown = self.point.is_some();
+            if ui.checkbox(&mut shown, "a chromaticity (x, y)").changed() {
+                self.point = shown.then_some([0.3, 0.5]);
+                changed = true;
+            }
+            if let Some(point) = self.point.as_mut() {
+                for value in point.iter_mut() {
+                    changed |= ui
+                        .add(
+                            egui::DragValue::new(value)
+                                .speed(0.002)
+                                .range(0.0..=1.0)
+                                .max_decimals(4),
+                        )
+                        .changed();
+                }
+            }
+        });
+        changed
+    }
+}
+
+impl EditableInput for ChartColorsInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        vec![
+            ("n".to_owned(), self.resolution.to_string()),
+            ("primaries".to_owned(), enum_text(&self.primaries)),
+            ("gamut".to_owned(), enum_text(&self.gamut)),
+        ]
+    }
+
+    fn from_link(link: &Link) -> Result<Self, String> {
+        let mut input = Self::default();
+        if let Some(n) = link.param("n") {
+            input.resolution = n.parse().map_err(|_| "`n` is not a whole number".to_owned())?;
+        }
+        if let Some(primaries) = enum_param(link, "primaries")? {
+            input.primaries = primaries;
+        }
+        if let Some(gamut) = enum_param(link, "gamut")? {
+            input.gamut = gamut;
+        }
+        Ok(input)
+    }
+
+    fn handles(&self) -> Vec<Handle> {
+        Vec::new()
+    }
+
+    fn drag(&mut self, _index: usize, _world: DVec2) {}
+
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
+        let mut changed = false;
+        ui.horizontal_wrapped(|ui| {
+            ui.label("presets");
+            for (name, input) in stepwise_algorithms::color::chart_colors::input_presets() {
+                if ui.button(name).clicked() {
+                    *self = input;
+                    changed = true;
+                }
+            }
+        });
+        egui::Grid::new("chart_colors_input").show(ui, |ui| {
+            ui.label("cells per 0.1");
+            changed |= ui
+                .add(egui::Slider::new(&mut self.resolution, 1..=50))
+                .changed();
+            ui.end_row();
+            ui.label("out of gamut");
+            ui.horizontal(|ui| {
+                changed |= ui
+                    .selectable_value(&mut self.gamut, GamutHandling::Clip, "clip")
+                    .changed();
+                changed |= ui
+                    .selectable_value(&mut self.gamut, GamutHandling::Desaturate, "desaturate")
+                    .changed();
+            });
+            ui.end_row();
+        });
+        changed
+    }
+}
+
+impl EditableInput for HexconeColorsInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        vec![
+            ("n".to_owned(), self.resolution.to_string()),
+            ("v".to_owned(), reals_value(&[self.value])),
+        ]
+    }
+
+    fn from_link(link: &Link) -> Result<Self, String> {
+        let mut input = Self::default();
+        if let Some(n) = link.param("n") {
+            input.resolution = n.parse().map_err(|_| "`n` is not a whole number".to_owned())?;
+        }
+        if link.param("v").is_some() {
+            input.value = reals_param(link, "v", 1)?[0];
+        }
+        Ok(input)
+    }
+
+    fn handles(&self) -> Vec<Handle> {
+        Vec::new()
+    }
+
+    fn drag(&mut self, _index: usize, _world: DVec2) {}
+
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
+        let mut changed = false;
+        ui.horizontal_wrapped(|ui| {
+            ui.label("presets");
+            for (name, input) in stepwise_algorithms::color::hexcone_colors::input_presets() {
+                if ui.button(name).clicked() {
+                    *self = input;
+                    changed = true;
+                }
+            }
+        });
+        egui::Grid::new("hexcone_colors_input").show(ui, |ui| {
+            ui.label("cells across");
+            changed |= ui
+                .add(egui::Slider::new(&mut self.resolution, 2..=60))
+                .changed();
+            ui.end_row();
+            ui.label("value V");
+            changed |= ui
+                .add(egui::Slider::new(&mut self.value, 0.01..=1.0))
+                .changed();
+            ui.end_row();
+        });
+        changed
+    }
+}
+
+impl EditableInput for SpectrumInput {
+    fn to_params(&self) -> Vec<(String, String)> {
+        let mut params = vec![("source".to_owned(), enum_text(&self.source))];
+        if let Some(t) = self.temperature {
+            params.push(("t".to_owned(), reals_value(&[t])));
+        }
+        params.push(("vision".to_owned(), enum_text(&self.vision)));
+        params
+    }
+
+    fn from_link(link: &Link) -> Result<Self, String> {
+        let mut input = Self::default();
+        if let Some(source) = enum_param(link, "source")? {
+            input.source = source;
+        }
+        if link.param("t").is_some() {
+            input.temperature = Some(reals_param(link, "t", 1)?[0]);
+        }
+        if let Some(vision) = enum_param(link, "vision")? {
+            input.vision = vision;
+        }
+        Ok(input)
+    }
+
+    fn handles(&self) -> Vec<Handle> {
+        Vec::new()
+    }
+
+    fn drag(&mut self, _index: usize, _world: DVec2) {}
+
+    fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
+        let mut changed = false;
+        ui.horizontal_wrapped(|ui| {
+            ui.label("presets");
+            for (name, input) in stepwise_algorithms::color::spectrum::input_presets() {
+                if ui.button(name).clicked() {
+                    *self = input;
+                    changed = true;
+                }
+            }
+        });
+        if self.source == Source::Blackbody {
+            ui.horizontal(|ui| {
+                ui.label("temperature T (K)");
+                let t = self.temperature.get_or_insert(6500.0);
+                changed |= ui
+                    .add(egui::Slider::new(t, 1000.0..=25000.0).logarithmic(true))
+                    .changed();
+            });
+        }
+        ui.horizontal(|ui| {
+            ui.label("vision");
+            changed |= ui
+                .selectable_value(&mut self.vision, Vision::Photopic, "photopic V(λ)")
+                .changed();
+            changed |= ui
+                .selectable_value(&mut self.vision, Vision::Scotopic, "scotopic V'(λ)")
+                .changed();
+        });
+        changed
     }
 }

@@ -53,6 +53,11 @@ pub trait EditableInput: Sized + Clone + PartialEq {
     fn handles(&self) -> Vec<Handle>;
     /// Moves handle `index` to `world` (snapped to whole pixels).
     fn drag(&mut self, index: usize, world: DVec2);
+    /// A click on the canvas background at `world` (the chart's colour to analyse); returns whether
+    /// the input changed. Most inputs ignore clicks.
+    fn click(&mut self, _world: DVec2) -> bool {
+        false
+    }
     /// Numeric fields (and presets) for the input of the algorithm `algorithm_id`; returns whether
     /// anything changed.
     fn fields_ui(&mut self, ui: &mut Ui, algorithm_id: &str) -> bool;
@@ -76,6 +81,8 @@ pub trait View {
     fn handles(&self) -> Vec<Handle>;
     /// Drags handle `index` to `world`; returns whether the input changed (and the run restarted).
     fn drag_handle(&mut self, index: usize, world: DVec2) -> bool;
+    /// A click on the canvas background; returns whether the input changed (and the run restarted).
+    fn click(&mut self, world: DVec2) -> bool;
     /// The input editor; returns whether the input changed.
     fn input_ui(&mut self, ui: &mut Ui) -> bool;
     /// Goes back to the example input.
@@ -161,6 +168,11 @@ where
         let mut input = self.input.clone();
         input.drag(index, world);
         self.set_input(input)
+    }
+
+    fn click(&mut self, world: DVec2) -> bool {
+        let mut input = self.input.clone();
+        input.click(world) && self.set_input(input)
     }
 
     fn input_ui(&mut self, ui: &mut Ui) -> bool {
