@@ -10,6 +10,9 @@
 //! bounded size), the validated [`Face`] with its plane `A x + B y + C z + D = 0`, the id buffer
 //! output, and scene helpers.
 
+pub mod polygon_clip;
+pub mod weiler_atherton;
+
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 use stepwise_core::{DVec2, DVec3, InputError, Role, Scene, Shape3};
