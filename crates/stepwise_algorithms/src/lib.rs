@@ -28,11 +28,15 @@ use stepwise_core::{Algorithm, Registered};
 /// Every algorithm, in the order of the lecture script.
 pub fn registry() -> Vec<Box<dyn Algorithm>> {
     vec![
+        Registered::<color::spectrum::Spectrum>::boxed(),
         Registered::<color::cie_chart::CieChart>::boxed(),
+        Registered::<color::xyz_space::XyzSpace>::boxed(),
         Registered::<color::calibration::Calibration>::boxed(),
+        Registered::<color::chart_colors::ChartColors>::boxed(),
         Registered::<color::rgb_to_cmy::RgbToCmy>::boxed(),
         Registered::<color::rgb_to_hsv::RgbToHsv>::boxed(),
         Registered::<color::hsv_to_rgb::HsvToRgb>::boxed(),
+        Registered::<color::hexcone_colors::HexconeColors>::boxed(),
         Registered::<color::rgb_to_yiq::RgbToYiq>::boxed(),
         Registered::<color::xyz_to_lab::XyzToLab>::boxed(),
         Registered::<color::xyz_to_luv::XyzToLuv>::boxed(),
@@ -58,6 +62,7 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<hidden::depth_sort::DepthSort>::boxed(),
         Registered::<hidden::bsp::Bsp>::boxed(),
         Registered::<hidden::warnock::Warnock>::boxed(),
+        Registered::<hidden::weiler_atherton::WeilerAtherton>::boxed(),
     ]
 }
 

@@ -3,10 +3,10 @@
 
 use egui::Ui;
 use stepwise_algorithms::color::calibration::{CalibrationInput, Primaries};
-use stepwise_algorithms::color::hsv_to_rgb::HsvInput;
 use stepwise_algorithms::color::chart_colors::{ChartColorsInput, GamutHandling};
 use stepwise_algorithms::color::cie_chart::{ChartInput, ChartWhite};
 use stepwise_algorithms::color::hexcone_colors::HexconeColorsInput;
+use stepwise_algorithms::color::hsv_to_rgb::HsvInput;
 use stepwise_algorithms::color::spectrum::{Source, SpectrumInput, Vision};
 use stepwise_algorithms::color::xyz_space::XyzSpaceInput;
 use stepwise_algorithms::color::{CHART_SCALE, Formula, RgbInput, XyzInput};
@@ -464,7 +464,9 @@ impl EditableInput for ChartColorsInput {
     fn from_link(link: &Link) -> Result<Self, String> {
         let mut input = Self::default();
         if let Some(n) = link.param("n") {
-            input.resolution = n.parse().map_err(|_| "`n` is not a whole number".to_owned())?;
+            input.resolution = n
+                .parse()
+                .map_err(|_| "`n` is not a whole number".to_owned())?;
         }
         if let Some(primaries) = enum_param(link, "primaries")? {
             input.primaries = primaries;
@@ -524,7 +526,9 @@ impl EditableInput for HexconeColorsInput {
     fn from_link(link: &Link) -> Result<Self, String> {
         let mut input = Self::default();
         if let Some(n) = link.param("n") {
-            input.resolution = n.parse().map_err(|_| "`n` is not a whole number".to_owned())?;
+            input.resolution = n
+                .parse()
+                .map_err(|_| "`n` is not a whole number".to_owned())?;
         }
         if link.param("v").is_some() {
             input.value = reals_param(link, "v", 1)?[0];

@@ -12,12 +12,14 @@ use stepwise_algorithms::clip::{
     sutherland_hodgman::SutherlandHodgman,
 };
 use stepwise_algorithms::color::{
-    calibration::Calibration, cie_chart::CieChart, hsv_to_rgb::HsvToRgb, rgb_to_cmy::RgbToCmy,
-    rgb_to_hsv::RgbToHsv, rgb_to_yiq::RgbToYiq, xyz_to_lab::XyzToLab, xyz_to_luv::XyzToLuv,
+    calibration::Calibration, chart_colors::ChartColors, cie_chart::CieChart,
+    hexcone_colors::HexconeColors, hsv_to_rgb::HsvToRgb, rgb_to_cmy::RgbToCmy,
+    rgb_to_hsv::RgbToHsv, rgb_to_yiq::RgbToYiq, spectrum::Spectrum, xyz_space::XyzSpace,
+    xyz_to_lab::XyzToLab, xyz_to_luv::XyzToLuv,
 };
 use stepwise_algorithms::hidden::{
     appel::Appel, backface::Backface, bsp::Bsp, depth_sort::DepthSort, warnock::Warnock,
-    zbuffer::ZBuffer,
+    weiler_atherton::WeilerAtherton, zbuffer::ZBuffer,
 };
 use stepwise_algorithms::polygon::{
     PolygonInput, convexity::Convexity, left_edge_scan::LeftEdgeScan, parity_fill::ParityFill,
@@ -192,11 +194,15 @@ where
 /// Every view, in the order of the script.
 pub fn registry() -> Vec<Box<dyn View>> {
     vec![
+        AlgorithmView::<Spectrum>::boxed(),
         AlgorithmView::<CieChart>::boxed(),
+        AlgorithmView::<XyzSpace>::boxed(),
         AlgorithmView::<Calibration>::boxed(),
+        AlgorithmView::<ChartColors>::boxed(),
         AlgorithmView::<RgbToCmy>::boxed(),
         AlgorithmView::<RgbToHsv>::boxed(),
         AlgorithmView::<HsvToRgb>::boxed(),
+        AlgorithmView::<HexconeColors>::boxed(),
         AlgorithmView::<RgbToYiq>::boxed(),
         AlgorithmView::<XyzToLab>::boxed(),
         AlgorithmView::<XyzToLuv>::boxed(),
@@ -222,6 +228,7 @@ pub fn registry() -> Vec<Box<dyn View>> {
         AlgorithmView::<DepthSort>::boxed(),
         AlgorithmView::<Bsp>::boxed(),
         AlgorithmView::<Warnock>::boxed(),
+        AlgorithmView::<WeilerAtherton>::boxed(),
     ]
 }
 

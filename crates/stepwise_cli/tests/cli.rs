@@ -21,12 +21,16 @@ fn json(output: &Output) -> Value {
     serde_json::from_slice(&output.stdout).expect("stdout is JSON")
 }
 
-const IDS: [&str; 30] = [
+const IDS: [&str; 35] = [
+    "color.spectrum",
     "color.cie_chart",
+    "color.xyz_space",
     "color.calibration",
+    "color.chart_colors",
     "color.rgb_to_cmy",
     "color.rgb_to_hsv",
     "color.hsv_to_rgb",
+    "color.hexcone_colors",
     "color.rgb_to_yiq",
     "color.xyz_to_lab",
     "color.xyz_to_luv",
@@ -52,6 +56,7 @@ const IDS: [&str; 30] = [
     "hidden.depth_sort",
     "hidden.bsp",
     "hidden.warnock",
+    "hidden.weiler_atherton",
 ];
 
 #[test]
@@ -73,9 +78,10 @@ fn list_shows_every_algorithm_with_its_title() {
 #[test]
 fn describe_gives_section_example_and_listing() {
     let sections = [
-        "2.4.2", "2.4.4", "2.5.2", "2.5.3", "2.5.3", "2.5.4", "2.5.5", "2.5.5", "5.2.2", "5.2.3",
-        "5.2.3", "5.3.1", "5.3.2", "5.3.3", "5.4.1", "5.4.2", "5.5", "6.1.1", "6.1.2", "6.2",
-        "6.3", "6.4.1", "6.4.4", "6.4.5", "7.1.1", "7.1.2", "7.2.1", "7.2.2", "7.2.3", "7.2.4",
+        "2.3", "2.4.2", "2.4.2", "2.4.4", "2.4.4", "2.5.2", "2.5.3", "2.5.3", "2.5.3", "2.5.4",
+        "2.5.5", "2.5.5", "5.2.2", "5.2.3", "5.2.3", "5.3.1", "5.3.2", "5.3.3", "5.4.1", "5.4.2",
+        "5.5", "6.1.1", "6.1.2", "6.2", "6.3", "6.4.1", "6.4.4", "6.4.5", "7.1.1", "7.1.2",
+        "7.2.1", "7.2.2", "7.2.3", "7.2.4", "7.2.5",
     ];
     for (id, section) in IDS.iter().zip(sections) {
         let description = json(&stepwise(&["describe", id]));

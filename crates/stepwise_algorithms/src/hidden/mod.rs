@@ -14,8 +14,10 @@ pub mod appel;
 pub mod backface;
 pub mod bsp;
 pub mod depth_sort;
+pub mod polygon_clip;
 pub mod polyhedra;
 pub mod warnock;
+pub mod weiler_atherton;
 pub mod zbuffer;
 
 use serde::{Deserialize, Serialize};
