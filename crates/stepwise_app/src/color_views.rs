@@ -384,6 +384,7 @@ impl EditableInput for ChartInput {
                 }
             }
         });
+        let mut clear = false;
         if let Some(point) = self.point.as_mut() {
             ui.horizontal(|ui| {
                 ui.label("colour (x, y)");
@@ -398,10 +399,13 @@ impl EditableInput for ChartInput {
                         .changed();
                 }
                 if ui.button("no colour").clicked() {
-                    self.point = None;
-                    changed = true;
+                    clear = true;
                 }
             });
+        }
+        if clear {
+            self.point = None;
+            changed = true;
         }
         changed
     }
@@ -580,13 +584,16 @@ impl EditableInput for SpectrumInput {
     }
 
     fn from_link(link: &Link) -> Result<Self, String> {
-        let mut input = Self::default();
+        let mut input = <stepwise_algorithms::color::spectrum::Spectrum as stepwise_core::AlgorithmSpec>::example_input();
         if let Some(source) = enum_param(link, "source")? {
             input.source = source;
         }
-        if link.param("t").is_some() {
-            input.temperature = Some(reals_param(link, "t", 1)?[0]);
-        }
+        // The link carries the temperature exactly when the input has one.
+        input.temperature = if link.param("t").is_some() {
+            Some(reals_param(link, "t", 1)?[0])
+        } else {
+            None
+        };
         if let Some(vision) = enum_param(link, "vision")? {
             input.vision = vision;
         }
