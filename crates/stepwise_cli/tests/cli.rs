@@ -315,6 +315,46 @@ fn colour_conversions_speak_the_documented_formats() {
     }
 }
 
+/// The five visible-surface algorithms draw the same image of a scene through the CLI, in the
+/// documented format: `height` rows of `width` ids, -1 for the background.
+#[test]
+fn visible_surface_algorithms_agree_on_a_scene() {
+    let input = r#"{"width": 12, "height": 9, "polygons": [
+        {"vertices": [[0, 0, 5], [10, 0, 5], [10, 7, 5], [0, 7, 5]]},
+        {"vertices": [[2, 1, 2], [9, 1, 7], [5, 8, 4]]},
+        {"vertices": [[4, 3, 1], [11, 3, 1], [11, 8, 1]]}
+    ]}"#;
+    let mut images = Vec::new();
+    for id in [
+        "hidden.zbuffer",
+        "hidden.depth_sort",
+        "hidden.bsp",
+        "hidden.warnock",
+        "hidden.weiler_atherton",
+    ] {
+        let output = json(&stepwise(&["run", id, "--input", input]))["output"].clone();
+        let rows = output["ids"].as_array().expect("ids").clone();
+        assert_eq!(rows.len(), 9, "{id}");
+        assert!(
+            rows.iter()
+                .all(|row| row.as_array().is_some_and(|r| r.len() == 12))
+        );
+        if id != "hidden.zbuffer" && id != "hidden.warnock" {
+            assert!(
+                output["order"].as_array().is_some_and(|o| !o.is_empty()),
+                "{id}"
+            );
+        }
+        images.push((id, rows));
+    }
+    // The nearest polygon shows; the background where none covers the pixel.
+    assert_eq!(images[0].1[0][11], -1);
+    assert_eq!(images[0].1[4][6], 2, "the nearest triangle covers (6, 4)");
+    for (id, rows) in &images[1..] {
+        assert_eq!(rows, &images[0].1, "{id} differs from the z-buffer");
+    }
+}
+
 #[test]
 fn events_describe_each_step_up_to_the_reported_one() {
     let report = json(&stepwise(&[
@@ -409,6 +449,42 @@ fn circle_output_is_distinct_pixels() {
 
 /// Bad command lines and a word the message must contain.
 const BAD_INPUTS: &[(&[&str], &str)] = &[
+    (
+        &[
+            "run",
+            "hidden.zbuffer",
+            "--input",
+            r#"{"width": 300, "height": 6, "polygons": [{"vertices": [[0, 0, 1], [1, 0, 1], [0, 1, 1]]}]}"#,
+        ],
+        "`width`",
+    ),
+    (
+        &[
+            "run",
+            "hidden.bsp",
+            "--input",
+            r#"{"width": 8, "height": 6, "polygons": [{"vertices": [[0, 0, 5], [7, 0, 5], [7, 5, 6], [0, 5, 5]]}]}"#,
+        ],
+        "not planar",
+    ),
+    (
+        &[
+            "run",
+            "hidden.warnock",
+            "--input",
+            r#"{"width": 8, "height": 6, "polygons": [{"vertices": [[0, 0, 5], [1, 1, 5], [2, 2, 5]]}]}"#,
+        ],
+        "degenerate",
+    ),
+    (
+        &[
+            "run",
+            "hidden.depth_sort",
+            "--input",
+            r#"{"width": 8, "height": 6, "polygons": [{"vertices": [[0, 0, NaN], [1, 0, 5], [0, 1, 5]]}]}"#,
+        ],
+        "malformed JSON",
+    ),
     (
         &[
             "run",

@@ -176,6 +176,13 @@ impl Layout {
         (corner + DVec2::splat(inset), self.scale - 2.0 * inset)
     }
 
+    /// The whole cell, without the gap that sets pixels apart: for swatches, which form an image.
+    pub(crate) fn full_cell(&self, x: i64, y: i64) -> (DVec2, f64) {
+        let corner = self.to_picture(DVec2::new(x as f64 - 0.5, y as f64 + 0.5));
+        // A hair larger, so that anti-aliased neighbours leave no seam.
+        (corner - DVec2::splat(0.25), self.scale + 0.5)
+    }
+
     /// Where a point's label starts: to the right, clear of the cell column the point sits in.
     pub(crate) fn point_label_at(&self, center: DVec2, dot_radius: f64) -> DVec2 {
         center + DVec2::new((self.scale * 0.5 + 4.0).max(dot_radius + 3.0), 0.0)

@@ -225,7 +225,7 @@ impl Canvas<'_> {
         for (&[x, y], rgba) in cells.iter().zip(colors) {
             let mut paint = paint(*rgba);
             paint.anti_alias = false;
-            let (corner, side) = self.layout.cell_square(x, y);
+            let (corner, side) = self.layout.full_cell(x, y);
             if let Some(rect) =
                 Rect::from_xywh(corner.x as f32, corner.y as f32, side as f32, side as f32)
             {

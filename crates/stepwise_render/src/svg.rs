@@ -225,7 +225,7 @@ impl SvgWriter<'_> {
 
     fn swatches(&mut self, cells: &[[i64; 2]], colors: &[Rgba]) {
         for (&[x, y], rgba) in cells.iter().zip(colors) {
-            let (corner, side) = self.layout.cell_square(x, y);
+            let (corner, side) = self.layout.full_cell(x, y);
             let _ = writeln!(
                 self.out,
                 r#"<rect x="{:.2}" y="{:.2}" width="{side:.2}" height="{side:.2}" fill="{}"/>"#,
