@@ -1388,3 +1388,32 @@ fn the_plane_points_are_the_charts_chromaticities() {
         "point"
     );
 }
+
+#[test]
+fn the_spectrum_plots_its_curves_for_the_app() {
+    use stepwise_algorithms::color::spectrum::Spectrum;
+    use stepwise_core::{AlgorithmSpec, Registered, Run};
+    let mut run = Registered::<Spectrum>::run(Spectrum::example_input()).expect("valid");
+    run.seek(run.total_steps() / 2);
+    let plots = run.info().plots;
+    assert_eq!(plots.len(), 1);
+    let names: Vec<&str> = plots[0].series.iter().map(|s| s.name.as_str()).collect();
+    assert!(
+        names.contains(&"V(λ) photopic") && names.contains(&"Φe(λ) / max"),
+        "{names:?}"
+    );
+    let photopic = &plots[0].series[0];
+    let peak = photopic
+        .points
+        .iter()
+        .max_by(|a, b| a[1].total_cmp(&b[1]))
+        .expect("points");
+    assert!(
+        (peak[0] - 555.0).abs() <= 2.0 && (peak[1] - 1.0).abs() < 1e-3,
+        "{peak:?}"
+    );
+    assert!(
+        plots[0].series.iter().any(|s| s.filled),
+        "the integral so far is filled"
+    );
+}

@@ -576,6 +576,10 @@ impl StepwiseApp {
                 ui.separator();
                 table_ui(ui, table);
             }
+            for (index, plot) in info.plots.iter().enumerate() {
+                ui.separator();
+                plot_ui(ui, index, plot, self.settings.palette());
+            }
             ui.separator();
             variables_ui(ui, &info.vars);
         });
@@ -798,4 +802,30 @@ impl eframe::App for StepwiseApp {
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         eframe::set_value(storage, eframe::APP_KEY, &self.settings);
     }
+}
+
+/// A plot of the algorithm's curves with `egui_plot`, coloured like the canvas.
+fn plot_ui(ui: &mut Ui, index: usize, plot: &stepwise_core::Plot, palette: stepwise_core::Palette) {
+    ui.label(RichText::new(&plot.title).strong());
+    egui_plot::Plot::new(("algorithm_plot", index))
+        .height(220.0)
+        .x_axis_label(plot.x_label.clone())
+        .y_axis_label(plot.y_label.clone())
+        .legend(egui_plot::Legend::default())
+        .allow_scroll(false)
+        .show(ui, |plot_ui| {
+            for series in &plot.series {
+                let [r, g, b, _] = palette.color(series.role);
+                let mut line = egui_plot::Line::new(
+                    series.name.clone(),
+                    egui_plot::PlotPoints::from(series.points.clone()),
+                )
+                .color(Color32::from_rgb(r, g, b))
+                .width(2.0);
+                if series.filled {
+                    line = line.fill(0.0);
+                }
+                plot_ui.line(line);
+            }
+        });
 }

@@ -206,7 +206,10 @@ impl Canvas {
                 color(palette.guide),
             );
         } else if let Some(world) = out.hovered {
-            let text = format!("({}, {})", world.x.round(), world.y.round());
+            let text = scene.readout.as_ref().map_or_else(
+                || format!("({}, {})", world.x.round(), world.y.round()),
+                |readout| readout.text(world),
+            );
             painter.text(
                 rect.right_bottom() - vec2(8.0, 6.0),
                 Align2::RIGHT_BOTTOM,

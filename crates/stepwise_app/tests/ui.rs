@@ -380,3 +380,24 @@ fn a_step_past_the_end_opens_the_last_step_of_that_algorithm() {
         harness.state().notice()
     );
 }
+
+#[test]
+fn dragging_the_bsp_viewer_changes_the_drawing_order() {
+    let mut views = stepwise_app::views::registry();
+    let bsp = views
+        .iter_mut()
+        .find(|view| view.meta().id == "hidden.bsp")
+        .expect("registered");
+    let order = |view: &mut Box<dyn stepwise_app::views::View>| {
+        let run = view.run_mut().expect("a run");
+        run.seek(run.total_steps());
+        run.output()["order"].clone()
+    };
+    let before = order(bsp);
+    let viewer = bsp.handles()[0].at;
+    // Walk the viewer to the other side of the scene (the top view's y is the world's z).
+    assert!(bsp.drag_handle(0, viewer + stepwise_core::DVec2::new(0.0, 40.0)));
+    let after = order(bsp);
+    assert!(before.is_array() && after.is_array());
+    assert_ne!(before, after, "the order follows the viewer");
+}

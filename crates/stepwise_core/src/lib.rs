@@ -50,10 +50,10 @@ pub use error::InputError;
 pub use listing::Listing;
 pub use milestones::Milestones;
 pub use scene::{
-    Anchor, Orbit, Palette, Rgba, Role, SPACE_DIAMETER, Scene, Shape, Shape3, Space, WorldRect,
-    label_interval,
+    Anchor, Orbit, Palette, Readout, Rgba, Role, SPACE_DIAMETER, Scene, Shape, Shape3, Space,
+    WorldRect, label_interval,
 };
-pub use step::{Milestone, StepEvent, StepInfo, Table, Var, VarValue};
+pub use step::{Milestone, Plot, Series, StepEvent, StepInfo, Table, Var, VarValue};
 pub use stepper::Stepper;
 pub use timeline::{DEFAULT_KEYFRAME_INTERVAL, DEFAULT_MAX_STEPS, Timeline};
 

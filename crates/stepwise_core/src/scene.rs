@@ -199,6 +199,35 @@ pub struct Scene {
     pub caption: String,
     /// Shapes in space, seen through an [`Orbit`]; backends call [`Scene::flattened`] to draw them.
     pub space: Option<Space>,
+    /// How the app reads out the point under the pointer, when the world's units are not the
+    /// scene's own (a chromaticity chart); whole world coordinates otherwise.
+    pub readout: Option<Readout>,
+}
+
+/// The coordinates a scene's world point stands for: `(world - origin) / per_unit`, shown with
+/// `decimals` decimals and the axis names.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Readout {
+    /// Where the coordinates are zero, in world units.
+    pub origin: DVec2,
+    /// World units per coordinate unit.
+    pub per_unit: f64,
+    /// Decimals shown.
+    pub decimals: usize,
+    /// Names of the two coordinates, e.g. `x` and `y`.
+    pub names: [&'static str; 2],
+}
+
+impl Readout {
+    /// The text for a world point, e.g. `x = 0.313, y = 0.329`.
+    pub fn text(&self, world: DVec2) -> String {
+        let value = (world - self.origin) / self.per_unit;
+        let decimals = self.decimals;
+        format!(
+            "{} = {:.decimals$}, {} = {:.decimals$}",
+            self.names[0], value.x, self.names[1], value.y
+        )
+    }
 }
 
 impl Default for Scene {
@@ -218,6 +247,7 @@ impl Scene {
             shapes: Vec::new(),
             caption: String::new(),
             space: None,
+            readout: None,
         }
     }
 
@@ -339,6 +369,7 @@ impl Scene {
             DVec2::splat(half),
         ));
         flat.caption.clone_from(&self.caption);
+        flat.readout.clone_from(&self.readout);
         flat.shapes = faces.into_iter().map(|(_, shape)| shape).collect();
         flat.shapes.extend(others);
         flat.shapes.extend(self.shapes.iter().cloned());

@@ -135,6 +135,33 @@ pub struct Table {
     pub highlight: Option<usize>,
 }
 
+/// A plot of curves shown beside the listing (a spectrum, the eye's efficiency), which the app draws
+/// with `egui_plot`; exports draw the scene, which carries the same curves.
+#[derive(Debug, Clone, PartialEq, Default, Serialize)]
+pub struct Plot {
+    /// What the plot shows.
+    pub title: String,
+    /// The horizontal axis, e.g. `λ / nm`.
+    pub x_label: String,
+    /// The vertical axis.
+    pub y_label: String,
+    /// The curves, drawn in order.
+    pub series: Vec<Series>,
+}
+
+/// One curve of a [`Plot`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Series {
+    /// Its name in the legend.
+    pub name: String,
+    /// The points, in order of x.
+    pub points: Vec<[f64; 2]>,
+    /// Its colour.
+    pub role: crate::Role,
+    /// Whether the area under the curve is filled (an integral's part so far).
+    pub filled: bool,
+}
+
 /// The wordy description of the state after a step: narration, variables and tables.
 #[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct StepInfo {
@@ -144,6 +171,8 @@ pub struct StepInfo {
     pub vars: Vec<Var>,
     /// Data tables, if the algorithm keeps any.
     pub tables: Vec<Table>,
+    /// Plots of curves, if the algorithm draws any.
+    pub plots: Vec<Plot>,
 }
 
 impl StepInfo {
@@ -153,6 +182,7 @@ impl StepInfo {
             narration: narration.into(),
             vars: Vec::new(),
             tables: Vec::new(),
+            plots: Vec::new(),
         }
     }
 

@@ -226,6 +226,7 @@ impl<S: Stepper> Timeline<S> {
             info.mark_changed_since(&previous.info());
         }
         info.tables = self.cursor.stepper.tables();
+        info.plots = self.cursor.stepper.plots();
         info
     }
 

@@ -144,7 +144,7 @@ pub mod presets {
 }
 
 const LISTING: Listing = Listing::new(&[
-    "for λ = 380, 385, ..., 780 nm:  (x, y) of (x̄(λ), ȳ(λ), z̄(λ))    -- the spectral locus",
+    "for λ = 380, 385, ..., 780 nm:  (x, y) of (xbar(λ), ybar(λ), zbar(λ))    -- the spectral locus",
     "join 380 nm to 780 nm                                         -- the purple line",
     "for W in A, B, C, D65:  mark the white point W",
     "for T = 1000 ... 25000 K:  (x, y) of Planck's spectrum at T    -- the Planckian locus",
@@ -154,7 +154,7 @@ const LISTING: Listing = Listing::new(&[
 
 /// The listing when a point is analysed: the chart, then the construction.
 const LISTING_POINT: Listing = Listing::new(&[
-    "for λ = 380, 385, ..., 780 nm:  (x, y) of (x̄(λ), ȳ(λ), z̄(λ))    -- the spectral locus",
+    "for λ = 380, 385, ..., 780 nm:  (x, y) of (xbar(λ), ybar(λ), zbar(λ))    -- the spectral locus",
     "join 380 nm to 780 nm                                         -- the purple line",
     "for W in A, B, C, D65:  mark the white point W",
     "for T = 1000 ... 25000 K:  (x, y) of Planck's spectrum at T    -- the Planckian locus",

@@ -409,6 +409,12 @@ pub(crate) fn chart_frame() -> Scene {
 pub(crate) fn chart_frame_at(chart: ChartPlacement) -> Scene {
     let mut scene = Scene::new(chart.view());
     chart_axes(&mut scene, chart);
+    scene.readout = Some(stepwise_core::Readout {
+        origin: chart.origin,
+        per_unit: chart.scale,
+        decimals: 4,
+        names: ["x", "y"],
+    });
     scene
 }
 

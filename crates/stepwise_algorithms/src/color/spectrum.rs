@@ -286,7 +286,7 @@ fn bands(first: u32, last: u32) -> Vec<(u32, u32)> {
 const LISTING: Listing = Listing::new(&[
     "Φe(λ) = the source's spectral power          -- a black body: Planck (2.5) at T",
     "for each 10 nm band:  S += Σ Φe(λ) V(λ) Δλ;  Φ = K S   -- Δλ = 1 nm; K = 683 lm/W (2.1)",
-    "for each 10 nm band:  X += Σ Φe x̄ Δλ;  Y += Σ Φe ȳ Δλ;  Z += Σ Φe z̄ Δλ   -- (2.7)",
+    "for each 10 nm band:  X += Σ Φe xbar Δλ;  Y += Σ Φe ybar Δλ;  Z += Σ Φe zbar Δλ   -- (2.7)",
     "x = X / (X + Y + Z);  y = Y / (X + Y + Z)      -- the chromaticity (2.8)",
     "done",
 ]);
@@ -294,7 +294,7 @@ const LISTING: Listing = Listing::new(&[
 const LISTING_SCOTOPIC: Listing = Listing::new(&[
     "Φe(λ) = the source's spectral power          -- a black body: Planck (2.5) at T",
     "for each 10 nm band:  S += Σ Φe(λ) V'(λ) Δλ;  Φ = K' S   -- Δλ = 1 nm; K' = 1700 lm/W",
-    "for each 10 nm band:  X += Σ Φe x̄ Δλ;  Y += Σ Φe ȳ Δλ;  Z += Σ Φe z̄ Δλ   -- (2.7)",
+    "for each 10 nm band:  X += Σ Φe xbar Δλ;  Y += Σ Φe ybar Δλ;  Z += Σ Φe zbar Δλ   -- (2.7)",
     "x = X / (X + Y + Z);  y = Y / (X + Y + Z)      -- the chromaticity (2.8)",
     "done",
 ]);
@@ -472,8 +472,84 @@ impl SpectrumState {
     }
 }
 
+/// A curve over wavelength as plot points `[nm, value]`, every `step` nm.
+fn samples(first: u32, last: u32, step: usize, f: impl Fn(f64) -> Option<f64>) -> Vec<[f64; 2]> {
+    (first..=last)
+        .step_by(step)
+        .chain(std::iter::once(last))
+        .filter_map(|nm| {
+            let nm = f64::from(nm);
+            f(nm).map(|v| [nm, v])
+        })
+        .collect()
+}
+
 impl Snapshot for SpectrumState {
     type Item = SpectrumItem;
+
+    fn plots(&self) -> Vec<stepwise_core::Plot> {
+        use stepwise_core::Series;
+        let (first, last) = (CMF_FIRST_NM, CMF_LAST_NM);
+        let series = |name: &str, points: Vec<[f64; 2]>, role: Role, filled: bool| Series {
+            name: name.to_owned(),
+            points,
+            role,
+            filled,
+        };
+        let mut plot = stepwise_core::Plot {
+            title: "Spectrum and the eye's efficiency".to_owned(),
+            x_label: "λ / nm".to_owned(),
+            y_label: "relative".to_owned(),
+            series: vec![
+                series(
+                    "V(λ) photopic",
+                    samples(first, last, 2, data::photopic_v),
+                    Role::Series(2),
+                    false,
+                ),
+                {
+                    let (s_first, s_last) = Vision::Scotopic.range();
+                    series(
+                        "V'(λ) scotopic",
+                        samples(s_first, s_last, 2, |nm| data::scotopic_v().at(nm)),
+                        Role::Series(4),
+                        false,
+                    )
+                },
+            ],
+        };
+        if self.phase == Phase::Start {
+            return vec![plot];
+        }
+        let peak = self.source.peak();
+        let source = self.source;
+        let relative = move |nm: f64| source.power(nm).map(|p| p / peak);
+        plot.series.push(series(
+            "Φe(λ) / max",
+            samples(first, last, 2, relative),
+            Role::Ideal,
+            false,
+        ));
+        let vision = self.vision;
+        // The integrand summed so far (the flux phase) or in full (afterwards), filled.
+        let summed_to = match self.phase {
+            Phase::Flux(_) => Some(self.band.1),
+            Phase::Start | Phase::Source => None,
+            _ => Some(vision.range().1),
+        };
+        if let Some(to) = summed_to {
+            let (from, _) = vision.range();
+            plot.series.push(series(
+                "Φe(λ) V(λ) summed",
+                samples(from, to.max(from), 1, move |nm| {
+                    Some(relative(nm)? * vision.efficiency(nm)?)
+                }),
+                Role::Set,
+                true,
+            ));
+        }
+        vec![plot]
+    }
 
     fn vars(&self, info: StepInfo) -> StepInfo {
         let in_band = matches!(self.phase, Phase::Flux(_) | Phase::Xyz(_));
@@ -523,8 +599,8 @@ impl Snapshot for SpectrumState {
             let z_bar = curve(first, last, 5, |nm| data::cmf(nm).map(|c| c[2]));
             polyline(&mut scene, &x_bar, Role::Series(5), false);
             polyline(&mut scene, &z_bar, Role::Series(0), false);
-            scene.text(plot(600.0, 1.1), "x̄", Anchor::Left, Role::Series(5));
-            scene.text(plot(446.0, 1.8), "z̄", Anchor::Left, Role::Series(0));
+            scene.text(plot(600.0, 1.1), "xbar", Anchor::Left, Role::Series(5));
+            scene.text(plot(446.0, 1.8), "zbar", Anchor::Left, Role::Series(0));
         }
         if self.phase != Phase::Start {
             let spectrum = curve(first, last, 5, relative);
@@ -677,7 +753,7 @@ fn xyz_steps(rec: &mut Recorder<SpectrumState>, st: &mut SpectrumState) -> [f64;
         };
         if index + 1 == xyz_bands.len() {
             let check = if vision == Vision::Photopic {
-                format!(" K Y = {} = Φ: ȳ is V.", compact(K_M * xyz[1]))
+                format!(" K Y = {} = Φ: ybar is V.", compact(K_M * xyz[1]))
             } else {
                 String::new()
             };
@@ -712,7 +788,7 @@ pub fn run(input: &SpectrumInput) -> Result<TraceStepper<SpectrumState>, InputEr
     };
     let mut rec = Recorder::new(
         format!(
-            "Weigh a spectrum with {} for its luminous flux, then with x̄, ȳ, z̄ for its colour.",
+            "Weigh a spectrum with {} for its luminous flux, then with xbar, ybar, zbar for its colour.",
             vision.function()
         ),
         &st,

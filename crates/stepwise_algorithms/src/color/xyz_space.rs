@@ -78,7 +78,7 @@ pub fn spectral_colours() -> Vec<SpectralColour> {
 }
 
 const LISTING: Listing = Listing::new(&[
-    "for λ = 380, 390, ..., 780 nm:  f(λ) = (x̄(λ), ȳ(λ), z̄(λ))   -- spectral colours as vectors",
+    "for λ = 380, 390, ..., 780 nm:  f(λ) = (xbar(λ), ybar(λ), zbar(λ))   -- spectral colours as vectors",
     "the plane X + Y + Z = 1 through (1, 0, 0), (0, 1, 0), (0, 0, 1)",
     "for each λ:  (x, y, z) = f / (X + Y + Z)        -- where the ray meets the plane (2.8)",
     "for each λ:  (x, y, 0)                          -- drop z: the chart (parallel to Z)",
@@ -87,7 +87,7 @@ const LISTING: Listing = Listing::new(&[
 ]);
 
 const LISTING_POINT: Listing = Listing::new(&[
-    "for λ = 380, 390, ..., 780 nm:  f(λ) = (x̄(λ), ȳ(λ), z̄(λ))   -- spectral colours as vectors",
+    "for λ = 380, 390, ..., 780 nm:  f(λ) = (xbar(λ), ybar(λ), zbar(λ))   -- spectral colours as vectors",
     "the plane X + Y + Z = 1 through (1, 0, 0), (0, 1, 0), (0, 0, 1)",
     "for each λ:  (x, y, z) = f / (X + Y + Z)        -- where the ray meets the plane (2.8)",
     "for each λ:  (x, y, 0)                          -- drop z: the chart (parallel to Z)",
