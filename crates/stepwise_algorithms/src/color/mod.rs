@@ -558,14 +558,90 @@ pub fn to_byte(value: f64) -> u8 {
     (value.clamp(0.0, 1.0) * 255.0).round() as u8
 }
 
+/// The RGB cube's edges as polylines and its chromatic corners, in an opponent plane.
+pub(crate) type CubeImage = (Vec<Vec<[f64; 2]>>, Vec<(&'static str, [f64; 2])>);
+
+/// The image of the RGB cube (sRGB primaries and white D65, scaled to the luminance of `white`) in
+/// an opponent plane: each of the cube's twelve edges sampled and mapped by `to_opponent` (XYZ to
+/// (L, first, second)), and the six chromatic corners. This is the distortion the script's Fig. 2.20
+/// shows: straight edges of the cube become curves, equal steps unequal.
+pub(crate) fn cube_image(white: [f64; 3], to_opponent: impl Fn([f64; 3]) -> [f64; 3]) -> CubeImage {
+    let Ok(srgb) = calibration::calibrate(&calibration::presets::srgb()) else {
+        return (Vec::new(), Vec::new());
+    };
+    let rgb_of = |bits: u8| {
+        [
+            f64::from(bits & 1),
+            f64::from((bits >> 1) & 1),
+            f64::from((bits >> 2) & 1),
+        ]
+    };
+    let plane = |rgb: [f64; 3]| {
+        let xyz = calibration::apply(&srgb.rgb_to_xyz, rgb).map(|c| c * white[1]);
+        let [_, first, second] = to_opponent(xyz);
+        [first, second]
+    };
+    let mut edges = Vec::new();
+    for from in 0_u8..8 {
+        for bit in [1_u8, 2, 4] {
+            if from & bit == 0 {
+                let (a, b) = (rgb_of(from), rgb_of(from | bit));
+                let samples = (0..=16)
+                    .map(|k| {
+                        let t = f64::from(k) / 16.0;
+                        plane([0, 1, 2].map(|i| a[i] + (b[i] - a[i]) * t))
+                    })
+                    .filter(|p| p.iter().all(|v| v.is_finite()))
+                    .collect();
+                edges.push(samples);
+            }
+        }
+    }
+    let corners = [(1, "R"), (3, "Y"), (2, "G"), (6, "C"), (4, "B"), (5, "M")]
+        .map(|(bits, name)| (name, plane(rgb_of(bits))));
+    (edges, corners.to_vec())
+}
+
+/// Draws a [`cube_image`] into an opponent plane (world units are tenths of the coordinates).
+pub(crate) fn draw_cube_image(scene: &mut Scene, image: &CubeImage) {
+    let (edges, corners) = image;
+    for edge in edges {
+        for pair in edge.windows(2) {
+            scene.dashed(
+                DVec2::from_array(pair[0]) / 10.0,
+                DVec2::from_array(pair[1]) / 10.0,
+                Role::Guide,
+            );
+        }
+    }
+    for (name, at) in corners {
+        scene.text(
+            DVec2::from_array(*at) / 10.0,
+            *name,
+            Anchor::Center,
+            Role::Guide,
+        );
+    }
+}
+
 /// The plane of two opponent axes (a*, b* or u*, v*) with the colour's point and an L* scale
 /// beside it: world units are tenths of the coordinates.
 pub(crate) fn opponent_plane(
     names: [&str; 2],
     lightness: Option<f64>,
     point: Option<[f64; 2]>,
+    cube: &CubeImage,
 ) -> Scene {
-    let reach = point.map_or(100.0_f64, |[a, b]| a.abs().max(b.abs()).max(100.0)) / 10.0;
+    // Room for the colour and the cube's image, and at least for |coordinates| <= 100.
+    let cube_reach = cube
+        .0
+        .iter()
+        .flatten()
+        .fold(0.0_f64, |m, [a, b]| m.max(a.abs()).max(b.abs()));
+    let reach = point
+        .map_or(100.0_f64, |[a, b]| a.abs().max(b.abs()).max(100.0))
+        .max(cube_reach)
+        / 10.0;
     let mut scene = Scene::new(WorldRect::from_corners(
         DVec2::new(-reach - 1.5, -reach - 1.5),
         DVec2::new(reach + 9.0, reach + 1.5),
@@ -626,6 +702,7 @@ pub(crate) fn opponent_plane(
             Role::Current,
         );
     }
+    draw_cube_image(&mut scene, cube);
     if let Some([a, b]) = point {
         let p = DVec2::new(a, b) / 10.0;
         scene.dashed(DVec2::ZERO, p, Role::Guide);

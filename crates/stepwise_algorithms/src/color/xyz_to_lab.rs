@@ -50,6 +50,8 @@ pub struct LabState {
     pub xyz: [f64; 3],
     /// The white point.
     pub white: [f64; 3],
+    /// The lightness formula (the RGB cube's image is drawn with it too).
+    pub formula: Formula,
     /// fx, fy, fz as far as computed.
     pub f: [Option<f64>; 3],
     /// L*, a*, b* as far as computed.
@@ -78,7 +80,9 @@ impl Snapshot for LabState {
 
     fn scene(&self, _items: &[[f64; 3]]) -> Scene {
         let [l, a, b] = self.lab;
-        super::opponent_plane(["a*", "b*"], l, a.zip(b).map(|(a, b)| [a, b]))
+        let (white, formula) = (self.white, self.formula);
+        let image = super::cube_image(white, |xyz| xyz_to_lab(xyz, white, formula));
+        super::opponent_plane(["a*", "b*"], l, a.zip(b).map(|(a, b)| [a, b]), &image)
     }
 }
 
@@ -101,6 +105,7 @@ pub fn run(xyz: [f64; 3], white: [f64; 3], formula: Formula) -> TraceStepper<Lab
     let mut st = LabState {
         xyz,
         white,
+        formula,
         f: [None; 3],
         lab: [None; 3],
         returned: false,

@@ -52,6 +52,8 @@ pub struct LuvState {
     pub xyz: [f64; 3],
     /// The white point.
     pub white: [f64; 3],
+    /// The lightness formula (the RGB cube's image is drawn with it too).
+    pub formula: Formula,
     /// The colour's denominator X + 15Y + 3Z.
     pub d: Option<f64>,
     /// The colour's u', v'.
@@ -87,7 +89,9 @@ impl Snapshot for LuvState {
 
     fn scene(&self, _items: &[[f64; 3]]) -> Scene {
         let [l, u, v] = self.luv;
-        super::opponent_plane(["u*", "v*"], l, u.zip(v).map(|(u, v)| [u, v]))
+        let (white, formula) = (self.white, self.formula);
+        let image = super::cube_image(white, |xyz| xyz_to_luv(xyz, white, formula));
+        super::opponent_plane(["u*", "v*"], l, u.zip(v).map(|(u, v)| [u, v]), &image)
     }
 }
 
@@ -119,6 +123,7 @@ pub fn run(xyz: [f64; 3], white: [f64; 3], formula: Formula) -> TraceStepper<Luv
     let mut st = LuvState {
         xyz,
         white,
+        formula,
         d: None,
         uv: [None; 2],
         dw: None,
