@@ -8,7 +8,7 @@ use stepwise_algorithms::clip::{CLIP_BOUND, LineClipInput, PolygonClipInput};
 use stepwise_core::DVec2;
 
 use crate::link::{Link, parse_points, points_value, reals_param, reals_value};
-use crate::views::{EditableInput, Handle};
+use crate::views::{EditableInput, Handle, presets_ui};
 
 /// Names for handles of polygon vertices.
 const NAMES: [&str; 26] = [
@@ -210,15 +210,7 @@ impl EditableInput for LineClipInput {
             presets.extend(stepwise_algorithms::clip::cyrus_beck::presets::all());
         }
         presets.extend(stepwise_algorithms::clip::cohen_sutherland::presets::all());
-        ui.horizontal_wrapped(|ui| {
-            ui.label("presets");
-            for (name, input) in presets {
-                if ui.button(name).clicked() {
-                    *self = input;
-                    changed = true;
-                }
-            }
-        });
+        changed |= presets_ui(ui, self, presets);
         egui::Grid::new("line_clip_input").show(ui, |ui| {
             changed |= point_ui(ui, "from P0", &mut self.from);
             changed |= point_ui(ui, "to P1", &mut self.to);
@@ -279,17 +271,17 @@ impl EditableInput for PolygonClipInput {
 
     fn fields_ui(&mut self, ui: &mut Ui, algorithm_id: &str) -> bool {
         let mut changed = false;
-        ui.horizontal_wrapped(|ui| {
-            ui.label("presets");
-            for (name, input) in stepwise_algorithms::clip::polygon_presets() {
-                // Only Sutherland-Hodgman clips against a general convex polygon.
-                let fits = input.clip.is_none() || algorithm_id == "clip.sutherland_hodgman";
-                if fits && ui.button(name).clicked() {
-                    *self = input;
-                    changed = true;
-                }
-            }
-        });
+        // Only Sutherland-Hodgman clips against a general convex polygon.
+        let fits = |input: &PolygonClipInput| {
+            input.clip.is_none() || algorithm_id == "clip.sutherland_hodgman"
+        };
+        changed |= presets_ui(
+            ui,
+            self,
+            stepwise_algorithms::clip::polygon_presets()
+                .into_iter()
+                .filter(|(_, input)| fits(input)),
+        );
         egui::Grid::new("polygon_clip_input").show(ui, |ui| {
             if let Some(window) = self.window.as_mut() {
                 changed |= window_ui(ui, window);
@@ -404,29 +396,19 @@ impl EditableInput for Line3ClipInput {
         })
     }
 
-    fn handles(&self) -> Vec<Handle> {
-        Vec::new()
-    }
-
-    fn drag(&mut self, _index: usize, _world: DVec2) {}
-
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         use stepwise_algorithms::clip::volume::presets;
         let mut changed = false;
-        ui.horizontal_wrapped(|ui| {
-            ui.label("presets");
-            for (name, input) in [
+        changed |= presets_ui(
+            ui,
+            self,
+            [
                 ("through the pyramid", presets::perspective_crossing()),
                 ("through the box", presets::parallel_crossing()),
                 ("bottom plane y = z", presets::perspective_bottom()),
                 ("misses", presets::perspective_miss()),
-            ] {
-                if ui.button(name).clicked() {
-                    *self = input;
-                    changed = true;
-                }
-            }
-        });
+            ],
+        );
         egui::Grid::new("line3_clip_input").show(ui, |ui| {
             ui.label("volume");
             ui.horizontal(|ui| {
@@ -512,29 +494,19 @@ impl EditableInput for HomogeneousClipInput {
         })
     }
 
-    fn handles(&self) -> Vec<Handle> {
-        Vec::new()
-    }
-
-    fn drag(&mut self, _index: usize, _world: DVec2) {}
-
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         use stepwise_algorithms::clip::homogeneous::presets;
         let mut changed = false;
-        ui.horizontal_wrapped(|ui| {
-            ui.label("presets");
-            for (name, input) in [
+        changed |= presets_ui(
+            ui,
+            self,
+            [
                 ("perspective segment", presets::perspective_segment()),
                 ("P and -P (W < 0)", presets::negative_w_point()),
                 ("segment with W < 0", presets::negative_w_segment()),
                 ("through infinity", presets::through_infinity()),
-            ] {
-                if ui.button(name).clicked() {
-                    *self = input;
-                    changed = true;
-                }
-            }
-        });
+            ],
+        );
         egui::Grid::new("homogeneous_clip_input").show(ui, |ui| {
             changed |= zmin_ui(ui, &mut self.zmin);
             changed |= end_ui(ui, "from P0", &mut self.from);

@@ -13,7 +13,7 @@ use stepwise_algorithms::color::{CHART_SCALE, Formula, RgbInput, XyzInput};
 use stepwise_core::DVec2;
 
 use crate::link::{Link, reals_param, reals_value};
-use crate::views::{EditableInput, Handle};
+use crate::views::{EditableInput, Handle, presets_ui};
 
 fn triple(link: &Link, key: &str) -> Result<[f64; 3], String> {
     let v = reals_param(link, key, 3)?;
@@ -46,23 +46,9 @@ impl EditableInput for RgbInput {
         })
     }
 
-    fn handles(&self) -> Vec<Handle> {
-        Vec::new()
-    }
-
-    fn drag(&mut self, _index: usize, _world: DVec2) {}
-
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         let mut changed = false;
-        ui.horizontal_wrapped(|ui| {
-            ui.label("presets");
-            for (name, rgb) in stepwise_algorithms::color::presets::ALL {
-                if ui.button(name).clicked() {
-                    self.rgb = rgb;
-                    changed = true;
-                }
-            }
-        });
+        changed |= presets_ui(ui, &mut self.rgb, stepwise_algorithms::color::presets::ALL);
         egui::Grid::new("rgb_input").show(ui, |ui| {
             for (value, name) in self.rgb.iter_mut().zip(["red r", "green g", "blue b"]) {
                 changed |= unit_ui(ui, name, value);
@@ -82,12 +68,6 @@ impl EditableInput for HsvInput {
             hsv: triple(link, "hsv")?,
         })
     }
-
-    fn handles(&self) -> Vec<Handle> {
-        Vec::new()
-    }
-
-    fn drag(&mut self, _index: usize, _world: DVec2) {}
 
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         let mut changed = false;
@@ -130,12 +110,6 @@ impl EditableInput for XyzInput {
             formula,
         })
     }
-
-    fn handles(&self) -> Vec<Handle> {
-        Vec::new()
-    }
-
-    fn drag(&mut self, _index: usize, _world: DVec2) {}
 
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         let mut changed = false;
@@ -244,20 +218,16 @@ impl EditableInput for CalibrationInput {
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         use stepwise_algorithms::color::calibration::presets;
         let mut changed = false;
-        ui.horizontal_wrapped(|ui| {
-            ui.label("presets");
-            for (name, input) in [
+        changed |= presets_ui(
+            ui,
+            self,
+            [
                 ("sRGB, D65", presets::srgb()),
                 ("NTSC, C", presets::ntsc()),
                 ("short persistence", presets::short_persistence()),
                 ("long persistence", presets::long_persistence()),
-            ] {
-                if ui.button(name).clicked() {
-                    *self = input;
-                    changed = true;
-                }
-            }
-        });
+            ],
+        );
         egui::Grid::new("calibration_input").show(ui, |ui| {
             for (label, xy) in [
                 ("red (x, y)", &mut self.primaries.r),
@@ -362,15 +332,11 @@ impl EditableInput for ChartInput {
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         let mut changed = false;
         ui.label("Click the chart (or drag the colour) to find its dominant wavelength.");
-        ui.horizontal_wrapped(|ui| {
-            ui.label("presets");
-            for (name, input) in stepwise_algorithms::color::cie_chart::presets::all() {
-                if ui.button(name).clicked() {
-                    *self = input;
-                    changed = true;
-                }
-            }
-        });
+        changed |= presets_ui(
+            ui,
+            self,
+            stepwise_algorithms::color::cie_chart::presets::all(),
+        );
         ui.horizontal(|ui| {
             ui.label("white point");
             let mut white = self.white();
@@ -425,12 +391,6 @@ impl EditableInput for XyzSpaceInput {
         })
     }
 
-    fn handles(&self) -> Vec<Handle> {
-        Vec::new()
-    }
-
-    fn drag(&mut self, _index: usize, _world: DVec2) {}
-
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         let mut changed = false;
         ui.horizontal(|ui| {
@@ -481,23 +441,13 @@ impl EditableInput for ChartColorsInput {
         Ok(input)
     }
 
-    fn handles(&self) -> Vec<Handle> {
-        Vec::new()
-    }
-
-    fn drag(&mut self, _index: usize, _world: DVec2) {}
-
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         let mut changed = false;
-        ui.horizontal_wrapped(|ui| {
-            ui.label("presets");
-            for (name, input) in stepwise_algorithms::color::chart_colors::input_presets() {
-                if ui.button(name).clicked() {
-                    *self = input;
-                    changed = true;
-                }
-            }
-        });
+        changed |= presets_ui(
+            ui,
+            self,
+            stepwise_algorithms::color::chart_colors::input_presets(),
+        );
         egui::Grid::new("chart_colors_input").show(ui, |ui| {
             ui.label("cells per 0.1");
             changed |= ui
@@ -540,23 +490,13 @@ impl EditableInput for HexconeColorsInput {
         Ok(input)
     }
 
-    fn handles(&self) -> Vec<Handle> {
-        Vec::new()
-    }
-
-    fn drag(&mut self, _index: usize, _world: DVec2) {}
-
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         let mut changed = false;
-        ui.horizontal_wrapped(|ui| {
-            ui.label("presets");
-            for (name, input) in stepwise_algorithms::color::hexcone_colors::input_presets() {
-                if ui.button(name).clicked() {
-                    *self = input;
-                    changed = true;
-                }
-            }
-        });
+        changed |= presets_ui(
+            ui,
+            self,
+            stepwise_algorithms::color::hexcone_colors::input_presets(),
+        );
         egui::Grid::new("hexcone_colors_input").show(ui, |ui| {
             ui.label("cells across");
             changed |= ui
@@ -600,23 +540,13 @@ impl EditableInput for SpectrumInput {
         Ok(input)
     }
 
-    fn handles(&self) -> Vec<Handle> {
-        Vec::new()
-    }
-
-    fn drag(&mut self, _index: usize, _world: DVec2) {}
-
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         let mut changed = false;
-        ui.horizontal_wrapped(|ui| {
-            ui.label("presets");
-            for (name, input) in stepwise_algorithms::color::spectrum::input_presets() {
-                if ui.button(name).clicked() {
-                    *self = input;
-                    changed = true;
-                }
-            }
-        });
+        changed |= presets_ui(
+            ui,
+            self,
+            stepwise_algorithms::color::spectrum::input_presets(),
+        );
         if self.source == Source::Blackbody {
             ui.horizontal(|ui| {
                 ui.label("temperature T (K)");

@@ -11,7 +11,7 @@ use stepwise_algorithms::hidden::{MAX_BUFFER_SIDE, PolygonSpec, SceneInput};
 use stepwise_core::DVec2;
 
 use crate::link::{Link, parse_reals, reals_param, reals_value};
-use crate::views::{EditableInput, Handle};
+use crate::views::{EditableInput, Handle, presets_ui};
 
 /// Polygons as text: one polygon per line (or separated by `|` in links), vertices `x,y,z`
 /// separated by `;`.
@@ -197,23 +197,9 @@ impl EditableInput for SceneInput {
         })
     }
 
-    fn handles(&self) -> Vec<Handle> {
-        Vec::new()
-    }
-
-    fn drag(&mut self, _index: usize, _world: DVec2) {}
-
     fn fields_ui(&mut self, ui: &mut Ui, algorithm_id: &str) -> bool {
         let mut changed = false;
-        ui.horizontal_wrapped(|ui| {
-            ui.label("presets");
-            for (name, input) in scene_presets(algorithm_id) {
-                if ui.button(name).clicked() {
-                    *self = input;
-                    changed = true;
-                }
-            }
-        });
+        changed |= presets_ui(ui, self, scene_presets(algorithm_id));
         changed | scene_fields_ui(ui, &mut self.width, &mut self.height, &mut self.polygons)
     }
 }
@@ -305,23 +291,9 @@ impl EditableInput for BackfaceInput {
         })
     }
 
-    fn handles(&self) -> Vec<Handle> {
-        Vec::new()
-    }
-
-    fn drag(&mut self, _index: usize, _world: DVec2) {}
-
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         let mut changed = false;
-        ui.horizontal_wrapped(|ui| {
-            ui.label("presets");
-            for (name, input) in stepwise_algorithms::hidden::backface::presets() {
-                if ui.button(name).clicked() {
-                    *self = input;
-                    changed = true;
-                }
-            }
-        });
+        changed |= presets_ui(ui, self, stepwise_algorithms::hidden::backface::presets());
         changed |= solid_ui(ui, &mut self.polyhedron, &mut self.faces);
         ui.horizontal(|ui| {
             ui.label("projection direction R");
@@ -351,23 +323,9 @@ impl EditableInput for AppelInput {
         Ok(Self { polyhedron, faces })
     }
 
-    fn handles(&self) -> Vec<Handle> {
-        Vec::new()
-    }
-
-    fn drag(&mut self, _index: usize, _world: DVec2) {}
-
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         let mut changed = false;
-        ui.horizontal_wrapped(|ui| {
-            ui.label("presets");
-            for (name, input) in stepwise_algorithms::hidden::appel::presets() {
-                if ui.button(name).clicked() {
-                    *self = input;
-                    changed = true;
-                }
-            }
-        });
+        changed |= presets_ui(ui, self, stepwise_algorithms::hidden::appel::presets());
         changed | solid_ui(ui, &mut self.polyhedron, &mut self.faces)
     }
 }
@@ -432,15 +390,7 @@ impl EditableInput for BspInput {
 
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         let mut changed = false;
-        ui.horizontal_wrapped(|ui| {
-            ui.label("presets");
-            for (name, input) in stepwise_algorithms::hidden::bsp::presets::all() {
-                if ui.button(name).clicked() {
-                    *self = input;
-                    changed = true;
-                }
-            }
-        });
+        changed |= presets_ui(ui, self, stepwise_algorithms::hidden::bsp::presets::all());
         ui.horizontal(|ui| {
             ui.label("root");
             changed |= ui
@@ -511,23 +461,13 @@ impl EditableInput for WarnockInput {
         })
     }
 
-    fn handles(&self) -> Vec<Handle> {
-        Vec::new()
-    }
-
-    fn drag(&mut self, _index: usize, _world: DVec2) {}
-
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         let mut changed = false;
-        ui.horizontal_wrapped(|ui| {
-            ui.label("presets");
-            for (name, input) in stepwise_algorithms::hidden::warnock::presets::all() {
-                if ui.button(name).clicked() {
-                    *self = input;
-                    changed = true;
-                }
-            }
-        });
+        changed |= presets_ui(
+            ui,
+            self,
+            stepwise_algorithms::hidden::warnock::presets::all(),
+        );
         ui.horizontal(|ui| {
             ui.label("subdivide");
             changed |= ui

@@ -51,10 +51,12 @@ pub trait EditableInput: Sized + Clone + PartialEq {
     fn to_params(&self) -> Vec<(String, String)>;
     /// Reads an input from a share link's parameters.
     fn from_link(link: &Link) -> Result<Self, String>;
-    /// The draggable points.
-    fn handles(&self) -> Vec<Handle>;
-    /// Moves handle `index` to `world` (snapped to whole pixels).
-    fn drag(&mut self, index: usize, world: DVec2);
+    /// The draggable points; none by default (inputs edited through their fields only).
+    fn handles(&self) -> Vec<Handle> {
+        Vec::new()
+    }
+    /// Moves handle `index` to `world` (snapped); inputs without handles ignore it.
+    fn drag(&mut self, _index: usize, _world: DVec2) {}
     /// A click on the canvas background at `world` (the chart's colour to analyse); returns whether
     /// the input changed. Most inputs ignore clicks.
     fn click(&mut self, _world: DVec2) -> bool {
@@ -189,6 +191,26 @@ where
     fn reset_input(&mut self) {
         self.set_input(T::example_input());
     }
+}
+
+/// A row of preset buttons; a click replaces `target` with the preset. Returns whether one was
+/// clicked.
+pub(crate) fn presets_ui<T>(
+    ui: &mut Ui,
+    target: &mut T,
+    presets: impl IntoIterator<Item = (&'static str, T)>,
+) -> bool {
+    let mut changed = false;
+    ui.horizontal_wrapped(|ui| {
+        ui.label("presets");
+        for (name, preset) in presets {
+            if ui.button(name).clicked() {
+                *target = preset;
+                changed = true;
+            }
+        }
+    });
+    changed
 }
 
 /// Every view, in the order of the script.
@@ -545,20 +567,17 @@ impl EditableInput for PolygonInput {
 
     fn fields_ui(&mut self, ui: &mut Ui, _algorithm_id: &str) -> bool {
         let mut changed = false;
-        ui.horizontal_wrapped(|ui| {
-            ui.label("presets");
-            for (name, vertices) in [
+        changed |= presets_ui(
+            ui,
+            self,
+            [
                 ("concave (Fig. 6.10)", presets::concave()),
                 ("horizontal edges", presets::horizontal_edges()),
                 ("sliver", presets::sliver()),
                 ("star", presets::star()),
-            ] {
-                if ui.button(name).clicked() {
-                    *self = Self::single(vertices);
-                    changed = true;
-                }
-            }
-        });
+            ]
+            .map(|(name, vertices)| (name, Self::single(vertices))),
+        );
         let Some(vertices) = self.vertices.as_mut() else {
             ui.label(format!(
                 "{} polygons; drag the first one's vertices",

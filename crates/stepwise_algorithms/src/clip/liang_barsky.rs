@@ -15,7 +15,7 @@ use stepwise_core::{
     Stepper, Table,
 };
 
-use super::cyrus_beck::{ParamEdge, ParametricPicture, parametric_scene};
+use super::cyrus_beck::{ParamEdge, ParametricPicture, param_class, parametric_scene};
 use super::{AxisMark, LineClipInput, LineVerdict, Rect, line_output, num, point_text};
 
 /// The registry entry.
@@ -340,13 +340,8 @@ impl Stepper for LiangBarskyStepper {
             .iter()
             .enumerate()
             .map(|(index, call)| {
-                let class = if call.denom > 0.0 {
-                    "PE"
-                } else if call.denom < 0.0 {
-                    "PL"
-                } else {
-                    "parallel"
-                };
+                // CLIPt's denom is -N.D.
+                let class = param_class(-call.denom);
                 vec![
                     EDGE_NAMES[index].to_owned(),
                     num(call.denom),
@@ -380,11 +375,7 @@ impl Stepper for LiangBarskyStepper {
             .filter_map(|(index, call)| {
                 call.t.map(|t| AxisMark {
                     t,
-                    label: format!(
-                        "{} {}",
-                        EDGE_NAMES[index],
-                        if call.denom > 0.0 { "PE" } else { "PL" }
-                    ),
+                    label: format!("{} {}", EDGE_NAMES[index], param_class(-call.denom)),
                     role: if call.denom > 0.0 {
                         Role::Positive
                     } else {
