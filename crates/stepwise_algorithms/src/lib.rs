@@ -25,6 +25,35 @@ pub mod raster;
 
 use stepwise_core::{Algorithm, Registered};
 
+/// The script's chapters that have algorithms, for grouping.
+pub mod chapters {
+    use stepwise_core::Chapter;
+
+    /// Chapter 2.
+    pub const COLOUR: Chapter = Chapter {
+        number: 2,
+        title: "Light and colour",
+    };
+    /// Chapter 5.
+    pub const CLIPPING: Chapter = Chapter {
+        number: 5,
+        title: "Clipping",
+    };
+    /// Chapter 6.
+    pub const SCAN_CONVERSION: Chapter = Chapter {
+        number: 6,
+        title: "Scan conversion",
+    };
+    /// Chapter 7.
+    pub const HIDDEN: Chapter = Chapter {
+        number: 7,
+        title: "Hidden lines and surfaces",
+    };
+}
+
+/// The algorithm the app opens with: Bresenham's line, where most lectures on rasterization start.
+pub const DEFAULT_ALGORITHM: &str = "line.bresenham";
+
 /// Every algorithm, in the order of the lecture script.
 pub fn registry() -> Vec<Box<dyn Algorithm>> {
     vec![

@@ -686,7 +686,7 @@ fn outputs_are_null_until_computed_and_then_final() {
 fn every_step_names_a_listing_line_and_draws_a_finite_scene() {
     for (algorithm, input) in algorithms() {
         let id = algorithm.meta().id;
-        assert_eq!(algorithm.meta().chapter, "2 Light and colour");
+        assert_eq!(algorithm.meta().chapter.to_string(), "2 Light and colour");
         let listing = algorithm.listing();
         let mut run = start(algorithm.as_ref(), &input);
         let lines = run.listing().len();

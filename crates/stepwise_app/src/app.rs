@@ -3,11 +3,10 @@
 use std::time::Duration;
 
 use egui::{Align, Color32, Key, Layout, Modifiers, RichText, Ui};
-use stepwise_core::Run;
+use stepwise_core::{Link, Run};
 
 use crate::canvas::Canvas;
 use crate::export::Export;
-use crate::link::Link;
 use crate::settings::{SPEED_RANGE, Settings};
 use crate::views::{View, registry};
 
@@ -53,20 +52,18 @@ pub const SHORTCUTS: &[(&str, &str)] = &[
     ("Esc", "close overlays"),
 ];
 
-/// The default view: Bresenham's line, the algorithm most lectures start with.
-const DEFAULT_VIEW: &str = "line.bresenham";
-
-/// The registry index of the default view.
-fn default_view(views: &[Box<dyn View>]) -> usize {
+/// The registry index of the default view (the algorithm the registry opens with).
+fn default_view(views: &[View]) -> usize {
+    let default = stepwise_algorithms::DEFAULT_ALGORITHM;
     views
         .iter()
-        .position(|view| view.meta().id == DEFAULT_VIEW)
+        .position(|view| view.meta().id == default)
         .unwrap_or(0)
 }
 
 /// The Stepwise app. [`StepwiseApp::ui`] draws one frame and is what tests drive.
 pub struct StepwiseApp {
-    views: Vec<Box<dyn View>>,
+    views: Vec<View>,
     selected: usize,
     canvas: Canvas,
     /// Persisted preferences.
@@ -160,23 +157,18 @@ impl StepwiseApp {
         self.notice.as_deref()
     }
 
-    fn view(&self) -> &dyn View {
+    fn view(&self) -> &View {
         // `selected` always indexes the registry, which is never empty.
-        self.views[self.selected].as_ref()
+        &self.views[self.selected]
     }
 
-    fn view_mut(&mut self) -> &mut dyn View {
-        self.views[self.selected].as_mut()
+    fn view_mut(&mut self) -> &mut View {
+        &mut self.views[self.selected]
     }
 
     /// The share link of the current state, as a hash.
     pub fn hash(&self) -> String {
-        Link {
-            id: self.selected_id().to_owned(),
-            params: self.view().link_params(),
-            step: Some(self.step_index()),
-        }
-        .to_hash()
+        self.view().link(Some(self.step_index())).to_hash()
     }
 
     /// Opens a share link. A bad link leaves a short message and the default view.
@@ -511,7 +503,7 @@ impl StepwiseApp {
         });
         ui.separator();
         let filter = self.filter.to_lowercase();
-        let mut chapter = "";
+        let mut chapter = None;
         let mut choose = None;
         egui::ScrollArea::vertical().show(ui, |ui| {
             for (index, view) in self.views.iter().enumerate() {
@@ -523,10 +515,10 @@ impl StepwiseApp {
                 {
                     continue;
                 }
-                if meta.chapter != chapter {
-                    chapter = meta.chapter;
+                if chapter != Some(meta.chapter) {
+                    chapter = Some(meta.chapter);
                     ui.add_space(4.0);
-                    ui.label(RichText::new(chapter).strong());
+                    ui.label(RichText::new(meta.chapter.to_string()).strong());
                 }
                 if ui.selectable_label(index == self.selected, text).clicked() {
                     choose = Some(index);

@@ -5,7 +5,7 @@ use egui::{
 };
 use stepwise_core::{Anchor, DVec2, Orbit, Palette, Rgba, Role, Scene, Shape, WorldRect};
 
-use crate::views::Handle;
+use stepwise_core::edit::Handle;
 
 /// Points per cell allowed when zooming.
 const ZOOM_RANGE: std::ops::RangeInclusive<f32> = 0.05..=200.0;
@@ -192,7 +192,7 @@ impl Canvas {
             painter.text(
                 at + vec2(handle_radius + 4.0, handle_radius + 2.0),
                 Align2::LEFT_TOP,
-                handle.name,
+                &handle.name,
                 FontId::proportional(13.0),
                 ring,
             );

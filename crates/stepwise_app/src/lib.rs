@@ -3,11 +3,8 @@
 
 mod app;
 mod canvas;
-pub mod clip_views;
-pub mod color_views;
+mod editor;
 pub mod export;
-pub mod hidden_views;
-pub mod link;
 mod platform;
 mod settings;
 pub mod views;

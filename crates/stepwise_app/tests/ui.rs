@@ -388,7 +388,7 @@ fn dragging_the_bsp_viewer_changes_the_drawing_order() {
         .iter_mut()
         .find(|view| view.meta().id == "hidden.bsp")
         .expect("registered");
-    let order = |view: &mut Box<dyn stepwise_app::views::View>| {
+    let order = |view: &mut stepwise_app::views::View| {
         let run = view.run_mut().expect("a run");
         run.seek(run.total_steps());
         run.output()["order"].clone()

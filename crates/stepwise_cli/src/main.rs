@@ -5,7 +5,12 @@
 //! stepwise describe line.bresenham
 //! stepwise run line.bresenham --input '{"from": [0, 0], "to": [5, 2]}' --step 7 --events
 //! stepwise export circle.midpoint --input '{"center": [0, 0], "radius": 6}' --out circle.gif
+//! stepwise run --link '#line.bresenham?from=0,0&to=11,4&step=12'
+//! stepwise link line.bresenham --input '{"from": [0, 0], "to": [11, 4]}' --step 12
 //! ```
+//!
+//! `--link` takes a share link copied from the app instead of an id and an input (its step is the
+//! default `--step`); `link` turns an input back into such a link.
 //!
 //! Output is JSON on stdout. Bad input (malformed JSON, a missing or mistyped field, a value out of
 //! range, an unknown algorithm, a step beyond the run) exits with code 2 and one line on stderr that
@@ -31,18 +36,26 @@ struct Cli {
 enum Command {
     /// One line per algorithm: `<id>\t<title>`.
     List,
-    /// The algorithm's section, example input and pseudocode, as JSON.
+    /// The algorithm's section, example input, input fields, presets and pseudocode, as JSON.
     Describe {
         /// Algorithm id, e.g. `line.bresenham`.
         id: String,
     },
-    /// Runs an algorithm and prints the state at a step (default: the end) as JSON.
-    Run {
+    /// Prints the share link of an input (the part of the app's address from `#`).
+    Link {
         /// Algorithm id.
         id: String,
-        /// The input as JSON (see `describe` for an example).
+        /// The input as JSON.
         #[arg(long)]
         input: String,
+        /// The step the link opens at.
+        #[arg(long, allow_hyphen_values = true)]
+        step: Option<usize>,
+    },
+    /// Runs an algorithm and prints the state at a step (default: the end) as JSON.
+    Run {
+        #[command(flatten)]
+        source: Source,
         /// The step to report; 0 is before the first step.
         #[arg(long, allow_hyphen_values = true)]
         step: Option<usize>,
@@ -52,11 +65,8 @@ enum Command {
     },
     /// Draws the state at a step as PNG or SVG, or the milestones up to it as an animated GIF.
     Export {
-        /// Algorithm id.
-        id: String,
-        /// The input as JSON.
-        #[arg(long)]
-        input: String,
+        #[command(flatten)]
+        source: Source,
         /// The step to draw (GIF: the last frame); default: the end.
         #[arg(long, allow_hyphen_values = true)]
         step: Option<usize>,
@@ -79,6 +89,21 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+}
+
+/// What to run: an algorithm id with an input, or a share link.
+#[derive(Debug, clap::Args)]
+struct Source {
+    /// Algorithm id.
+    #[arg(required_unless_present = "link")]
+    id: Option<String>,
+    /// The input as JSON (see `describe` for an example).
+    #[arg(long, required_unless_present = "link", conflicts_with = "link")]
+    input: Option<String>,
+    /// A share link from the app (`#line.bresenham?from=0,0&to=11,4&step=12`) instead of an id
+    /// and an input; its step is the default for --step.
+    #[arg(long, conflicts_with = "id")]
+    link: Option<String>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -151,23 +176,51 @@ fn execute(command: Command) -> Result<(), Failure> {
         Command::Describe { id } => {
             let algorithm = find(&id)?;
             let meta = algorithm.meta();
+            let presets: Vec<serde_json::Value> = algorithm
+                .presets()
+                .iter()
+                .map(|(name, input)| serde_json::json!({"name": name, "input": input.to_json()}))
+                .collect();
             print_json(&serde_json::json!({
                 "id": meta.id,
                 "title": meta.title,
                 "section": meta.section,
                 "chapter": meta.chapter,
                 "example_input": algorithm.example_input(),
+                "fields": algorithm.schema(),
+                "presets": presets,
                 "listing": algorithm.listing().lines,
             }))
         }
+        Command::Link { id, input, step } => {
+            let algorithm = find(&id)?;
+            let json = parse_json(&input)?;
+            let mut input = algorithm
+                .input(&json)
+                .map_err(|error| usage(format!("{id}: {error}")))?;
+            // Only inputs that run have links: the app opens nothing else.
+            let run = input
+                .start()
+                .map_err(|error| usage(format!("{id}: {error}")))?;
+            if let Some(step) = step
+                && step > run.total_steps()
+            {
+                return Err(usage(format!(
+                    "--step {step}: the run has only {} steps",
+                    run.total_steps()
+                )));
+            }
+            let mut line = stepwise_core::Link::of(&id, &mut *input, step).to_hash();
+            line.push('\n');
+            write_stdout(&line)
+        }
         Command::Run {
-            id,
-            input,
+            source,
             step,
             events,
         } => {
-            let mut run = start(&id, &input)?;
-            let step = seek(run.as_mut(), step)?;
+            let (mut run, link_step) = start(&source)?;
+            let step = seek(run.as_mut(), step.or(link_step))?;
             let mut report = serde_json::json!({
                 "algorithm": run.meta().id,
                 "input": run.input(),
@@ -184,8 +237,7 @@ fn execute(command: Command) -> Result<(), Failure> {
             print_json(&report)
         }
         Command::Export {
-            id,
-            input,
+            source,
             step,
             from_step,
             every_step,
@@ -205,8 +257,8 @@ fn execute(command: Command) -> Result<(), Failure> {
                 },
                 caption: true,
             };
-            let mut run = start(&id, &input)?;
-            let step = seek(run.as_mut(), step)?;
+            let (mut run, link_step) = start(&source)?;
+            let step = seek(run.as_mut(), step.or(link_step))?;
             export(
                 run.as_mut(),
                 step,
@@ -233,10 +285,30 @@ fn find(id: &str) -> Result<Box<dyn Algorithm>, Failure> {
     })
 }
 
-fn start(id: &str, input: &str) -> Result<Box<dyn Run>, Failure> {
-    find(id)?
+fn parse_json(text: &str) -> Result<serde_json::Value, Failure> {
+    serde_json::from_str(text).map_err(|error| usage(format!("malformed JSON: {error}")))
+}
+
+/// Starts the run an id and input, or a share link, name; with the link's step, if any.
+fn start(source: &Source) -> Result<(Box<dyn Run>, Option<usize>), Failure> {
+    if let Some(hash) = &source.link {
+        let link = stepwise_core::Link::parse(hash)
+            .map_err(|error| usage(format!("--link: {error}")))?
+            .ok_or_else(|| usage("--link: the link is empty"))?;
+        let algorithm = find(&link.id)?;
+        let run = algorithm
+            .input_from_link(&link)
+            .and_then(|input| input.start())
+            .map_err(|error| usage(format!("--link: {}: {error}", link.id)))?;
+        return Ok((run, link.step));
+    }
+    let (Some(id), Some(input)) = (&source.id, &source.input) else {
+        return Err(usage("give an algorithm id and --input, or --link"));
+    };
+    let run = find(id)?
         .start_text(input)
-        .map_err(|error| usage(format!("{id}: {error}")))
+        .map_err(|error| usage(format!("{id}: {error}")))?;
+    Ok((run, None))
 }
 
 /// Moves the run to `step` (default: the end), refusing steps beyond the run.

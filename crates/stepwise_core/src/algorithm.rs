@@ -5,9 +5,33 @@ use std::marker::PhantomData;
 use serde::Serialize;
 use serde::de::DeserializeOwned;
 
+use crate::edit::{Edit, Editor, FieldSchema, LinkReader, Schema};
+use crate::link::Link;
 use crate::{
     InputError, Listing, Milestones, Scene, StepEvent, StepInfo, Stepper, Timeline, VarValue,
 };
+
+/// A chapter of the lecture script: the sidebar groups algorithms by it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Chapter {
+    /// The chapter's number in the script.
+    pub number: u8,
+    /// Its title.
+    pub title: &'static str,
+}
+
+impl std::fmt::Display for Chapter {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} {}", self.number, self.title)
+    }
+}
+
+/// Written as the CLI has always printed it: `"6 Scan conversion"`.
+impl Serialize for Chapter {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.collect_str(self)
+    }
+}
 
 /// What the registry, the CLI and the app know about an algorithm before running it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -18,8 +42,8 @@ pub struct Meta {
     pub title: &'static str,
     /// The lecture script's section, e.g. `6.1.2`.
     pub section: &'static str,
-    /// The script's chapter title, for grouping in the sidebar.
-    pub chapter: &'static str,
+    /// The script's chapter, for grouping in the sidebar.
+    pub chapter: Chapter,
 }
 
 /// A typed algorithm: its input, its stepper, its listing and how its items become output.
@@ -27,7 +51,7 @@ pub struct Meta {
 /// Implement this once per algorithm and register `Registered::<MyAlgorithm>::boxed()`.
 pub trait AlgorithmSpec: Send + Sync + 'static {
     /// The input as JSON sees it (`#[serde(deny_unknown_fields)]` keeps typos from going unnoticed).
-    type Input: Serialize + DeserializeOwned + Clone + 'static;
+    type Input: Serialize + DeserializeOwned + Clone + Edit + 'static;
     /// The state machine.
     type Stepper: Stepper + 'static;
 
@@ -36,6 +60,12 @@ pub trait AlgorithmSpec: Send + Sync + 'static {
 
     /// An input that shows the algorithm well; `describe` prints it and the app opens with it.
     fn example_input() -> Self::Input;
+
+    /// Inputs that show the algorithm's cases, each with a short name: the app's preset row, the
+    /// golden pictures and the CLI tests take them from here.
+    fn presets() -> Vec<(&'static str, Self::Input)> {
+        Vec::new()
+    }
 
     /// The pseudocode the stepper's events index into; it may depend on the input (a variant can
     /// change lines), and `describe` shows the one for the example input.
@@ -67,14 +97,73 @@ pub struct EventRecord {
     pub changed: Vec<&'static str>,
 }
 
+/// An algorithm's input behind a trait object: it can be edited by any [`Editor`], written as
+/// JSON and started.
+pub trait AnyInput: Edit {
+    /// The input as JSON.
+    fn to_json(&self) -> serde_json::Value;
+    /// Validates the input and runs it.
+    fn start(&self) -> Result<Box<dyn Run>, InputError>;
+    /// A copy.
+    fn boxed_clone(&self) -> Box<dyn AnyInput>;
+}
+
+impl Clone for Box<dyn AnyInput> {
+    fn clone(&self) -> Self {
+        self.boxed_clone()
+    }
+}
+
+/// A typed input of the algorithm `T`.
+struct TypedInput<T: AlgorithmSpec>(T::Input);
+
+impl<T: AlgorithmSpec> Edit for TypedInput<T> {
+    fn edit(&mut self, editor: &mut dyn Editor) {
+        self.0.edit(editor);
+    }
+}
+
+impl<T: AlgorithmSpec> AnyInput for TypedInput<T> {
+    fn to_json(&self) -> serde_json::Value {
+        serde_json::to_value(&self.0).unwrap_or_default()
+    }
+
+    fn start(&self) -> Result<Box<dyn Run>, InputError> {
+        Ok(Box::new(Registered::<T>::run(self.0.clone())?))
+    }
+
+    fn boxed_clone(&self) -> Box<dyn AnyInput> {
+        Box::new(Self(self.0.clone()))
+    }
+}
+
 /// A registry entry: an algorithm behind a trait object.
 pub trait Algorithm: Send + Sync {
     /// Identity and section.
     fn meta(&self) -> Meta;
     /// The pseudocode.
     fn listing(&self) -> Listing;
+    /// The example input.
+    fn example(&self) -> Box<dyn AnyInput>;
     /// The example input as JSON.
-    fn example_input(&self) -> serde_json::Value;
+    fn example_input(&self) -> serde_json::Value {
+        self.example().to_json()
+    }
+    /// The presets, each with its name.
+    fn presets(&self) -> Vec<(&'static str, Box<dyn AnyInput>)>;
+    /// Reads an input from JSON, which must be an object of the algorithm's input fields (the
+    /// fields are checked; the values are validated when the input starts).
+    fn input(&self, json: &serde_json::Value) -> Result<Box<dyn AnyInput>, InputError>;
+    /// Reads an input from a share link's parameters: the example input with the link's fields.
+    fn input_from_link(&self, link: &Link) -> Result<Box<dyn AnyInput>, InputError> {
+        let mut input = self.example();
+        LinkReader::read(&link.params, &mut *input).map_err(InputError::Link)?;
+        Ok(input)
+    }
+    /// The input's fields, with their kinds and ranges.
+    fn schema(&self) -> Vec<FieldSchema> {
+        Schema::of(&mut *self.example())
+    }
     /// Parses JSON text and starts a run.
     fn start_text(&self, text: &str) -> Result<Box<dyn Run>, InputError> {
         let value: serde_json::Value =
@@ -82,7 +171,9 @@ pub trait Algorithm: Send + Sync {
         self.start(&value)
     }
     /// Starts a run from a JSON value, which must be an object of the algorithm's input fields.
-    fn start(&self, input: &serde_json::Value) -> Result<Box<dyn Run>, InputError>;
+    fn start(&self, input: &serde_json::Value) -> Result<Box<dyn Run>, InputError> {
+        self.input(input)?.start()
+    }
 }
 
 /// A run of an algorithm behind a trait object: a [`Timeline`] with its input.
@@ -145,11 +236,18 @@ impl<T: AlgorithmSpec> Algorithm for Registered<T> {
         T::listing(&T::example_input())
     }
 
-    fn example_input(&self) -> serde_json::Value {
-        serde_json::to_value(T::example_input()).unwrap_or_default()
+    fn example(&self) -> Box<dyn AnyInput> {
+        Box::new(TypedInput::<T>(T::example_input()))
     }
 
-    fn start(&self, input: &serde_json::Value) -> Result<Box<dyn Run>, InputError> {
+    fn presets(&self) -> Vec<(&'static str, Box<dyn AnyInput>)> {
+        T::presets()
+            .into_iter()
+            .map(|(name, input)| (name, Box::new(TypedInput::<T>(input)) as Box<dyn AnyInput>))
+            .collect()
+    }
+
+    fn input(&self, input: &serde_json::Value) -> Result<Box<dyn AnyInput>, InputError> {
         if !input.is_object() {
             return Err(InputError::field(
                 "input",
@@ -157,7 +255,7 @@ impl<T: AlgorithmSpec> Algorithm for Registered<T> {
             ));
         }
         let input: T::Input = serde_path_to_error::deserialize(input).map_err(input_error)?;
-        Ok(Box::new(Self::run(input)?))
+        Ok(Box::new(TypedInput::<T>(input)))
     }
 }
 

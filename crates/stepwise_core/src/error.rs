@@ -17,6 +17,10 @@ pub enum InputError {
         problem: String,
     },
 
+    /// A share link that cannot be read (a missing or malformed parameter).
+    #[error("{0}")]
+    Link(String),
+
     /// The input is valid but would run for more steps than a timeline keeps.
     #[error("the input needs more than {limit} steps; choose smaller coordinates")]
     TooManySteps {

@@ -37,7 +37,9 @@
 //! ```
 
 mod algorithm;
+pub mod edit;
 mod error;
+pub mod link;
 mod listing;
 mod milestones;
 mod scene;
@@ -45,8 +47,12 @@ mod step;
 mod stepper;
 mod timeline;
 
-pub use algorithm::{Algorithm, AlgorithmSpec, EventRecord, Meta, Registered, Run, TypedRun};
+pub use algorithm::{
+    Algorithm, AlgorithmSpec, AnyInput, Chapter, EventRecord, Meta, Registered, Run, TypedRun,
+};
+pub use edit::Edit;
 pub use error::InputError;
+pub use link::Link;
 pub use listing::Listing;
 pub use milestones::Milestones;
 pub use scene::{

@@ -493,8 +493,12 @@ impl AlgorithmSpec for CohenSutherland {
         id: "clip.cohen_sutherland",
         title: "Cohen-Sutherland line clipping",
         section: "5.2.2",
-        chapter: "5 Clipping",
+        chapter: crate::chapters::CLIPPING,
     };
+
+    fn presets() -> Vec<(&'static str, LineClipInput)> {
+        presets::all()
+    }
 
     fn example_input() -> LineClipInput {
         presets::four_subdivisions()

@@ -511,8 +511,12 @@ impl AlgorithmSpec for CohenSutherland3d {
         id: "clip.cohen_sutherland_3d",
         title: "Cohen-Sutherland in 3D",
         section: "5.4.1",
-        chapter: "5 Clipping",
+        chapter: crate::chapters::CLIPPING,
     };
+
+    fn presets() -> Vec<(&'static str, Line3ClipInput)> {
+        super::volume::input_presets()
+    }
 
     fn example_input() -> Line3ClipInput {
         presets::perspective_crossing()

@@ -31,7 +31,7 @@ const LISTING: Listing = Listing::new(&[
     "if D == 0:  the segment is a point: visible iff inside every edge",
     "tE = 0; tL = 1",
     "for each clip edge i:",
-    "    if N[i].D == 0 (parallel):  if N[i].(P0 - PE[i]) > 0:  outside this edge, reject",
+    "    if N[i].D == 0 (parallel):  reject if N[i].(P0 - PE[i]) > 0  -- script: ignored",
     "    t = N[i].(P0 - PE[i]) / -N[i].D",
     "    if N[i].D < 0 (PE, entering):  tE = max(tE, t)",
     "    if N[i].D > 0 (PL, leaving):   tL = min(tL, t)",
@@ -519,8 +519,14 @@ impl AlgorithmSpec for CyrusBeck {
         id: "clip.cyrus_beck",
         title: "Cyrus-Beck parametric line clipping",
         section: "5.2.3",
-        chapter: "5 Clipping",
+        chapter: crate::chapters::CLIPPING,
     };
+
+    fn presets() -> Vec<(&'static str, LineClipInput)> {
+        let mut all = presets::all();
+        all.extend(super::cohen_sutherland::presets::all());
+        all
+    }
 
     fn example_input() -> LineClipInput {
         presets::hexagon()

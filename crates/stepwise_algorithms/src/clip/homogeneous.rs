@@ -41,11 +41,13 @@ use std::rc::Rc;
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
+use stepwise_core::edit::{Editor, Field};
 use stepwise_core::{
-    AlgorithmSpec, DVec3, InputError, Listing, Meta, Milestone, Role, Scene, StepEvent, StepInfo,
-    Stepper, Table,
+    AlgorithmSpec, DVec3, Edit, InputError, Listing, Meta, Milestone, Role, Scene, StepEvent,
+    StepInfo, Stepper, Table,
 };
 
+use super::volume;
 use super::volume::{
     ClipCall, Cut, PlaneName, ViewVolume, check_zmin, clip_t, plane_patch, tidy, volume_scene,
 };
@@ -67,6 +69,24 @@ pub struct HomogeneousClipInput {
     pub from: Vec<f64>,
     /// End of the segment: `[x, y, z]` or `[X, Y, Z, W]`.
     pub to: Vec<f64>,
+}
+
+impl Edit for HomogeneousClipInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        e.real(
+            &Field::new("zmin", "zmin (near plane)"),
+            &mut self.zmin,
+            &volume::ZMIN,
+        );
+        for (name, label, end) in [("from", "P0", &mut self.from), ("to", "P1", &mut self.to)] {
+            e.real_list(
+                &Field::new(name, label),
+                end,
+                (3, 4),
+                &volume::COORDINATE_3D,
+            );
+        }
+    }
 }
 
 /// A homogeneous point `(X, Y, Z, W)`.
@@ -896,8 +916,17 @@ impl AlgorithmSpec for Homogeneous {
         id: "clip.homogeneous",
         title: "Clipping in homogeneous coordinates",
         section: "5.5",
-        chapter: "5 Clipping",
+        chapter: crate::chapters::CLIPPING,
     };
+
+    fn presets() -> Vec<(&'static str, HomogeneousClipInput)> {
+        vec![
+            ("perspective segment", presets::perspective_segment()),
+            ("P and -P (W < 0)", presets::negative_w_point()),
+            ("segment with W < 0", presets::negative_w_segment()),
+            ("through infinity", presets::through_infinity()),
+        ]
+    }
 
     fn example_input() -> HomogeneousClipInput {
         presets::perspective_segment()

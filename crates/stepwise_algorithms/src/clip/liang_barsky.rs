@@ -412,8 +412,12 @@ impl AlgorithmSpec for LiangBarsky {
         id: "clip.liang_barsky",
         title: "Liang-Barsky line clipping (CLIPt)",
         section: "5.2.3",
-        chapter: "5 Clipping",
+        chapter: crate::chapters::CLIPPING,
     };
+
+    fn presets() -> Vec<(&'static str, LineClipInput)> {
+        super::cohen_sutherland::presets::all()
+    }
 
     fn example_input() -> LineClipInput {
         super::cohen_sutherland::presets::four_subdivisions()

@@ -442,8 +442,12 @@ impl AlgorithmSpec for LiangBarsky3d {
         id: "clip.liang_barsky_3d",
         title: "Liang-Barsky in 3D",
         section: "5.4.2",
-        chapter: "5 Clipping",
+        chapter: crate::chapters::CLIPPING,
     };
+
+    fn presets() -> Vec<(&'static str, Line3ClipInput)> {
+        super::volume::input_presets()
+    }
 
     fn example_input() -> Line3ClipInput {
         presets::perspective_crossing()

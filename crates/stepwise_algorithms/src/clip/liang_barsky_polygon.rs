@@ -980,8 +980,16 @@ impl AlgorithmSpec for LiangBarskyPolygon {
         id: "clip.liang_barsky_polygon",
         title: "Liang-Barsky polygon clipping",
         section: "5.3.3",
-        chapter: "5 Clipping",
+        chapter: crate::chapters::CLIPPING,
     };
+
+    fn presets() -> Vec<(&'static str, PolygonClipInput)> {
+        // It clips against windows only.
+        super::polygon_presets()
+            .into_iter()
+            .filter(|(_, input)| input.clip.is_none())
+            .collect()
+    }
 
     fn example_input() -> PolygonClipInput {
         super::sutherland_hodgman::script_example()

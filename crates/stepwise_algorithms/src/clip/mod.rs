@@ -18,7 +18,8 @@ pub mod volume;
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
-use stepwise_core::{Anchor, DVec2, DVec3, InputError, Role, Scene, VarValue, WorldRect};
+use stepwise_core::edit::{Editor, Field, Number, Place, RECT};
+use stepwise_core::{Anchor, DVec2, DVec3, Edit, InputError, Role, Scene, VarValue, WorldRect};
 
 /// The largest absolute coordinate accepted: far beyond any picture, small enough that products of
 /// coordinates stay exact enough in `f64`.
@@ -258,6 +259,59 @@ pub struct LineClipInput {
     pub from: [f64; 2],
     /// End of the segment.
     pub to: [f64; 2],
+}
+
+/// Coordinates of the clipping inputs as fields and handles move them: quarter units keep the
+/// fields and links short.
+pub const COORDINATE: Number = Number::range(-CLIP_BOUND, CLIP_BOUND).snap(0.25);
+
+/// The clip region shared by the 2D clippers: a window or a convex clip polygon.
+fn edit_region(
+    e: &mut dyn Editor,
+    window: &mut Option<[f64; 4]>,
+    clip: &mut Option<Vec<[f64; 2]>>,
+) {
+    let window_field = Field::new("window", "window")
+        .key("w")
+        .components(RECT)
+        .placed(Place::Rect);
+    e.option(
+        &window_field,
+        window,
+        || [0.0, 0.0, 12.0, 8.0],
+        |e, field, window| {
+            e.reals(field, window, &COORDINATE);
+        },
+    );
+    let clip_field = Field::new("clip", "clip polygon").placed(Place::Vertices { prefix: "C" });
+    e.option(
+        &clip_field,
+        clip,
+        || vec![[0.0, 0.0], [12.0, 0.0], [6.0, 8.0]],
+        |e, field, clip| e.polygon_2d(field, clip, &COORDINATE),
+    );
+}
+
+impl Edit for LineClipInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        edit_region(e, &mut self.window, &mut self.clip);
+        e.reals(
+            &Field::new("from", "P0").point(),
+            &mut self.from,
+            &COORDINATE,
+        );
+        e.reals(&Field::new("to", "P1").point(), &mut self.to, &COORDINATE);
+    }
+}
+
+impl Edit for PolygonClipInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        edit_region(e, &mut self.window, &mut self.clip);
+        let field = Field::new("polygon", "polygon")
+            .key("v")
+            .placed(Place::Vertices { prefix: "" });
+        e.polygon_2d(&field, &mut self.polygon, &COORDINATE);
+    }
 }
 
 impl LineClipInput {

@@ -41,7 +41,7 @@ const LISTING: Listing = Listing::new(&[
     "    S inside, P outside:  append I = intersection of SP with the clip line",
     "    S outside, P outside:  append nothing",
     "    S outside, P inside:  append I, then P",
-    "  closing edge S -> F (S = last vertex):  if it crosses the clip line, append I",
+    "  closing edge S -> F:  append I if it crosses   -- script: as any edge, F twice",
     "clipped polygon = Q",
 ]);
 
@@ -659,9 +659,24 @@ impl SutherlandHodgmanStepper {
                         format!("the edge enters: append I = {at} (F is first in Q)")
                     }
                 };
+                // The four cases append a vertex on the clip line twice: as S and then as I = S
+                // (in-out), or as I = P and then as P (out-in; for the closing edge P = F is first
+                // in Q). That is the script's rule, kept on purpose; see docs/errata.md.
+                let again = match case {
+                    Case::InOut if zs == 0.0 => {
+                        " (S is on the clip line: emitted again, a zero-length edge)"
+                    }
+                    Case::OutIn if zp == 0.0 && closing => {
+                        " (F is on the clip line: emitted again, a zero-length edge)"
+                    }
+                    Case::OutIn if zp == 0.0 => {
+                        " (P is on the clip line: emitted twice, a zero-length edge)"
+                    }
+                    _ => "",
+                };
                 let which = if closing { "Closing edge" } else { "Edge" };
                 let mut text = format!(
-                    "{which} S = P{} -> P = P{}: {}, {}; {action}.",
+                    "{which} S = P{} -> P = P{}: {}, {}; {action}{again}.",
                     s + 1,
                     p + 1,
                     side_text("S", zs),
@@ -815,8 +830,12 @@ impl AlgorithmSpec for SutherlandHodgman {
         id: "clip.sutherland_hodgman",
         title: "Sutherland-Hodgman polygon clipping",
         section: "5.3.2",
-        chapter: "5 Clipping",
+        chapter: crate::chapters::CLIPPING,
     };
+
+    fn presets() -> Vec<(&'static str, PolygonClipInput)> {
+        super::polygon_presets()
+    }
 
     fn example_input() -> PolygonClipInput {
         script_example()

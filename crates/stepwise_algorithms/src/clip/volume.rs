@@ -18,7 +18,8 @@
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
-use stepwise_core::{DVec3, InputError, Orbit, Role, Scene, Shape3};
+use stepwise_core::edit::{Choice, Editor, Field, Number};
+use stepwise_core::{DVec3, Edit, InputError, Orbit, Role, Scene, Shape3};
 
 use super::{check_coordinate, check_point3, num};
 
@@ -49,6 +50,46 @@ pub struct Line3ClipInput {
     pub from: [f64; 3],
     /// End of the segment.
     pub to: [f64; 3],
+}
+
+impl Choice for Volume {
+    const OPTIONS: &'static [(Self, &'static str)] = &[
+        (Self::Parallel, "parallel box"),
+        (Self::Perspective, "perspective pyramid"),
+    ];
+}
+
+/// 3D coordinates in the fields: the volumes span [-1, 1], so hundredths.
+pub const COORDINATE_3D: Number = Number::range(-super::CLIP_BOUND, super::CLIP_BOUND).speed(0.01);
+
+/// The near plane of the perspective volume: strictly between -1 and 0.
+pub const ZMIN: Number = Number::range(-0.99, -0.01).speed(0.005);
+
+impl Edit for Line3ClipInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        e.choose(
+            &Field::new("volume", "volume").key("vol").or_first(),
+            &mut self.volume,
+        );
+        e.option(
+            &Field::new("zmin", "zmin (near plane)"),
+            &mut self.zmin,
+            || -0.25,
+            |e, field, zmin| e.real(field, zmin, &ZMIN),
+        );
+        e.reals(&Field::new("from", "P0"), &mut self.from, &COORDINATE_3D);
+        e.reals(&Field::new("to", "P1"), &mut self.to, &COORDINATE_3D);
+    }
+}
+
+/// The presets of the 3D clippers.
+pub fn input_presets() -> Vec<(&'static str, Line3ClipInput)> {
+    vec![
+        ("through the pyramid", presets::perspective_crossing()),
+        ("through the box", presets::parallel_crossing()),
+        ("bottom plane y = z", presets::perspective_bottom()),
+        ("misses", presets::perspective_miss()),
+    ]
 }
 
 impl Line3ClipInput {

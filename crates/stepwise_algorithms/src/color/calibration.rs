@@ -16,13 +16,15 @@
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
+use stepwise_core::Edit;
+use stepwise_core::edit::Editor;
 use stepwise_core::{
     AlgorithmSpec, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, StepInfo, Table,
 };
 
 use super::trace::{Recorder, Snapshot, TraceStepper};
-use super::{CHAPTER, chart_frame, chart_point, check_xy, draw_locus, draw_triangle, maybe};
-use super::{num, triple};
+use super::{CHROMATICITY, chart_field, num, triple};
+use super::{chart_frame, chart_point, check_xy, draw_locus, draw_triangle, maybe};
 
 /// The registry entry.
 pub struct Calibration;
@@ -57,6 +59,20 @@ pub struct CalibrationInput {
     pub primaries: Primaries,
     /// The white point's (x, y); its luminance is taken as Y = 1.
     pub white: [f64; 2],
+}
+
+impl Edit for CalibrationInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        let primaries = &mut self.primaries;
+        for (name, key, label, xy) in [
+            ("primaries.r", "r", "R", &mut primaries.r),
+            ("primaries.g", "g", "G", &mut primaries.g),
+            ("primaries.b", "b", "B", &mut primaries.b),
+            ("white", "w", "white", &mut self.white),
+        ] {
+            e.reals(&chart_field(name, label).key(key), xy, &CHROMATICITY);
+        }
+    }
 }
 
 /// Monitors from the script and the standards.
@@ -435,8 +451,12 @@ impl AlgorithmSpec for Calibration {
         id: "color.calibration",
         title: "Monitor calibration",
         section: "2.4.4",
-        chapter: CHAPTER,
+        chapter: crate::chapters::COLOUR,
     };
+
+    fn presets() -> Vec<(&'static str, CalibrationInput)> {
+        presets::all().into()
+    }
 
     fn example_input() -> CalibrationInput {
         presets::srgb()

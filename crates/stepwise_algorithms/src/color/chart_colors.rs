@@ -26,6 +26,8 @@
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
+use stepwise_core::Edit;
+use stepwise_core::edit::{Choice, Editor, Field, Number};
 use stepwise_core::{
     AlgorithmSpec, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, Shape, StepEvent,
     StepInfo, Stepper, Table, VarValue,
@@ -35,8 +37,8 @@ use super::calibration::{Calibrated, CalibrationInput, Matrix3, apply, calibrate
 use super::chromaticity::inside_spectral_locus;
 use super::data::xy_to_xyz;
 use super::{
-    CHAPTER, ChartPlacement, chart_frame_at, draw_locus_at, draw_triangle_at, num, srgb_transfer,
-    to_byte, triple,
+    ChartPlacement, chart_frame_at, draw_locus_at, draw_triangle_at, num, srgb_transfer, to_byte,
+    triple,
 };
 
 /// The registry entry.
@@ -122,6 +124,41 @@ pub struct ChartColorsInput {
     /// `clip` (the default) or `desaturate`.
     #[serde(default)]
     pub gamut: GamutHandling,
+}
+
+impl Choice for ChartPrimaries {
+    const OPTIONS: &'static [(Self, &'static str)] = &[
+        (Self::Srgb, "sRGB"),
+        (Self::Ntsc, "NTSC"),
+        (Self::ShortPersistence, "short persistence"),
+        (Self::LongPersistence, "long persistence"),
+    ];
+}
+
+impl Choice for GamutHandling {
+    const OPTIONS: &'static [(Self, &'static str)] =
+        &[(Self::Clip, "clip"), (Self::Desaturate, "desaturate")];
+}
+
+impl Edit for ChartColorsInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        let cells = Field::new("resolution", "cells per 0.1")
+            .key("n")
+            .or_example();
+        e.integer(
+            &cells,
+            &mut self.resolution,
+            &Number::range(1.0, 50.0).snap(1.0).slider(),
+        );
+        e.choose(
+            &Field::new("primaries", "primaries").or_example(),
+            &mut self.primaries,
+        );
+        e.choose(
+            &Field::new("gamut", "out of gamut").or_example(),
+            &mut self.gamut,
+        );
+    }
 }
 
 const fn default_resolution() -> i64 {
@@ -676,8 +713,12 @@ impl AlgorithmSpec for ChartColors {
         id: "color.chart_colors",
         title: "The chart's colours",
         section: "2.4.4",
-        chapter: CHAPTER,
+        chapter: crate::chapters::COLOUR,
     };
+
+    fn presets() -> Vec<(&'static str, ChartColorsInput)> {
+        input_presets().into()
+    }
 
     fn example_input() -> ChartColorsInput {
         ChartColorsInput::default()

@@ -30,6 +30,8 @@
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Map, Value, json};
+use stepwise_core::Edit;
+use stepwise_core::edit::{Choice, Editor, Field};
 use stepwise_core::{
     AlgorithmSpec, Anchor, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, StepInfo,
     VarValue,
@@ -42,7 +44,7 @@ use super::data::{
     PLANCKIAN_TEMPERATURES, WhitePoint, planckian_locus, standard_white, white_points,
 };
 use super::trace::{Recorder, Snapshot, TraceStepper};
-use super::{CHAPTER, chart_frame, chart_point, check_xy, draw_triangle, num};
+use super::{CHROMATICITY, chart_field, chart_frame, chart_point, check_xy, draw_triangle, num};
 
 /// The registry entry.
 pub struct CieChart;
@@ -89,6 +91,37 @@ pub struct ChartInput {
     /// The white point of the construction: `D65` (the default), `A`, `B` or `C`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub white: Option<ChartWhite>,
+}
+
+impl Choice for ChartWhite {
+    const OPTIONS: &'static [(Self, &'static str)] = &[
+        (Self::D65, "D65"),
+        (Self::A, "A"),
+        (Self::B, "B"),
+        (Self::C, "C"),
+    ];
+}
+
+impl Edit for ChartInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        let point = chart_field("point", "colour").picked_by_click();
+        e.option(
+            &point,
+            &mut self.point,
+            || [0.25, 0.55],
+            |e, field, xy| {
+                e.reals(field, xy, &CHROMATICITY);
+            },
+        );
+        e.option(
+            &Field::new("white", "white point"),
+            &mut self.white,
+            ChartWhite::default,
+            |e, field, white| {
+                e.choose(field, white);
+            },
+        );
+    }
 }
 
 impl ChartInput {
@@ -634,8 +667,12 @@ impl AlgorithmSpec for CieChart {
         id: "color.cie_chart",
         title: "The CIE chart",
         section: "2.4.2",
-        chapter: CHAPTER,
+        chapter: crate::chapters::COLOUR,
     };
+
+    fn presets() -> Vec<(&'static str, ChartInput)> {
+        presets::all().into()
+    }
 
     fn example_input() -> ChartInput {
         ChartInput::default()

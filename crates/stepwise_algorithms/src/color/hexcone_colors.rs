@@ -22,13 +22,15 @@
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
+use stepwise_core::Edit;
+use stepwise_core::edit::{Editor, Field, Number};
 use stepwise_core::{
     AlgorithmSpec, Anchor, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, Shape,
     StepEvent, StepInfo, Stepper, VarValue, WorldRect,
 };
 
 use super::hsv_to_rgb::hsv_to_rgb;
-use super::{CHAPTER, check_finite, num, to_byte, triple};
+use super::{check_finite, num, to_byte, triple};
 
 /// The registry entry.
 pub struct HexconeColors;
@@ -49,6 +51,21 @@ pub struct HexconeColorsInput {
     /// The value V of the slice, in (0, 1] (1, the top face, when left out).
     #[serde(default = "default_value")]
     pub value: f64,
+}
+
+impl Edit for HexconeColorsInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        let cells = Field::new("resolution", "cells across")
+            .key("n")
+            .or_example();
+        e.integer(
+            &cells,
+            &mut self.resolution,
+            &Number::range(2.0, 60.0).snap(1.0).slider(),
+        );
+        let value = Field::new("value", "value V").key("v").or_example();
+        e.real(&value, &mut self.value, &Number::range(0.01, 1.0).slider());
+    }
 }
 
 const fn default_resolution() -> i64 {
@@ -533,8 +550,12 @@ impl AlgorithmSpec for HexconeColors {
         id: "color.hexcone_colors",
         title: "The hexcone's colours",
         section: "2.5.3",
-        chapter: CHAPTER,
+        chapter: crate::chapters::COLOUR,
     };
+
+    fn presets() -> Vec<(&'static str, HexconeColorsInput)> {
+        input_presets().into()
+    }
 
     fn example_input() -> HexconeColorsInput {
         HexconeColorsInput::default()

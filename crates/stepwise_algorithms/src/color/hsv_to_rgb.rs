@@ -13,14 +13,15 @@
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
+use stepwise_core::edit::{Editor, Field, Number};
 use stepwise_core::{
-    AlgorithmSpec, DVec3, InputError, Listing, Meta, Milestone, Role, Scene, Shape3, StepInfo,
-    VarValue,
+    AlgorithmSpec, DVec3, Edit, InputError, Listing, Meta, Milestone, Role, Scene, Shape3,
+    StepInfo, VarValue,
 };
 
 use super::trace::{Recorder, Snapshot, TraceStepper};
 use super::triple;
-use super::{CHAPTER, check_finite, check_unit, hex_slice, hexcone, hexcone_point, maybe, num};
+use super::{UNIT, check_finite, check_unit, hex_slice, hexcone, hexcone_point, maybe, num};
 
 /// The registry entry.
 pub struct HsvToRgb;
@@ -31,6 +32,16 @@ pub struct HsvToRgb;
 pub struct HsvInput {
     /// Hue in degrees (0 to 360, or -1 for undefined), saturation and value in [0, 1].
     pub hsv: [f64; 3],
+}
+
+impl Edit for HsvInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        const HSV: &[Number] = &[Number::range(-1.0, 360.0).decimals(2).slider(), UNIT, UNIT];
+        let field = Field::new("hsv", "h (degrees, -1 undefined), s, v")
+            .components(&["h", "s", "v"])
+            .per_component(HSV);
+        e.reals(&field, &mut self.hsv, &UNIT);
+    }
 }
 
 impl HsvInput {
@@ -286,7 +297,7 @@ impl AlgorithmSpec for HsvToRgb {
         id: "color.hsv_to_rgb",
         title: "HSV to RGB",
         section: "2.5.3",
-        chapter: CHAPTER,
+        chapter: crate::chapters::COLOUR,
     };
 
     fn example_input() -> HsvInput {

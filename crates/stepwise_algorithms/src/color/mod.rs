@@ -36,12 +36,10 @@ pub mod xyz_to_lab;
 pub mod xyz_to_luv;
 
 use serde::{Deserialize, Serialize};
+use stepwise_core::edit::{Choice, Editor, Field, Number};
 use stepwise_core::{
-    Anchor, DVec2, DVec3, InputError, Orbit, Role, Scene, Shape, VarValue, WorldRect,
+    Anchor, DVec2, DVec3, Edit, InputError, Orbit, Role, Scene, Shape, VarValue, WorldRect,
 };
-
-/// The chapter title every colour algorithm is grouped under.
-pub const CHAPTER: &str = "2 Light and colour";
 
 /// Input of the conversions that start from an RGB colour.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -49,6 +47,26 @@ pub const CHAPTER: &str = "2 Light and colour";
 pub struct RgbInput {
     /// Red, green and blue, each in [0, 1].
     pub rgb: [f64; 3],
+}
+
+/// A component between 0 and 1, on a slider.
+pub const UNIT: Number = Number::range(0.0, 1.0).decimals(3).slider();
+
+/// A chromaticity coordinate in a field: thousandths, as dragging on the chart snaps them.
+pub const CHROMATICITY: Number = Number::range(0.0, 1.0).snap(0.001).speed(0.002);
+
+impl Edit for RgbInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        e.reals(&Field::new("rgb", "colour").colour(), &mut self.rgb, &UNIT);
+    }
+}
+
+/// The RGB colours of the conversions' preset rows.
+pub fn rgb_presets() -> Vec<(&'static str, RgbInput)> {
+    presets::ALL
+        .iter()
+        .map(|(name, rgb)| (*name, RgbInput { rgb: *rgb }))
+        .collect()
 }
 
 impl RgbInput {
@@ -71,6 +89,43 @@ pub enum Formula {
     /// CIE 1976: L* = 116 f(Y / Yw) - 16 with f(t) = t^(1/3) above (6/29)^3 and the straight
     /// line t / (3 (6/29)^2) + 4/29 below, so that L* runs down to 0 at black.
     Cie1976,
+}
+
+impl Choice for Formula {
+    // CIE 1976 first: a link without `formula` has always meant it.
+    const OPTIONS: &'static [(Self, &'static str)] = &[
+        (Self::Cie1976, "CIE 1976 (linear toe)"),
+        (Self::Lecture, "lecture: 25 (100 Y/Yw)^(1/3) - 16"),
+    ];
+}
+
+/// A chromaticity (x, y) with its handle on the chart.
+pub fn chart_field(name: &'static str, label: &'static str) -> Field {
+    Field::new(name, label).placed(stepwise_core::edit::Place::Point {
+        x: 0,
+        y: 1,
+        scale: CHART_SCALE,
+    })
+}
+
+/// Tristimulus values in fields.
+const TRISTIMULUS: Number = Number::range(0.0, 1000.0).speed(0.5).decimals(3);
+
+impl Edit for XyzInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        let names = &["X", "Y", "Z"];
+        e.reals(
+            &Field::new("xyz", "colour X Y Z").components(names),
+            &mut self.xyz,
+            &TRISTIMULUS,
+        );
+        let white = Field::new("white", "white Xw Yw Zw").components(&["Xw", "Yw", "Zw"]);
+        e.reals(&white, &mut self.white, &TRISTIMULUS);
+        e.choose(
+            &Field::new("formula", "formula").or_first(),
+            &mut self.formula,
+        );
+    }
 }
 
 impl Formula {

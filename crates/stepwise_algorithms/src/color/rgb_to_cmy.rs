@@ -12,7 +12,7 @@ use stepwise_core::StepInfo;
 use stepwise_core::{AlgorithmSpec, DVec3, InputError, Listing, Meta, Milestone, Role, Scene};
 
 use super::trace::{Recorder, Snapshot, TraceStepper};
-use super::{CHAPTER, RGB_CORNERS, RgbInput, maybe, num, presets, rgb_cube, triple};
+use super::{RGB_CORNERS, RgbInput, maybe, num, presets, rgb_cube, triple};
 
 /// The registry entry.
 pub struct RgbToCmy;
@@ -124,8 +124,12 @@ impl AlgorithmSpec for RgbToCmy {
         id: "color.rgb_to_cmy",
         title: "RGB to CMY",
         section: "2.5.2",
-        chapter: CHAPTER,
+        chapter: crate::chapters::COLOUR,
     };
+
+    fn presets() -> Vec<(&'static str, RgbInput)> {
+        super::rgb_presets()
+    }
 
     fn example_input() -> RgbInput {
         RgbInput { rgb: presets::TEAL }

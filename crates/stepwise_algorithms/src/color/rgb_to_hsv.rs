@@ -14,7 +14,7 @@ use serde_json::{Value, json};
 use stepwise_core::{AlgorithmSpec, InputError, Listing, Meta, Milestone, Role, Scene, StepInfo};
 
 use super::trace::{Recorder, Snapshot, TraceStepper};
-use super::{CHAPTER, RgbInput, hex_slice, hexcone, hexcone_point, maybe, num, presets, triple};
+use super::{RgbInput, hex_slice, hexcone, hexcone_point, maybe, num, presets, triple};
 
 /// The registry entry.
 pub struct RgbToHsv;
@@ -248,8 +248,12 @@ impl AlgorithmSpec for RgbToHsv {
         id: "color.rgb_to_hsv",
         title: "RGB to HSV",
         section: "2.5.3",
-        chapter: CHAPTER,
+        chapter: crate::chapters::COLOUR,
     };
+
+    fn presets() -> Vec<(&'static str, RgbInput)> {
+        super::rgb_presets()
+    }
 
     fn example_input() -> RgbInput {
         RgbInput {

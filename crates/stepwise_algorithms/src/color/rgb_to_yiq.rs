@@ -15,7 +15,7 @@ use stepwise_core::{
 };
 
 use super::trace::{Recorder, Snapshot, TraceStepper};
-use super::{CHAPTER, RgbInput, maybe, num, presets, triple};
+use super::{RgbInput, maybe, num, presets, triple};
 
 /// The registry entry.
 pub struct RgbToYiq;
@@ -172,8 +172,12 @@ impl AlgorithmSpec for RgbToYiq {
         id: "color.rgb_to_yiq",
         title: "RGB to YIQ",
         section: "2.5.4",
-        chapter: CHAPTER,
+        chapter: crate::chapters::COLOUR,
     };
+
+    fn presets() -> Vec<(&'static str, RgbInput)> {
+        super::rgb_presets()
+    }
 
     fn example_input() -> RgbInput {
         RgbInput {

@@ -33,6 +33,8 @@
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
+use stepwise_core::Edit;
+use stepwise_core::edit::{Choice, Editor, Field, Number};
 use stepwise_core::{
     AlgorithmSpec, Anchor, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, Shape,
     StepInfo, VarValue, WorldRect,
@@ -44,7 +46,7 @@ use super::data::{
     planckian_locus,
 };
 use super::trace::{Recorder, Snapshot, TraceStepper};
-use super::{CHAPTER, ChartPlacement, check_finite, compact, compact_triple, maybe, num};
+use super::{ChartPlacement, check_finite, compact, compact_triple, maybe, num};
 
 /// The registry entry.
 pub struct Spectrum;
@@ -156,6 +158,42 @@ pub struct SpectrumInput {
     /// `photopic` (the default) or `scotopic`.
     #[serde(default)]
     pub vision: Vision,
+}
+
+impl Choice for Source {
+    const OPTIONS: &'static [(Self, &'static str)] = &[
+        (Self::Blackbody, "black body at T"),
+        (Self::D65, "D65"),
+        (Self::A, "A"),
+        (Self::E, "E (equal energy)"),
+    ];
+}
+
+impl Choice for Vision {
+    const OPTIONS: &'static [(Self, &'static str)] = &[
+        (Self::Photopic, "photopic V(λ)"),
+        (Self::Scotopic, "scotopic V'(λ)"),
+    ];
+}
+
+impl Edit for SpectrumInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        e.choose(
+            &Field::new("source", "source").or_example(),
+            &mut self.source,
+        );
+        let kelvin = Number::range(1000.0, 25_000.0).decimals(0).logarithmic();
+        e.option(
+            &Field::new("temperature", "temperature T (K)").key("t"),
+            &mut self.temperature,
+            || DEFAULT_KELVIN,
+            |e, field, t| e.real(field, t, &kelvin),
+        );
+        e.choose(
+            &Field::new("vision", "vision").or_example(),
+            &mut self.vision,
+        );
+    }
 }
 
 impl SpectrumInput {
@@ -833,8 +871,12 @@ impl AlgorithmSpec for Spectrum {
         id: "color.spectrum",
         title: "Spectra: flux and colour",
         section: "2.3",
-        chapter: CHAPTER,
+        chapter: crate::chapters::COLOUR,
     };
+
+    fn presets() -> Vec<(&'static str, SpectrumInput)> {
+        input_presets().into()
+    }
 
     fn example_input() -> SpectrumInput {
         SpectrumInput {

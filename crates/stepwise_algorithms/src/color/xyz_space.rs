@@ -21,6 +21,8 @@
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
+use stepwise_core::Edit;
+use stepwise_core::edit::{Editor, Field};
 use stepwise_core::{
     AlgorithmSpec, DVec3, InputError, Listing, Meta, Milestone, Orbit, Role, Scene, Shape3,
     StepInfo, VarValue,
@@ -29,7 +31,7 @@ use stepwise_core::{
 use super::chromaticity::{CHART_FIRST_NM, CHART_LAST_NM, purple_line};
 use super::data;
 use super::trace::{Recorder, Snapshot, TraceStepper};
-use super::{CHAPTER, check_xy, compact, compact_triple, num, triple};
+use super::{CHROMATICITY, check_xy, compact, compact_triple, num, triple};
 
 /// The registry entry.
 pub struct XyzSpace;
@@ -47,6 +49,20 @@ pub struct XyzSpaceInput {
     /// A chromaticity (x, y): both in [0, 1], x + y at most 1.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub point: Option<[f64; 2]>,
+}
+
+impl Edit for XyzSpaceInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        let field = Field::new("point", "a chromaticity (x, y)");
+        e.option(
+            &field,
+            &mut self.point,
+            || [0.3, 0.5],
+            |e, field, xy| {
+                e.reals(field, xy, &CHROMATICITY);
+            },
+        );
+    }
 }
 
 /// A spectral colour: its wavelength, vector and chromaticity.
@@ -457,7 +473,7 @@ impl AlgorithmSpec for XyzSpace {
         id: "color.xyz_space",
         title: "The chart in XYZ space",
         section: "2.4.2",
-        chapter: CHAPTER,
+        chapter: crate::chapters::COLOUR,
     };
 
     fn example_input() -> XyzSpaceInput {

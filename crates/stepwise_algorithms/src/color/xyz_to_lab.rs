@@ -18,7 +18,7 @@ use serde_json::{Value, json};
 use stepwise_core::{AlgorithmSpec, InputError, Listing, Meta, Milestone, Scene, StepInfo};
 
 use super::trace::{Recorder, Snapshot, TraceStepper};
-use super::{CHAPTER, CIE_EPSILON, Formula, XyzInput, cie_f, lightness, maybe, num, triple};
+use super::{CIE_EPSILON, Formula, XyzInput, cie_f, lightness, maybe, num, triple};
 
 /// The registry entry.
 pub struct XyzToLab;
@@ -208,7 +208,7 @@ impl AlgorithmSpec for XyzToLab {
         id: "color.xyz_to_lab",
         title: "XYZ to L*a*b*",
         section: "2.5.5",
-        chapter: CHAPTER,
+        chapter: crate::chapters::COLOUR,
     };
 
     fn example_input() -> XyzInput {

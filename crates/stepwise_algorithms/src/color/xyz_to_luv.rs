@@ -16,7 +16,7 @@ use serde_json::{Value, json};
 use stepwise_core::{AlgorithmSpec, InputError, Listing, Meta, Milestone, Scene, StepInfo};
 
 use super::trace::{Recorder, Snapshot, TraceStepper};
-use super::{CHAPTER, CIE_EPSILON, Formula, XyzInput, lightness, maybe, num, triple};
+use super::{CIE_EPSILON, Formula, XyzInput, lightness, maybe, num, triple};
 
 /// The registry entry.
 pub struct XyzToLuv;
@@ -235,7 +235,7 @@ impl AlgorithmSpec for XyzToLuv {
         id: "color.xyz_to_luv",
         title: "XYZ to L*u*v*",
         section: "2.5.5",
-        chapter: CHAPTER,
+        chapter: crate::chapters::COLOUR,
     };
 
     fn example_input() -> XyzInput {

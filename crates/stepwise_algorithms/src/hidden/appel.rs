@@ -27,13 +27,14 @@ use std::rc::Rc;
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
+use stepwise_core::Edit;
 use stepwise_core::{
     AlgorithmSpec, Anchor, DEFAULT_MAX_STEPS, DVec2, DVec3, InputError, Listing, Meta, Milestone,
     Role, Scene, Shape, StepEvent, StepInfo, Stepper, Table, WorldRect,
 };
 
 use super::backface::{Facing, facing};
-use super::polyhedra::{Mesh, Polyhedron, mesh_of};
+use super::polyhedra::{Mesh, Polyhedron, edit_solid, mesh_of};
 use super::{PolygonSpec, face_name, face_role};
 use crate::clip::{num, point_text, point3_text, windowed_rows};
 
@@ -54,6 +55,12 @@ pub struct AppelInput {
     /// Your own closed, outward-oriented polyhedra; give this or `polyhedron`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub faces: Option<Vec<PolygonSpec>>,
+}
+
+impl Edit for AppelInput {
+    fn edit(&mut self, e: &mut dyn stepwise_core::edit::Editor) {
+        edit_solid(e, &mut self.polyhedron, &mut self.faces);
+    }
 }
 
 /// What the algorithm writes: a stretch of an edge with one QI, in the image plane, in the
@@ -1304,8 +1311,12 @@ impl AlgorithmSpec for Appel {
         id: "hidden.appel",
         title: "Appel's algorithm (quantitative invisibility)",
         section: "7.1.2",
-        chapter: "7 Hidden lines and surfaces",
+        chapter: crate::chapters::HIDDEN,
     };
+
+    fn presets() -> Vec<(&'static str, AppelInput)> {
+        presets()
+    }
 
     fn example_input() -> AppelInput {
         AppelInput {

@@ -16,6 +16,8 @@ use std::rc::Rc;
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
+use stepwise_core::Edit;
+use stepwise_core::edit::{Editor, Field, Number};
 use stepwise_core::{
     AlgorithmSpec, DVec3, InputError, Listing, Meta, Milestone, Orbit, Role, Scene, Shape3,
     StepEvent, StepInfo, Stepper, Table,
@@ -23,7 +25,7 @@ use stepwise_core::{
 
 use super::PolygonSpec;
 use super::face_name;
-use super::polyhedra::{Mesh, Polyhedron, mesh_of};
+use super::polyhedra::{Mesh, Polyhedron, edit_solid, mesh_of};
 use crate::clip::{num, point3_text, windowed_rows};
 
 /// The registry entry.
@@ -47,6 +49,21 @@ pub struct BackfaceInput {
     /// when absent. Any non-zero length.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub direction: Option<[f64; 3]>,
+}
+
+impl Edit for BackfaceInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        edit_solid(e, &mut self.polyhedron, &mut self.faces);
+        let field = Field::new("direction", "projection direction R").key("r");
+        e.option(
+            &field,
+            &mut self.direction,
+            || [0.0, 0.0, 1.0],
+            |e, field, r| {
+                e.reals(field, r, &Number::range(-1e3, 1e3).speed(0.02).decimals(3));
+            },
+        );
+    }
 }
 
 /// Which way a face turns.
@@ -457,8 +474,12 @@ impl AlgorithmSpec for Backface {
         id: "hidden.backface",
         title: "Back-face culling",
         section: "7.1.1",
-        chapter: "7 Hidden lines and surfaces",
+        chapter: crate::chapters::HIDDEN,
     };
+
+    fn presets() -> Vec<(&'static str, BackfaceInput)> {
+        presets()
+    }
 
     fn example_input() -> BackfaceInput {
         BackfaceInput {

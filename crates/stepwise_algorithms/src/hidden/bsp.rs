@@ -31,12 +31,16 @@ use std::rc::Rc;
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
+use stepwise_core::Edit;
+use stepwise_core::edit::{Choice, Editor, Field, Place};
 use stepwise_core::{
     AlgorithmSpec, Anchor, DEFAULT_MAX_STEPS, DVec2, DVec3, InputError, Listing, Meta, Milestone,
     Role, Scene, Shape, StepEvent, StepInfo, Stepper, Table, WorldRect,
 };
 
-use super::{Face, Plane, PolygonSpec, SceneInput, Viewer, face_name, face_role, paint};
+use super::{
+    Face, Plane, PolygonSpec, SceneInput, Viewer, edit_scene, face_name, face_role, paint,
+};
 use crate::clip::num;
 
 /// The registry entry.
@@ -69,6 +73,33 @@ pub struct BspInput {
     /// How roots are chosen: `"first"` (the default) or `"fewest_splits"`.
     #[serde(default)]
     pub root: RootChoice,
+}
+
+impl Choice for RootChoice {
+    const OPTIONS: &'static [(Self, &'static str)] = &[
+        (Self::First, "first polygon"),
+        (Self::FewestSplits, "fewest splits"),
+    ];
+}
+
+impl Edit for BspInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        // The viewer's handle sits on the top view: x across, z up the picture.
+        let top_view = Place::Point {
+            x: 0,
+            y: 2,
+            scale: 1.0,
+        };
+        let size = (&mut self.width, &mut self.height);
+        edit_scene(
+            e,
+            size,
+            &mut self.polygons,
+            &mut self.viewer,
+            Some(top_view),
+        );
+        e.choose(&Field::new("root", "root").omit_first(), &mut self.root);
+    }
 }
 
 impl BspInput {
@@ -1732,8 +1763,12 @@ impl AlgorithmSpec for Bsp {
         id: "hidden.bsp",
         title: "BSP tree",
         section: "7.2.3",
-        chapter: "7 Hidden lines and surfaces",
+        chapter: crate::chapters::HIDDEN,
     };
+
+    fn presets() -> Vec<(&'static str, BspInput)> {
+        presets::all()
+    }
 
     fn example_input() -> BspInput {
         presets::walls()

@@ -32,6 +32,11 @@
 //!
 //! The image is the orthographic projection onto the xy plane, seen from far along -z; a `viewer`
 //! in the input is not used (only the BSP traversal takes one).
+//!
+//! The script's worked example of tests 4 and 5 (Fig. 7.9, the preset `script example`) puts its
+//! observer far out on +z instead, so the script's conclusion is the mirror of this run's: there Q1
+//! lies on the side of P's plane away from the observer and Q2 on the observer's side; here Q1 is
+//! on the viewer's side and Q2 on the far side.
 
 use std::rc::Rc;
 
@@ -1474,8 +1479,12 @@ impl AlgorithmSpec for DepthSort {
         id: "hidden.depth_sort",
         title: "Depth sort (Newell-Newell-Sancha)",
         section: "7.2.2",
-        chapter: "7 Hidden lines and surfaces",
+        chapter: crate::chapters::HIDDEN,
     };
+
+    fn presets() -> Vec<(&'static str, SceneInput)> {
+        presets::all()
+    }
 
     fn example_input() -> SceneInput {
         presets::pinwheel()
@@ -1645,7 +1654,7 @@ pub mod presets {
     pub fn all() -> Vec<(&'static str, SceneInput)> {
         vec![
             ("pinwheel: cycle and split", pinwheel()),
-            ("script example (Fig. 7.9)", script_example()),
+            ("script example (Fig. 7.9, seen from -z)", script_example()),
             ("apart: only test 6 decides", apart()),
             ("penetrating: split", penetrating()),
         ]

@@ -22,6 +22,8 @@ pub mod zbuffer;
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
+use stepwise_core::Edit;
+use stepwise_core::edit::{Editor, Field, Number, Place, Polygons};
 use stepwise_core::{DVec2, DVec3, InputError, Role, Scene, Shape3};
 
 /// The largest width or height of the image buffers.
@@ -55,6 +57,62 @@ pub struct SceneInput {
     /// Where the viewer is, for algorithms that order polygons for a viewer; far along -z when absent.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub viewer: Option<[f64; 3]>,
+}
+
+/// Vertex coordinates of scenes in fields.
+pub const SCENE_COORDINATE: Number = Number::range(-HIDDEN_BOUND, HIDDEN_BOUND).speed(0.25);
+
+/// The image size of a scene: 1 to [`MAX_BUFFER_SIDE`] pixels.
+const SIDE: Number = Number::range(1.0, MAX_BUFFER_SIDE as f64).snap(1.0);
+
+/// Edits polygons in space (the scenes' polygons, a solid's faces).
+pub fn edit_polygon_specs(e: &mut dyn Editor, field: &Field, specs: &mut Vec<PolygonSpec>) {
+    let mut polygons = Polygons::from_3d(specs.iter().map(|p| p.vertices.as_slice()));
+    let before = polygons.clone();
+    e.polygons(field, &mut polygons, &SCENE_COORDINATE);
+    if polygons != before {
+        *specs = polygons
+            .polygons
+            .into_iter()
+            .map(|vertices| PolygonSpec { vertices })
+            .collect();
+    }
+}
+
+/// The fields every scene input shares, in link order: `w`, `h`, `p` and `viewer`. `viewer_handle`
+/// places the viewer's handle (the BSP top view drags it); `None` edits it in fields only.
+pub fn edit_scene(
+    e: &mut dyn Editor,
+    (width, height): (&mut u32, &mut u32),
+    polygons: &mut Vec<PolygonSpec>,
+    viewer: &mut Option<[f64; 3]>,
+    viewer_handle: Option<Place>,
+) {
+    e.size(&Field::new("width", "image width W").key("w"), width, &SIDE);
+    e.size(
+        &Field::new("height", "image height H").key("h"),
+        height,
+        &SIDE,
+    );
+    edit_polygon_specs(e, &Field::new("polygons", "polygons").key("p"), polygons);
+    let mut field = Field::new("viewer", "viewer");
+    field.handle = viewer_handle;
+    let default_viewer = [f64::from(*width) / 2.0, 0.0, -4.0];
+    e.option(
+        &field,
+        viewer,
+        || default_viewer,
+        |e, field, viewer| {
+            e.reals(field, viewer, &SCENE_COORDINATE.snap(0.5));
+        },
+    );
+}
+
+impl Edit for SceneInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        let size = (&mut self.width, &mut self.height);
+        edit_scene(e, size, &mut self.polygons, &mut self.viewer, None);
+    }
 }
 
 /// Where the viewer is.

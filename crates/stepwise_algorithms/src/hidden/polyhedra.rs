@@ -36,6 +36,40 @@ pub enum Polyhedron {
     LBlock,
 }
 
+impl stepwise_core::edit::Choice for Polyhedron {
+    const OPTIONS: &'static [(Self, &'static str)] = &[
+        (Self::Cube, "cube"),
+        (Self::Icosahedron, "icosahedron"),
+        (Self::Boxes, "boxes"),
+        (Self::LBlock, "L-block"),
+    ];
+}
+
+/// The solid of the polyhedron inputs: a built-in one (`solid`) or faces of one's own (`faces`).
+pub fn edit_solid(
+    e: &mut dyn stepwise_core::edit::Editor,
+    polyhedron: &mut Option<Polyhedron>,
+    faces: &mut Option<Vec<PolygonSpec>>,
+) {
+    use stepwise_core::edit::Field;
+    e.option(
+        &Field::new("polyhedron", "solid").key("solid"),
+        polyhedron,
+        || Polyhedron::Cube,
+        |e, field, solid| {
+            e.choose(field, solid);
+        },
+    );
+    e.option(
+        &Field::new("faces", "faces").key("faces"),
+        faces,
+        Vec::new,
+        |e, field, faces| {
+            super::edit_polygon_specs(e, field, faces);
+        },
+    );
+}
+
 impl Polyhedron {
     /// Every preset, in menu order.
     pub const ALL: [Self; 4] = [Self::Cube, Self::Icosahedron, Self::Boxes, Self::LBlock];

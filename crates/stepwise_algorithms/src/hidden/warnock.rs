@@ -39,14 +39,16 @@ use std::rc::Rc;
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
+use stepwise_core::Edit;
+use stepwise_core::edit::{Choice, Editor, Field};
 use stepwise_core::{
     AlgorithmSpec, Anchor, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, Shape,
     StepEvent, StepInfo, Stepper, Table, WorldRect,
 };
 
 use super::{
-    Face, IdBuffer, Plane, PolygonSpec, SceneInput, cells_by_id, covered_pixels, face_name,
-    face_role,
+    Face, IdBuffer, Plane, PolygonSpec, SceneInput, cells_by_id, covered_pixels, edit_scene,
+    face_name, face_role,
 };
 use crate::clip::num;
 
@@ -80,6 +82,24 @@ pub struct WarnockInput {
     /// How cells are subdivided: `"quadrants"` (the default) or `"vertices"`.
     #[serde(default)]
     pub split: SplitRule,
+}
+
+impl Choice for SplitRule {
+    const OPTIONS: &'static [(Self, &'static str)] = &[
+        (Self::Quadrants, "into quadrants"),
+        (Self::Vertices, "around a vertex (Fig. 7.15)"),
+    ];
+}
+
+impl Edit for WarnockInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        let size = (&mut self.width, &mut self.height);
+        edit_scene(e, size, &mut self.polygons, &mut self.viewer, None);
+        e.choose(
+            &Field::new("split", "subdivide").omit_first(),
+            &mut self.split,
+        );
+    }
 }
 
 impl WarnockInput {
@@ -1294,8 +1314,12 @@ impl AlgorithmSpec for Warnock {
         id: "hidden.warnock",
         title: "Warnock's area subdivision",
         section: "7.2.4",
-        chapter: "7 Hidden lines and surfaces",
+        chapter: crate::chapters::HIDDEN,
     };
+
+    fn presets() -> Vec<(&'static str, WarnockInput)> {
+        presets::all()
+    }
 
     fn example_input() -> WarnockInput {
         presets::simple()

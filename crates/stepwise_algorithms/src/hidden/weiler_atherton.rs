@@ -46,7 +46,7 @@ const LISTING: Listing = Listing::new(&[
     "while list is not empty:  subdivide(polygon of the list's first piece, list)",
     "subdivide(C, list):",
     "  for each piece of list:  clip it against C's outline;  parts inside -> in, outside -> out",
-    "  for each piece of in not of C:  delete it where C is nearer (all of it if C is nearer at every vertex)",
+    "  for each piece of in not of C:  delete its part behind C  -- script: if wholly behind",
     "  for each piece of in in front of C whose polygon is not on the stack:",
     "    push C;  subdivide(polygon of that piece, in);  pop",
     "  display every piece of in",
@@ -1361,8 +1361,12 @@ impl AlgorithmSpec for WeilerAtherton {
         id: "hidden.weiler_atherton",
         title: "Weiler-Atherton",
         section: "7.2.5",
-        chapter: "7 Hidden lines and surfaces",
+        chapter: crate::chapters::HIDDEN,
     };
+
+    fn presets() -> Vec<(&'static str, SceneInput)> {
+        presets::all()
+    }
 
     fn example_input() -> SceneInput {
         presets::like_figure_7_16()

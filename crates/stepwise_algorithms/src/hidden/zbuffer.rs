@@ -739,8 +739,12 @@ impl AlgorithmSpec for ZBuffer {
         id: "hidden.zbuffer",
         title: "Z-buffer",
         section: "7.2.1",
-        chapter: "7 Hidden lines and surfaces",
+        chapter: crate::chapters::HIDDEN,
     };
+
+    fn presets() -> Vec<(&'static str, SceneInput)> {
+        presets::all()
+    }
 
     fn example_input() -> SceneInput {
         presets::overlapping()

@@ -246,8 +246,12 @@ impl AlgorithmSpec for Convexity {
         id: "polygon.convexity",
         title: "Convexity from cross products",
         section: "5.3.1",
-        chapter: "5 Clipping",
+        chapter: crate::chapters::CLIPPING,
     };
+
+    fn presets() -> Vec<(&'static str, PolygonInput)> {
+        super::input_presets()
+    }
 
     fn example_input() -> PolygonInput {
         PolygonInput::single(presets::concave())

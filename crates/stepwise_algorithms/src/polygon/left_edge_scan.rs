@@ -187,7 +187,7 @@ impl AlgorithmSpec for LeftEdgeScan {
         id: "edge.left_scan",
         title: "Left edge scan with integer overflow",
         section: "6.4.4",
-        chapter: super::CHAPTER,
+        chapter: crate::chapters::SCAN_CONVERSION,
     };
 
     fn example_input() -> LineInput {

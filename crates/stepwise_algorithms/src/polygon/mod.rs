@@ -14,7 +14,8 @@ pub mod scanline;
 use std::rc::Rc;
 
 use serde::{Deserialize, Serialize};
-use stepwise_core::{DVec2, InputError, Role, Scene, Shape, WorldRect};
+use stepwise_core::edit::{Editor, Field, Number, Place, Polygons};
+use stepwise_core::{DVec2, Edit, InputError, Role, Scene, Shape, WorldRect};
 
 /// Sub-pixel resolution of vertex coordinates: they are rounded to multiples of `1 / SCALE`.
 pub const SCALE: i64 = 1024;
@@ -25,7 +26,9 @@ pub const POLYGON_BOUND: f64 = 65_536.0;
 /// Most vertices accepted over all polygons.
 pub const MAX_VERTICES: usize = 100_000;
 
-pub(crate) const CHAPTER: &str = "6 Scan conversion";
+/// Vertex coordinates as the editor and the handles move them: quarter pixels show the span rules
+/// at work on fractional vertices.
+pub const VERTEX: Number = Number::range(-POLYGON_BOUND, POLYGON_BOUND).snap(0.25);
 
 /// Input of the polygon fills: one polygon, or several that are filled into one picture.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -37,6 +40,44 @@ pub struct PolygonInput {
     /// Several polygons; their spans accumulate.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub polygons: Option<Vec<Vec<[f64; 2]>>>,
+}
+
+impl Edit for PolygonInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        let field = Field::new("vertices", "vertices")
+            .key("v")
+            .placed(Place::Vertices { prefix: "" });
+        let mut polygons = Polygons::from_2d(self.all());
+        let before = polygons.clone();
+        e.polygons(&field, &mut polygons, &VERTEX);
+        if polygons != before {
+            let mut all = polygons.to_2d();
+            *self = if all.len() == 1 {
+                Self::single(all.remove(0))
+            } else {
+                Self {
+                    vertices: None,
+                    polygons: Some(all),
+                }
+            };
+        }
+    }
+}
+
+/// The polygons that show the fills' cases, for every polygon algorithm's preset row.
+pub fn input_presets() -> Vec<(&'static str, PolygonInput)> {
+    vec![
+        (
+            "concave (Fig. 6.10)",
+            PolygonInput::single(presets::concave()),
+        ),
+        (
+            "horizontal edges",
+            PolygonInput::single(presets::horizontal_edges()),
+        ),
+        ("sliver", PolygonInput::single(presets::sliver())),
+        ("star", PolygonInput::single(presets::star())),
+    ]
 }
 
 impl PolygonInput {

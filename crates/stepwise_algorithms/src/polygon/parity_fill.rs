@@ -288,8 +288,12 @@ impl AlgorithmSpec for ParityFill {
         id: "polygon.parity_fill",
         title: "Polygon fill, three steps per scanline",
         section: "6.4.1",
-        chapter: super::CHAPTER,
+        chapter: crate::chapters::SCAN_CONVERSION,
     };
+
+    fn presets() -> Vec<(&'static str, PolygonInput)> {
+        super::input_presets()
+    }
 
     fn example_input() -> PolygonInput {
         PolygonInput::single(presets::concave())

@@ -653,8 +653,12 @@ impl AlgorithmSpec for PolygonScanline {
         id: "polygon.scanline",
         title: "Polygon fill with edge table and AET",
         section: "6.4.5",
-        chapter: super::CHAPTER,
+        chapter: crate::chapters::SCAN_CONVERSION,
     };
+
+    fn presets() -> Vec<(&'static str, PolygonInput)> {
+        super::input_presets()
+    }
 
     fn example_input() -> PolygonInput {
         PolygonInput::single(presets::concave())

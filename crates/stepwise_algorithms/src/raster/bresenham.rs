@@ -404,7 +404,7 @@ impl AlgorithmSpec for Bresenham {
         id: "line.bresenham",
         title: "Bresenham's midpoint line",
         section: "6.1.2",
-        chapter: super::CHAPTER,
+        chapter: crate::chapters::SCAN_CONVERSION,
     };
 
     fn example_input() -> LineInput {

@@ -307,7 +307,7 @@ impl AlgorithmSpec for Dda {
         id: "line.dda",
         title: "Digital differential analyzer (DDA)",
         section: "6.1.1",
-        chapter: super::CHAPTER,
+        chapter: crate::chapters::SCAN_CONVERSION,
     };
 
     fn example_input() -> LineInput {

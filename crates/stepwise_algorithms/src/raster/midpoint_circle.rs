@@ -12,14 +12,15 @@
 
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
+use stepwise_core::edit::{Along, Choice, Editor, Field, Place};
 use stepwise_core::{
-    AlgorithmSpec, Anchor, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, Shape,
+    AlgorithmSpec, Anchor, DVec2, Edit, InputError, Listing, Meta, Milestone, Role, Scene, Shape,
     StepEvent, StepInfo, Stepper,
 };
 
 use super::{
-    COORDINATE_BOUND, Pixel, at, check_point, distinct_in_order, grid_scene, pixel, pixels_output,
-    sign_role,
+    COORDINATE_BOUND, LENGTH, PIXEL, Pixel, at, check_point, distinct_in_order, grid_scene, pixel,
+    pixels_output, sign_role,
 };
 
 /// The registry entry.
@@ -49,6 +50,36 @@ pub struct CircleInput {
     /// The form of the decision variable (default `float`).
     #[serde(default)]
     pub variant: CircleVariant,
+}
+
+impl Choice for CircleVariant {
+    const OPTIONS: &'static [(Self, &'static str)] = &[
+        (Self::Float, "float (d = 5/4 - R)"),
+        (Self::Integer, "integer (h = 1 - R)"),
+        (Self::SecondOrder, "second-order"),
+    ];
+}
+
+impl Edit for CircleInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        let center = at(self.center[0], self.center[1]);
+        e.integers(
+            &Field::new("center", "center").point(),
+            &mut self.center,
+            &PIXEL,
+        );
+        let radius = Field::new("radius", "radius R")
+            .key("r")
+            .placed(Place::Length {
+                origin: center,
+                along: Along::X,
+            });
+        e.integer(&radius, &mut self.radius, &LENGTH);
+        e.choose(
+            &Field::new("variant", "variant").or_first(),
+            &mut self.variant,
+        );
+    }
 }
 
 const FLOAT_LISTING: Listing = Listing::new(&[
@@ -417,7 +448,7 @@ impl AlgorithmSpec for MidpointCircle {
         id: "circle.midpoint",
         title: "Midpoint circle",
         section: "6.2",
-        chapter: super::CHAPTER,
+        chapter: crate::chapters::SCAN_CONVERSION,
     };
 
     fn example_input() -> CircleInput {

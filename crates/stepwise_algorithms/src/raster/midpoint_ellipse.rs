@@ -15,14 +15,15 @@
 
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
+use stepwise_core::edit::{Along, Editor, Field, Place};
 use stepwise_core::{
-    AlgorithmSpec, Anchor, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, Shape,
+    AlgorithmSpec, Anchor, DVec2, Edit, InputError, Listing, Meta, Milestone, Role, Scene, Shape,
     StepEvent, StepInfo, Stepper, VarValue,
 };
 
 use super::{
-    COORDINATE_BOUND, Pixel, at, check_point, distinct_in_order, grid_scene, pixel, pixels_output,
-    sign_role,
+    COORDINATE_BOUND, LENGTH, PIXEL, Pixel, at, check_point, distinct_in_order, grid_scene, pixel,
+    pixels_output, sign_role,
 };
 
 /// The registry entry.
@@ -40,8 +41,29 @@ pub struct EllipseInput {
     pub b: i64,
 }
 
+impl Edit for EllipseInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        let center = at(self.center[0], self.center[1]);
+        e.integers(
+            &Field::new("center", "center").point(),
+            &mut self.center,
+            &PIXEL,
+        );
+        for (name, label, value, along) in [
+            ("a", "semi-axis a", &mut self.a, Along::X),
+            ("b", "semi-axis b", &mut self.b, Along::Y),
+        ] {
+            let field = Field::new(name, label).placed(Place::Length {
+                origin: center,
+                along,
+            });
+            e.integer(&field, value, &LENGTH);
+        }
+    }
+}
+
 const LISTING: Listing = Listing::new(&[
-    "x = 0;  y = b;  d1 = b^2 - a^2*b + a^2/4   -- F(1, b - 1/2)",
+    "x = 0;  y = b;  d1 = b^2 - a^2*b + a^2/4   -- the script prints b*b*a*a*b+a*a/4",
     "EllipsePoints(x, y)   -- the 4 mirrored pixels",
     "while a^2*(y - 1/2) > b^2*(x + 1):   -- region 1",
     "  if d1 < 0:  d1 += b^2*(2x + 3)   -- E",
@@ -526,7 +548,7 @@ impl AlgorithmSpec for MidpointEllipse {
         id: "ellipse.midpoint",
         title: "Midpoint ellipse",
         section: "6.3",
-        chapter: super::CHAPTER,
+        chapter: crate::chapters::SCAN_CONVERSION,
     };
 
     fn example_input() -> EllipseInput {

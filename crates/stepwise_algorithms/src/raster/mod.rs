@@ -7,16 +7,14 @@ pub mod dda;
 pub mod midpoint_circle;
 pub mod midpoint_ellipse;
 
-use stepwise_core::{DVec2, InputError, Role, Scene, Shape, WorldRect};
+use stepwise_core::edit::{Editor, Field, Number};
+use stepwise_core::{DVec2, Edit, InputError, Role, Scene, Shape, WorldRect};
 
 /// A pixel written by a raster algorithm.
 pub type Pixel = [i32; 2];
 
 /// Largest absolute coordinate, radius or semi-axis accepted: 2^20.
 pub const COORDINATE_BOUND: i64 = 1 << 20;
-
-/// The chapter title shared by this module's algorithms.
-pub(crate) const CHAPTER: &str = "6 Scan conversion";
 
 /// Checks a point's coordinates against [`COORDINATE_BOUND`].
 pub(crate) fn check_point(field: &str, point: [i64; 2]) -> Result<(), InputError> {
@@ -82,6 +80,20 @@ pub struct LineInput {
     pub from: [i64; 2],
     /// The last endpoint.
     pub to: [i64; 2],
+}
+
+/// Whole pixels within [`COORDINATE_BOUND`]: coordinates of the line and curve inputs.
+pub const PIXEL: Number =
+    Number::range(-(COORDINATE_BOUND as f64), COORDINATE_BOUND as f64).snap(1.0);
+
+/// Whole non-negative lengths (radii, semi-axes) within [`COORDINATE_BOUND`].
+pub const LENGTH: Number = Number::range(0.0, COORDINATE_BOUND as f64).snap(1.0);
+
+impl Edit for LineInput {
+    fn edit(&mut self, e: &mut dyn Editor) {
+        e.integers(&Field::new("from", "from").point(), &mut self.from, &PIXEL);
+        e.integers(&Field::new("to", "to").point(), &mut self.to, &PIXEL);
+    }
 }
 
 impl LineInput {

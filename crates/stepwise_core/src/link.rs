@@ -2,8 +2,10 @@
 //!
 //! Format: `#<algorithm id>?<key>=<value>&...&step=<k>`, for example
 //! `#line.bresenham?from=0,0&to=11,4&step=12`. Keys other than `step` belong to the algorithm's view
-//! (see the README for each). Parsing never panics; anything malformed is an error with a short
-//! message, and the app then opens its default view.
+//! (see the README for each; every input's [`crate::edit::Edit`] names them). Parsing never
+//! panics; anything malformed is an error with a short message.
+
+use crate::edit::{Edit, LinkWriter, shorten};
 
 /// A parsed share link.
 #[derive(Debug, Clone, PartialEq, Eq, Default)]
@@ -80,6 +82,17 @@ impl Link {
         hash
     }
 
+    /// The link of an input: its parameters in field order, then the step.
+    pub fn of(id: &str, input: &mut dyn Edit, step: Option<usize>) -> Self {
+        let mut writer = LinkWriter::default();
+        input.edit(&mut writer);
+        Self {
+            id: id.to_owned(),
+            params: writer.params,
+            step,
+        }
+    }
+
     /// The value of `key`, if present.
     pub fn param(&self, key: &str) -> Option<&str> {
         self.params
@@ -111,108 +124,6 @@ fn percent_decode(text: &str) -> Result<String, String> {
     String::from_utf8(out).map_err(|_| "the link is not valid UTF-8".to_owned())
 }
 
-/// At most 40 characters of `text`, for messages.
-fn shorten(text: &str) -> String {
-    let mut short: String = text.chars().take(40).collect();
-    if text.chars().count() > 40 {
-        short.push('…');
-    }
-    short
-}
-
-/// Parses an integer parameter, naming it in the error.
-pub fn int_param(link: &Link, key: &str) -> Result<i64, String> {
-    let value = link
-        .param(key)
-        .ok_or_else(|| format!("the link lacks `{key}`"))?;
-    value
-        .parse()
-        .map_err(|_| format!("`{key}={}` is not a whole number", shorten(value)))
-}
-
-/// Parses a point parameter `x,y`, naming it in the error.
-pub fn point_param(link: &Link, key: &str) -> Result<[i64; 2], String> {
-    let value = link
-        .param(key)
-        .ok_or_else(|| format!("the link lacks `{key}`"))?;
-    let (x, y) = value
-        .split_once(',')
-        .ok_or_else(|| format!("`{key}={}` is not a point x,y", shorten(value)))?;
-    let parse = |s: &str| {
-        s.trim()
-            .parse::<i64>()
-            .map_err(|_| format!("`{key}={}` is not a point of whole numbers", shorten(value)))
-    };
-    Ok([parse(x)?, parse(y)?])
-}
-
-/// Formats a point parameter.
-pub fn point_value(point: [i64; 2]) -> String {
-    format!("{},{}", point[0], point[1])
-}
-
-/// Formats a real number for a link: integers without a fraction, others as Rust prints them
-/// (shortest round-trip form).
-pub fn real_value(value: f64) -> String {
-    if value.fract() == 0.0 && value.abs() < 1e15 {
-        format!("{value:.0}")
-    } else {
-        format!("{value}")
-    }
-}
-
-/// Formats reals separated by commas (`1,2.5,-3`).
-pub fn reals_value(values: &[f64]) -> String {
-    values
-        .iter()
-        .map(|v| real_value(*v))
-        .collect::<Vec<_>>()
-        .join(",")
-}
-
-/// Parses `count` finite reals separated by commas, naming the parameter in the error.
-pub fn reals_param(link: &Link, key: &str, count: usize) -> Result<Vec<f64>, String> {
-    let value = link
-        .param(key)
-        .ok_or_else(|| format!("the link lacks `{key}`"))?;
-    parse_reals(value, count).ok_or_else(|| {
-        format!(
-            "`{key}={}` is not {count} numbers separated by commas",
-            shorten(value)
-        )
-    })
-}
-
-/// Parses `count` finite reals separated by commas.
-pub fn parse_reals(text: &str, count: usize) -> Option<Vec<f64>> {
-    let values = text
-        .split(',')
-        .map(|s| s.trim().parse::<f64>().ok().filter(|v| v.is_finite()))
-        .collect::<Option<Vec<f64>>>()?;
-    (values.len() == count).then_some(values)
-}
-
-/// Parses a list of 2D points `x,y;x,y;...`.
-pub fn parse_points(text: &str) -> Result<Vec<[f64; 2]>, String> {
-    text.split(';')
-        .filter(|v| !v.is_empty())
-        .map(|vertex| {
-            parse_reals(vertex, 2)
-                .map(|v| [v[0], v[1]])
-                .ok_or_else(|| format!("vertex `{}` is not two numbers x,y", shorten(vertex)))
-        })
-        .collect()
-}
-
-/// Formats a list of 2D points `x,y;x,y;...`.
-pub fn points_value(points: &[[f64; 2]]) -> String {
-    points
-        .iter()
-        .map(|p| reals_value(p))
-        .collect::<Vec<_>>()
-        .join(";")
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -239,7 +150,7 @@ mod tests {
         let link = Link::parse("#circle.midpoint?center=1%2C2")
             .expect("parses")
             .expect("a link");
-        assert_eq!(point_param(&link, "center"), Ok([1, 2]));
+        assert_eq!(link.param("center"), Some("1,2"));
     }
 
     #[test]
