@@ -173,47 +173,8 @@ fn execute(command: Command) -> Result<(), Failure> {
             }
             write_stdout(&lines)
         }
-        Command::Describe { id } => {
-            let algorithm = find(&id)?;
-            let meta = algorithm.meta();
-            let presets: Vec<serde_json::Value> = algorithm
-                .presets()
-                .iter()
-                .map(|(name, input)| serde_json::json!({"name": name, "input": input.to_json()}))
-                .collect();
-            print_json(&serde_json::json!({
-                "id": meta.id,
-                "title": meta.title,
-                "section": meta.section,
-                "chapter": meta.chapter,
-                "example_input": algorithm.example_input(),
-                "fields": algorithm.schema(),
-                "presets": presets,
-                "listing": algorithm.listing().lines,
-            }))
-        }
-        Command::Link { id, input, step } => {
-            let algorithm = find(&id)?;
-            let json = parse_json(&input)?;
-            let mut input = algorithm
-                .input(&json)
-                .map_err(|error| usage(format!("{id}: {error}")))?;
-            // Only inputs that run have links: the app opens nothing else.
-            let run = input
-                .start()
-                .map_err(|error| usage(format!("{id}: {error}")))?;
-            if let Some(step) = step
-                && step > run.total_steps()
-            {
-                return Err(usage(format!(
-                    "--step {step}: the run has only {} steps",
-                    run.total_steps()
-                )));
-            }
-            let mut line = stepwise_core::Link::of(&id, &mut *input, step).to_hash();
-            line.push('\n');
-            write_stdout(&line)
-        }
+        Command::Describe { id } => describe(&id),
+        Command::Link { id, input, step } => link(&id, &input, step),
         Command::Run {
             source,
             step,
@@ -270,6 +231,51 @@ fn execute(command: Command) -> Result<(), Failure> {
             )
         }
     }
+}
+
+/// `describe`: the algorithm's identity, example, fields, presets and listing.
+fn describe(id: &str) -> Result<(), Failure> {
+    let algorithm = find(id)?;
+    let meta = algorithm.meta();
+    let presets: Vec<serde_json::Value> = algorithm
+        .presets()
+        .iter()
+        .map(|(name, input)| serde_json::json!({"name": name, "input": input.to_json()}))
+        .collect();
+    print_json(&serde_json::json!({
+        "id": meta.id,
+        "title": meta.title,
+        "section": meta.section,
+        "chapter": meta.chapter,
+        "example_input": algorithm.example_input(),
+        "fields": algorithm.schema(),
+        "presets": presets,
+        "listing": algorithm.listing().lines,
+    }))
+}
+
+/// `link`: the share link of an input.
+fn link(id: &str, input: &str, step: Option<usize>) -> Result<(), Failure> {
+    let algorithm = find(id)?;
+    let json = parse_json(input)?;
+    let mut input = algorithm
+        .input(&json)
+        .map_err(|error| usage(format!("{id}: {error}")))?;
+    // Only inputs that run have links: the app opens nothing else.
+    let run = input
+        .start()
+        .map_err(|error| usage(format!("{id}: {error}")))?;
+    if let Some(step) = step
+        && step > run.total_steps()
+    {
+        return Err(usage(format!(
+            "--step {step}: the run has only {} steps",
+            run.total_steps()
+        )));
+    }
+    let mut line = stepwise_core::Link::of(id, &mut *input, step).to_hash();
+    line.push('\n');
+    write_stdout(&line)
 }
 
 fn find(id: &str) -> Result<Box<dyn Algorithm>, Failure> {

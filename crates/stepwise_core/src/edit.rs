@@ -174,12 +174,10 @@ pub struct Field {
     pub label: &'static str,
     /// Names of the components (`x`, `y`, `z`; `xmin`, ...), shown before each value.
     pub components: &'static [&'static str],
-    /// A link without this key keeps the example input's value (otherwise the link is refused).
-    pub or_example: bool,
+    /// What a link without this key means.
+    pub missing: Missing,
     /// A choice whose first option is not written into links.
     pub omit_first: bool,
-    /// A choice that a link without the key sets to its first option.
-    pub first_if_missing: bool,
     /// Bounds per component, where they differ (hue, saturation, value); otherwise the field's
     /// [`Number`] holds for all.
     pub per_component: &'static [Number],
@@ -189,6 +187,18 @@ pub struct Field {
     pub picked_by_click: bool,
     /// The field is a colour: the editor shows its swatch.
     pub colour: bool,
+}
+
+/// What a share link that leaves a field out means.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Missing {
+    /// The link is refused: the field is required.
+    Refused,
+    /// The field keeps the example input's value.
+    Example,
+    /// A choice gets its first option.
+    FirstOption,
 }
 
 /// Component names of points.
@@ -206,9 +216,8 @@ impl Field {
             key: name,
             label,
             components: XYZW,
-            or_example: false,
+            missing: Missing::Refused,
             omit_first: false,
-            first_if_missing: false,
             per_component: &[],
             handle: None,
             picked_by_click: false,
@@ -233,7 +242,7 @@ impl Field {
     /// A link may leave it out; it then keeps the example input's value.
     #[must_use]
     pub const fn or_example(mut self) -> Self {
-        self.or_example = true;
+        self.missing = Missing::Example;
         self
     }
 
@@ -248,8 +257,7 @@ impl Field {
     /// A choice that a link may leave out; it then gets the first option.
     #[must_use]
     pub const fn or_first(mut self) -> Self {
-        self.first_if_missing = true;
-        self.or_example = true;
+        self.missing = Missing::FirstOption;
         self
     }
 
@@ -654,13 +662,13 @@ impl<'a> LinkReader<'a> {
             .iter()
             .find(|(key, _)| key == field.key)
             .map(|(_, value)| value.as_str());
-        if found.is_none() && !field.or_example {
+        if found.is_none() && field.missing == Missing::Refused {
             self.error = Some(format!("the link lacks `{}` ({})", field.key, field.label));
         }
         found
     }
 
-    fn fail(&mut self, field: &Field, text: &str, expected: String) {
+    fn fail(&mut self, field: &Field, text: &str, expected: &str) {
         self.error = Some(format!(
             "`{}={}` is not {expected}",
             field.key,
@@ -693,7 +701,7 @@ impl Editor for LinkReader<'_> {
         let parsed: Option<Vec<i64>> = text.split(',').map(|s| s.trim().parse().ok()).collect();
         match parsed {
             Some(parsed) if parsed.len() == values.len() => values.copy_from_slice(&parsed),
-            _ => self.fail(field, text, expected(values.len(), "whole number", field)),
+            _ => self.fail(field, text, &expected(values.len(), "whole number", field)),
         }
     }
 
@@ -703,7 +711,7 @@ impl Editor for LinkReader<'_> {
         };
         match parse_reals(text) {
             Some(parsed) if parsed.len() == values.len() => values.copy_from_slice(&parsed),
-            _ => self.fail(field, text, expected(values.len(), "number", field)),
+            _ => self.fail(field, text, &expected(values.len(), "number", field)),
         }
     }
 
@@ -722,14 +730,14 @@ impl Editor for LinkReader<'_> {
             _ => self.fail(
                 field,
                 text,
-                format!("{fewest} to {most} numbers separated by commas"),
+                &format!("{fewest} to {most} numbers separated by commas"),
             ),
         }
     }
 
     fn choice(&mut self, field: &Field, selected: &mut usize, options: &[ChoiceOption]) {
         let Some(text) = self.value(field) else {
-            if field.first_if_missing {
+            if field.missing == Missing::FirstOption {
                 *selected = 0;
             }
             return;
@@ -738,7 +746,7 @@ impl Editor for LinkReader<'_> {
             *selected = index;
         } else {
             let names: Vec<&str> = options.iter().map(|o| o.name.as_str()).collect();
-            self.fail(field, text, format!("one of {}", names.join(", ")));
+            self.fail(field, text, &format!("one of {}", names.join(", ")));
         }
     }
 
@@ -749,7 +757,7 @@ impl Editor for LinkReader<'_> {
         match text {
             "1" | "true" => *value = true,
             "0" | "false" => *value = false,
-            _ => self.fail(field, text, "1 or 0".to_owned()),
+            _ => self.fail(field, text, "1 or 0"),
         }
     }
 
@@ -854,7 +862,7 @@ impl Schema {
     }
 
     fn push(&mut self, field: &Field, kind: FieldKind, count: usize, number: Option<&Number>) {
-        let optional = std::mem::take(&mut self.optional_next) || field.or_example;
+        let optional = std::mem::take(&mut self.optional_next) || field.missing != Missing::Refused;
         self.fields.push(FieldSchema {
             name: field.name,
             key: field.key,

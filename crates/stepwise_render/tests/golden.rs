@@ -1,6 +1,14 @@
 //! Golden pictures: every algorithm's scene at chosen steps, rendered by tiny-skia and compared with
 //! the PNGs in `tests/golden/` at the repository root.
 //!
+//! Besides the hand-picked cases below, every registered algorithm's first preset (its example
+//! input when it has none) is drawn half way through its run, so a new algorithm gets a golden
+//! from its registry line alone.
+//!
+//! Besides the hand-picked cases below, every registered algorithm's first preset (its example
+//! input when it has none) is drawn half way through its run, so a new algorithm gets a golden
+//! from its registry line alone.
+//!
 //! Run with `STEPWISE_BLESS=1` to (re)write the goldens after an intended change, then look at them.
 
 use std::path::PathBuf;
@@ -256,9 +264,36 @@ fn scene_at(id: &str, input: &str, step: usize) -> Scene {
     run.scene()
 }
 
+/// Whether to rewrite the goldens: only `STEPWISE_BLESS=1` does.
+fn bless() -> bool {
+    std::env::var("STEPWISE_BLESS").is_ok_and(|value| value == "1")
+}
+
+/// Compares `scene` drawn with `options` with the golden `name`, or rewrites it when blessing;
+/// a mismatch is added to `failures`.
+fn check(name: &str, scene: &Scene, options: &RenderOptions, failures: &mut Vec<String>) {
+    let actual = render_rgba(scene, options).expect("renders");
+    let path = golden_dir().join(format!("{name}.png"));
+    if bless() {
+        actual.save(&path).expect("write golden");
+        return;
+    }
+    let Ok(expected) = image::open(&path) else {
+        failures.push(format!(
+            "{name}: no golden at {}; run with STEPWISE_BLESS=1",
+            path.display()
+        ));
+        return;
+    };
+    if let Err(mismatch) = compare_images(&expected.to_rgba8(), &actual, TOLERANCE) {
+        let actual_path = golden_dir().join(format!("{name}.actual.png"));
+        let _ = actual.save(&actual_path);
+        failures.push(format!("{name}: {mismatch}; see {}", actual_path.display()));
+    }
+}
+
 #[test]
 fn scenes_match_their_goldens() {
-    let bless = std::env::var_os("STEPWISE_BLESS").is_some();
     let mut failures = Vec::new();
     for &(name, id, input, step) in CASES {
         let options = RenderOptions {
@@ -270,30 +305,31 @@ fn scenes_match_their_goldens() {
             },
             caption: true,
         };
-        let actual = render_rgba(&scene_at(id, input, step), &options).expect("renders");
-        let path = golden_dir().join(format!("{name}.png"));
-        if bless {
-            actual.save(&path).expect("write golden");
-            continue;
-        }
-        let Ok(expected) = image::open(&path) else {
-            failures.push(format!(
-                "{name}: no golden at {}; run with STEPWISE_BLESS=1",
-                path.display()
-            ));
-            continue;
-        };
-        if let Err(mismatch) = compare_images(&expected.to_rgba8(), &actual, TOLERANCE) {
-            let actual_path = golden_dir().join(format!("{name}.actual.png"));
-            let _ = actual.save(&actual_path);
-            failures.push(format!("{name}: {mismatch}; see {}", actual_path.display()));
-        }
+        check(name, &scene_at(id, input, step), &options, &mut failures);
     }
-    assert!(
-        failures.is_empty(),
-        "golden mismatches:\n{}",
-        failures.join("\n")
-    );
+    assert!(failures.is_empty(), "golden mismatches:\n{}", failures.join("\n"));
+}
+
+#[test]
+fn every_algorithm_has_a_golden_from_its_presets() {
+    let mut failures = Vec::new();
+    let options = RenderOptions {
+        scale: 12.0,
+        palette: Palette::LIGHT,
+        caption: true,
+    };
+    for algorithm in stepwise_algorithms::registry() {
+        let id = algorithm.meta().id;
+        let input = algorithm
+            .presets()
+            .into_iter()
+            .next()
+            .map_or_else(|| algorithm.example(), |(_, input)| input);
+        let mut run = input.start().expect("presets start");
+        run.seek(run.total_steps() / 2);
+        check(&format!("preset-{id}"), &run.scene(), &options, &mut failures);
+    }
+    assert!(failures.is_empty(), "golden mismatches:\n{}", failures.join("\n"));
 }
 
 #[test]
