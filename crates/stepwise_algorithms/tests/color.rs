@@ -704,7 +704,11 @@ fn every_step_names_a_listing_line_and_draws_a_finite_scene() {
                 !text.contains("NaN") && !text.contains("inf"),
                 "{id} step {step}: a non-finite coordinate"
             );
-            assert!(!flat.shapes.is_empty(), "{id} step {step}");
+            // A scene of panels only (the spectrum) leaves its main panel empty.
+            assert!(
+                !flat.shapes.is_empty() || !flat.panels.is_empty(),
+                "{id} step {step}"
+            );
         }
         // The example input runs too.
         let example = algorithm.example_input();
@@ -1077,19 +1081,28 @@ fn the_chart_colours_every_real_colour_and_only_those() {
     assert_eq!(by_cell[&[30, 60]], [0, 255, 0]);
     assert_eq!(by_cell[&[15, 6]], [0, 0, 255]);
     assert!(!by_cell.contains_key(&[60, 10]), "below the purple line");
-    // The scene puts the swatches on the cells, in their colours.
+    // The scene's image puts the colours on the cells.
     let scene = run.scene();
-    let swatches = scene.shapes.iter().find_map(|shape| match shape {
-        stepwise_core::Shape::Swatches { cells, colors } => Some((cells, colors)),
-        _ => None,
-    });
-    let (cells, colors) = swatches.expect("swatches");
-    assert_eq!(cells.len(), inside);
-    let red = cells
+    let image = scene
+        .shapes
         .iter()
-        .position(|c| *c == [64, 33])
+        .find_map(|shape| match shape {
+            stepwise_core::Shape::Image(image) => Some(image),
+            _ => None,
+        })
+        .expect("an image");
+    let palette = stepwise_core::Palette::LIGHT;
+    let painted = (0..image.width * image.height)
+        .filter(|index| image.color(&palette, *index).is_some())
+        .count();
+    assert_eq!(painted, inside);
+    let red = image
+        .pixel_at(stepwise_core::DVec2::new(64.0, 33.0))
         .expect("the red cell");
-    assert_eq!(colors[red], [255, 0, 0, 255]);
+    assert_eq!(
+        image.color(&palette, red[1] * image.width + red[0]),
+        Some([255, 0, 0, 255])
+    );
 }
 
 #[test]
@@ -1292,16 +1305,32 @@ fn the_spectrum_steps_band_by_band() {
         .map(|e| e.line)
         .collect();
     assert_eq!(writes, [1, 2, 3]);
-    // The band being summed is shaded.
+    // The band being summed is shaded, after the bands summed before it.
     let mut run = run;
     run.seek(20);
-    let polygons = run
-        .scene()
-        .shapes
+    let scene = run.scene();
+    let plot = scene
+        .panels
         .iter()
-        .filter(|s| matches!(s, stepwise_core::Shape::Polygon { .. }))
-        .count();
-    assert_eq!(polygons, 19);
+        .find_map(|panel| match panel {
+            stepwise_core::Panel::Plot(plot) => Some(plot),
+            _ => None,
+        })
+        .expect("the plot panel");
+    let series = |name: &str| {
+        plot.series
+            .iter()
+            .find(|s| s.name == name)
+            .unwrap_or_else(|| panic!("{name}"))
+    };
+    let (band, summed) = (series("this band"), series("Φe(λ) V(λ) summed"));
+    assert!(band.filled && summed.filled);
+    let band_from = band.points.first().expect("points")[0];
+    let summed_to = summed.points.last().expect("points")[0];
+    assert!((band_from - summed_to).abs() < 1e-9, "{band_from} {summed_to}");
+    // 18 bands before this one (19 drawn, as before), 10 nm each, from the first wavelength.
+    let first = summed.points.first().expect("points")[0];
+    assert!((band_from - first - 180.0).abs() < 1e-9, "{first} {band_from}");
     let spectrum = Registered::<Spectrum>::boxed();
     assert_eq!(
         refusal(spectrum.as_ref(), &json!({"temperature": 500.0})).0,
@@ -1390,13 +1419,30 @@ fn the_plane_points_are_the_charts_chromaticities() {
 }
 
 #[test]
-fn the_spectrum_plots_its_curves_for_the_app() {
+fn the_spectrum_plots_its_curves_on_a_panel() {
     use stepwise_algorithms::color::spectrum::Spectrum;
-    use stepwise_core::{AlgorithmSpec, Registered, Run};
+    use stepwise_core::{AlgorithmSpec, Panel, Registered, Run};
     let mut run = Registered::<Spectrum>::run(Spectrum::example_input()).expect("valid");
     run.seek(run.total_steps() / 2);
-    let plots = run.info().plots;
+    let scene = run.scene();
+    // The curves are stored once, as a plot panel; the main panel is left empty.
+    assert!(scene.main_is_empty());
+    let plots: Vec<_> = scene
+        .panels
+        .iter()
+        .filter_map(|panel| match panel {
+            Panel::Plot(plot) => Some(plot.clone()),
+            _ => None,
+        })
+        .collect();
     assert_eq!(plots.len(), 1);
+    assert!(
+        scene
+            .panels
+            .iter()
+            .any(|p| matches!(p, Panel::Scene(chart) if !chart.shapes.is_empty())),
+        "the chart panel"
+    );
     let names: Vec<&str> = plots[0].series.iter().map(|s| s.name.as_str()).collect();
     assert!(
         names.contains(&"V(λ) photopic") && names.contains(&"Φe(λ) / max"),

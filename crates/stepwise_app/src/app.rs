@@ -5,8 +5,8 @@ use std::time::Duration;
 use egui::{Align, Color32, Key, Layout, Modifiers, RichText, Ui};
 use stepwise_core::{Link, Run};
 
-use crate::canvas::Canvas;
 use crate::export::Export;
+use crate::panels::{Panels, table_ui};
 use crate::settings::{SPEED_RANGE, Settings};
 use crate::views::{View, registry};
 
@@ -65,7 +65,7 @@ fn default_view(views: &[View]) -> usize {
 pub struct StepwiseApp {
     views: Vec<View>,
     selected: usize,
-    canvas: Canvas,
+    panels: Panels,
     /// Persisted preferences.
     pub settings: Settings,
     playing: bool,
@@ -92,7 +92,7 @@ impl StepwiseApp {
         let mut app = Self {
             selected: default_view(&views),
             views,
-            canvas: Canvas::default(),
+            panels: Panels::default(),
             settings,
             playing: false,
             play_debt: 0.0,
@@ -129,7 +129,7 @@ impl StepwiseApp {
 
     /// The direction the user has turned a scene in space to (`None`: the scene's own).
     pub fn orbit(&self) -> Option<stepwise_core::Orbit> {
-        self.canvas.orbit
+        self.panels.orbit()
     }
 
     /// The current step of the shown run (0 when the input is invalid).
@@ -187,8 +187,7 @@ impl StepwiseApp {
                 }
             }
         }
-        self.canvas.needs_fit = true;
-        self.canvas.orbit = None;
+        self.panels.reset();
     }
 
     /// Opens a link; a link whose step lies past the end opens at the last step, with a notice.
@@ -277,7 +276,7 @@ impl StepwiseApp {
     fn toggle_presenter(&mut self) {
         self.settings.presenter = !self.settings.presenter;
         self.settings.show_algorithms = !self.settings.presenter;
-        self.canvas.needs_fit = true;
+        self.panels.refit();
     }
 
     fn toggle_play(&mut self) {
@@ -475,7 +474,7 @@ impl StepwiseApp {
                 let details = ui.toggle_value(&mut self.settings.show_details, "Listing");
                 let algorithms = ui.toggle_value(&mut self.settings.show_algorithms, "Algorithms");
                 if details.changed() || algorithms.changed() {
-                    self.canvas.needs_fit = true;
+                    self.panels.refit();
                 }
                 ui.with_layout(Layout::left_to_right(Align::Center), |ui| {
                     ui.heading("Stepwise");
@@ -530,8 +529,7 @@ impl StepwiseApp {
         {
             self.selected = index;
             self.playing = false;
-            self.canvas.needs_fit = true;
-            self.canvas.orbit = None;
+            self.panels.reset();
         }
     }
 
@@ -545,21 +543,24 @@ impl StepwiseApp {
                 .default_open(!presenter)
                 .show(ui, |ui| {
                     if self.view_mut().input_ui(ui) {
-                        self.canvas.needs_fit = true;
+                        self.panels.refit();
                     }
                     if ui.small_button("Example input").clicked() {
                         self.view_mut().reset_input();
-                        self.canvas.needs_fit = true;
+                        self.panels.refit();
                     }
                 });
             if let Some(error) = self.view().error() {
                 ui.colored_label(Color32::from_rgb(200, 60, 0), error);
             }
+            let Some(shown) = self.view_mut().shown() else {
+                return;
+            };
             let Some(run) = self.view().run() else {
                 return;
             };
             ui.separator();
-            let info = run.info();
+            let info = &shown.info;
             ui.label(RichText::new(&info.narration).size(18.0));
             ui.separator();
             let current = run.event().map(|event| usize::from(event.line));
@@ -567,10 +568,6 @@ impl StepwiseApp {
             for table in &info.tables {
                 ui.separator();
                 table_ui(ui, table);
-            }
-            for (index, plot) in info.plots.iter().enumerate() {
-                ui.separator();
-                plot_ui(ui, index, plot, self.settings.palette());
             }
             ui.separator();
             variables_ui(ui, &info.vars);
@@ -580,17 +577,15 @@ impl StepwiseApp {
     fn canvas_ui(&mut self, ui: &mut Ui) {
         let palette = self.settings.palette();
         let stroke_scale = self.settings.stroke_scale();
-        let handles = self.view().handles();
-        let Some(run) = self.view().run() else {
+        let Some(shown) = self.view_mut().shown() else {
             ui.centered_and_justified(|ui| {
                 ui.label("Fix the input on the right to see the algorithm.")
             });
             return;
         };
-        let scene = run.scene();
-        let response = self
-            .canvas
-            .canvas_ui(ui, &scene, &handles, palette, stroke_scale);
+        let response =
+            self.panels
+                .panels_ui(ui, &shown.scene, &shown.handles, palette, stroke_scale);
         if let Some((index, world)) = response.dragged {
             self.view_mut().drag_handle(index, world);
         }
@@ -725,36 +720,6 @@ fn variables_ui(ui: &mut Ui, vars: &[stepwise_core::Var]) {
         });
 }
 
-/// A data table (an ET, an AET) with the row the last step used highlighted.
-fn table_ui(ui: &mut Ui, table: &stepwise_core::Table) {
-    ui.label(RichText::new(&table.title).strong());
-    if table.rows.is_empty() {
-        ui.label("(empty)");
-        return;
-    }
-    let highlight = ui.visuals().selection.bg_fill;
-    egui::Grid::new(("table", &table.title))
-        .striped(true)
-        .num_columns(table.columns.len())
-        .show(ui, |ui| {
-            for column in &table.columns {
-                ui.label(RichText::new(*column).monospace().strong());
-            }
-            ui.end_row();
-            for (index, row) in table.rows.iter().enumerate() {
-                for cell in row {
-                    let text = RichText::new(cell).monospace();
-                    if table.highlight == Some(index) {
-                        ui.label(text.background_color(highlight).strong());
-                    } else {
-                        ui.label(text);
-                    }
-                }
-                ui.end_row();
-            }
-        });
-}
-
 /// Small ticks under the scrub slider at the milestones (thinned out when there are many).
 fn milestone_ticks_ui(ui: &Ui, rect: egui::Rect, run: &dyn Run, total: usize) {
     if total == 0 {
@@ -794,30 +759,4 @@ impl eframe::App for StepwiseApp {
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         eframe::set_value(storage, eframe::APP_KEY, &self.settings);
     }
-}
-
-/// A plot of the algorithm's curves with `egui_plot`, coloured like the canvas.
-fn plot_ui(ui: &mut Ui, index: usize, plot: &stepwise_core::Plot, palette: stepwise_core::Palette) {
-    ui.label(RichText::new(&plot.title).strong());
-    egui_plot::Plot::new(("algorithm_plot", index))
-        .height(220.0)
-        .x_axis_label(plot.x_label.clone())
-        .y_axis_label(plot.y_label.clone())
-        .legend(egui_plot::Legend::default())
-        .allow_scroll(false)
-        .show(ui, |plot_ui| {
-            for series in &plot.series {
-                let [r, g, b, _] = palette.color(series.role);
-                let mut line = egui_plot::Line::new(
-                    series.name.clone(),
-                    egui_plot::PlotPoints::from(series.points.clone()),
-                )
-                .color(Color32::from_rgb(r, g, b))
-                .width(2.0);
-                if series.filled {
-                    line = line.fill(0.0);
-                }
-                plot_ui.line(line);
-            }
-        });
 }

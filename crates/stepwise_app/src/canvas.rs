@@ -3,9 +3,20 @@
 use egui::{
     Align2, Color32, FontId, Pos2, Rect, Sense, Shape as EguiShape, Stroke, Ui, Vec2, pos2, vec2,
 };
-use stepwise_core::{Anchor, DVec2, Orbit, Palette, Rgba, Role, Scene, Shape, WorldRect};
+use stepwise_core::{Anchor, DVec2, Image, Orbit, Palette, Rgba, Role, Scene, Shape, WorldRect};
 
 use stepwise_core::edit::Handle;
+
+/// Below this zoom (points per cell) cells sit without gaps, and large sets of them are drawn
+/// as a texture.
+const CELL_TEXTURE_ZOOM: f32 = 12.0;
+
+/// Fewest cells drawn as a texture rather than one rectangle each.
+const CELL_TEXTURE_MIN: usize = 4096;
+
+/// Largest texture side for cells; sets spread wider (a million-pixel line) are drawn cell by cell,
+/// culled to the screen.
+const CELL_TEXTURE_SIDE: i64 = 4096;
 
 /// Points per cell allowed when zooming.
 const ZOOM_RANGE: std::ops::RangeInclusive<f32> = 0.05..=200.0;
@@ -21,8 +32,7 @@ pub struct CanvasResponse {
     pub clicked: Option<DVec2>,
 }
 
-/// Pan and zoom of the canvas.
-#[derive(Debug, Clone, PartialEq)]
+/// Pan and zoom of one panel's canvas.
 pub struct Canvas {
     /// World point at the centre of the canvas.
     pub center: DVec2,
@@ -36,6 +46,16 @@ pub struct Canvas {
     /// The direction a scene in space is seen from, once the user has turned it (the scene's own
     /// until then); kept while stepping so the view stays where the lecturer put it.
     pub orbit: Option<Orbit>,
+    /// The textures of the scene's images and large cell sets, in the order they appear: one is
+    /// uploaded again only when what it shows changes.
+    textures: Vec<HeldTexture>,
+}
+
+/// A texture with what identifies its content.
+struct HeldTexture {
+    key: u64,
+    bounds: WorldRect,
+    handle: egui::TextureHandle,
 }
 
 impl Default for Canvas {
@@ -46,7 +66,18 @@ impl Default for Canvas {
             needs_fit: true,
             fitted_size: None,
             orbit: None,
+            textures: Vec::new(),
         }
+    }
+}
+
+impl std::fmt::Debug for Canvas {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Canvas")
+            .field("center", &self.center)
+            .field("zoom", &self.zoom)
+            .field("orbit", &self.orbit)
+            .finish_non_exhaustive()
     }
 }
 
@@ -115,12 +146,88 @@ impl Canvas {
         }
     }
 
-    /// Draws `scene` filling the available space, with `handles` to drag.
+    /// Uploads the textures the scene's shapes need that changed since the last frame: every
+    /// image, and large sets of cells seen small (a filled 256 x 256 buffer), which cost one quad
+    /// instead of one rectangle per cell. Returns, per shape, the texture to draw it with and the
+    /// world rectangle it covers.
+    fn textures(
+        &mut self,
+        ctx: &egui::Context,
+        scene: &Scene,
+        palette: Palette,
+    ) -> Vec<Option<(egui::TextureId, WorldRect)>> {
+        let theme = u64::from(u32::from_le_bytes(palette.background));
+        let mut out = Vec::with_capacity(scene.shapes.len());
+        let mut used = 0;
+        for shape in &scene.shapes {
+            // What identifies the texture's content, and how to make it when it changed. Cells
+            // are known by where their list lives: the shown scene is kept while its step is.
+            let key = match shape {
+                Shape::Image(image) => image.revision ^ theme,
+                Shape::Cells { cells, role }
+                    if self.zoom < CELL_TEXTURE_ZOOM && cells.len() >= CELL_TEXTURE_MIN =>
+                {
+                    (cells.as_ptr() as u64)
+                        ^ ((cells.len() as u64) << 20)
+                        ^ (u64::from(role.index()) << 50)
+                        ^ theme
+                }
+                _ => {
+                    out.push(None);
+                    continue;
+                }
+            };
+            if let Some(held) = self.textures.get(used)
+                && held.key == key
+            {
+                out.push(Some((held.handle.id(), held.bounds)));
+                used += 1;
+                continue;
+            }
+            let made = match shape {
+                Shape::Image(image) => Some(image.clone()),
+                Shape::Cells { cells, role } => cells_image(cells, *role),
+                _ => None,
+            };
+            let Some(image) = made else {
+                out.push(None);
+                continue;
+            };
+            let bytes: Vec<u8> = image
+                .rows_from_top(&palette)
+                .into_iter()
+                .flatten()
+                .collect();
+            let pixels =
+                egui::ColorImage::from_rgba_unmultiplied([image.width, image.height], &bytes);
+            let bounds = image.bounds();
+            if let Some(held) = self.textures.get_mut(used) {
+                held.handle.set(pixels, egui::TextureOptions::NEAREST);
+                held.key = key;
+                held.bounds = bounds;
+            } else {
+                let name = format!("scene-texture-{used}");
+                let handle = ctx.load_texture(name, pixels, egui::TextureOptions::NEAREST);
+                self.textures.push(HeldTexture {
+                    key,
+                    bounds,
+                    handle,
+                });
+            }
+            out.push(Some((self.textures[used].handle.id(), bounds)));
+            used += 1;
+        }
+        self.textures.truncate(used);
+        out
+    }
+
+    /// Draws `scene` (one panel) filling the available space, with `handles` to drag, each with
+    /// its index among all of the input's handles.
     pub fn canvas_ui(
         &mut self,
         ui: &mut Ui,
         scene: &Scene,
-        handles: &[Handle],
+        handles: &[(usize, &Handle)],
         palette: Palette,
         stroke_scale: f32,
     ) -> CanvasResponse {
@@ -143,7 +250,7 @@ impl Canvas {
         // Handles sit on top of the background, so they take the drag when the pointer is on them.
         let handle_radius = 9.0 * stroke_scale.sqrt();
         let mut handle_hovered = None;
-        for (index, handle) in handles.iter().enumerate() {
+        for &(index, handle) in handles {
             let at = self.to_screen(rect, handle.at);
             let hit = Rect::from_center_size(at, Vec2::splat(handle_radius * 2.6));
             let response = ui
@@ -169,6 +276,7 @@ impl Canvas {
 
         let painter = ui.painter_at(rect);
         painter.rect_filled(rect, 0.0, color(palette.background));
+        let textures = self.textures(ui.ctx(), scene, palette);
         let mut draw = Draw {
             canvas: self,
             rect,
@@ -177,10 +285,22 @@ impl Canvas {
             stroke_scale,
             font: FontId::monospace(14.0),
         };
-        for shape in &scene.shapes {
-            draw.shape(shape);
+        for (shape, texture) in scene.shapes.iter().zip(textures) {
+            match texture {
+                Some((texture, bounds)) => draw.texture(bounds, texture),
+                None => draw.shape(shape),
+            }
         }
-        for (index, handle) in handles.iter().enumerate() {
+        if !scene.title.is_empty() {
+            painter.text(
+                rect.left_top() + vec2(8.0, 6.0),
+                Align2::LEFT_TOP,
+                &scene.title,
+                FontId::proportional(16.0),
+                color(palette.label),
+            );
+        }
+        for &(index, handle) in handles {
             let at = self.to_screen(rect, handle.at);
             let active = handle_hovered == Some(index);
             let ring = color(palette.midpoint);
@@ -206,10 +326,10 @@ impl Canvas {
                 color(palette.guide),
             );
         } else if let Some(world) = out.hovered {
-            let text = scene.readout.as_ref().map_or_else(
-                || format!("({}, {})", world.x.round(), world.y.round()),
-                |readout| readout.text(world),
-            );
+            let text = scene
+                .readout
+                .as_ref()
+                .map_or_else(|| pointer_text(scene, world), |readout| readout.text(world));
             painter.text(
                 rect.right_bottom() - vec2(8.0, 6.0),
                 Align2::RIGHT_BOTTOM,
@@ -219,6 +339,50 @@ impl Canvas {
             );
         }
         out
+    }
+}
+
+/// Cells as an image of their bounding box, when that is small enough to be a texture.
+fn cells_image(cells: &[[i64; 2]], role: Role) -> Option<Image> {
+    let (mut lo, mut hi) = ([i64::MAX; 2], [i64::MIN; 2]);
+    for cell in cells {
+        for axis in 0..2 {
+            lo[axis] = lo[axis].min(cell[axis]);
+            hi[axis] = hi[axis].max(cell[axis]);
+        }
+    }
+    let (width, height) = (hi[0] - lo[0] + 1, hi[1] - lo[1] + 1);
+    if width > CELL_TEXTURE_SIDE || height > CELL_TEXTURE_SIDE {
+        return None;
+    }
+    let (width, height) = (width as usize, height as usize);
+    let mut roles = vec![None; width * height];
+    for cell in cells {
+        roles[(cell[1] - lo[1]) as usize * width + (cell[0] - lo[0]) as usize] = Some(role);
+    }
+    let origin = DVec2::new(lo[0] as f64, lo[1] as f64);
+    Some(Image::new(
+        origin,
+        width,
+        height,
+        stepwise_core::Pixels::Roles(roles),
+    ))
+}
+
+/// The pointer's position as text: the pixel of an image under it, else whole world coordinates
+/// (never `-0`).
+fn pointer_text(scene: &Scene, world: DVec2) -> String {
+    let whole = |v: f64| {
+        let v = v.round();
+        if v == 0.0 { 0.0 } else { v }
+    };
+    let image = scene.shapes.iter().rev().find_map(|shape| match shape {
+        Shape::Image(image) => image.pixel_at(world),
+        _ => None,
+    });
+    match image {
+        Some([x, y]) => format!("pixel ({x}, {y})"),
+        None => format!("({}, {})", whole(world.x), whole(world.y)),
     }
 }
 
@@ -235,6 +399,13 @@ struct Draw<'a> {
 impl Draw<'_> {
     fn screen(&self, world: DVec2) -> Pos2 {
         self.canvas.to_screen(self.rect, world)
+    }
+
+    /// A texture stretched over a world rectangle, pixels kept crisp.
+    fn texture(&self, bounds: WorldRect, texture: egui::TextureId) {
+        let rect = Rect::from_two_pos(self.screen(bounds.min), self.screen(bounds.max));
+        let uv = Rect::from_min_max(pos2(0.0, 0.0), pos2(1.0, 1.0));
+        self.painter.image(texture, rect, uv, Color32::WHITE);
     }
 
     fn stroke(&self, role: Role, width: f32) -> Stroke {
@@ -261,12 +432,6 @@ impl Draw<'_> {
         match shape {
             Shape::Grid { min, max } => self.grid(*min, *max),
             Shape::Cells { cells, role } => self.cells(cells, *role),
-            Shape::Shades {
-                cells,
-                values,
-                role,
-            } => self.shades(cells, values, *role),
-            Shape::Swatches { cells, colors } => self.swatches(cells, colors),
             Shape::Segment {
                 from,
                 to,
@@ -313,6 +478,26 @@ impl Draw<'_> {
                     .arrow(origin, self.screen(*to) - origin, self.stroke(*role, 1.5));
             }
             Shape::Polygon { points, role } => self.polygon(points, *role),
+            // Images are drawn from their texture (see `canvas_ui`).
+            Shape::Image(_) => {}
+            Shape::Polyline {
+                points,
+                role,
+                dashed,
+            } => {
+                let points: Vec<Pos2> = points.iter().map(|p| self.screen(*p)).collect();
+                let stroke = self.stroke(*role, 2.0);
+                if *dashed {
+                    self.painter.extend(EguiShape::dashed_line(
+                        &points,
+                        stroke,
+                        6.0 * self.stroke_scale,
+                        5.0,
+                    ));
+                } else {
+                    self.painter.add(EguiShape::line(points, stroke));
+                }
+            }
             Shape::Text {
                 at,
                 text,
@@ -349,32 +534,20 @@ impl Draw<'_> {
         }
         mesh.indices = triangles;
         self.painter.add(EguiShape::mesh(mesh));
-        self.painter
-            .add(EguiShape::closed_line(screen, self.stroke(role, 2.0)));
-    }
-
-    fn shades(&self, cells: &[[i64; 2]], values: &[f32], role: Role) {
-        let colors: Vec<Rgba> = values
+        // A polygon seen edge-on (a wall in a top view) has no area: egui's closed path then
+        // draws nothing, so its edges are drawn one by one.
+        let twice_area: f32 = screen
             .iter()
-            .map(|value| self.palette.shade(role, *value))
-            .collect();
-        self.swatches(cells, &colors);
-    }
-
-    fn swatches(&self, cells: &[[i64; 2]], colors: &[Rgba]) {
-        let zoom = self.canvas.zoom;
-        // No gaps: swatches form a continuous image (a chart, a buffer).
-        let half = (zoom / 2.0).max(0.5);
-        let cull = self.rect.expand(zoom);
-        for (&[x, y], rgba) in cells.iter().zip(colors) {
-            let center = self.screen(DVec2::new(x as f64, y as f64));
-            if cull.contains(center) {
-                self.painter.rect_filled(
-                    Rect::from_center_size(center, Vec2::splat(half * 2.0)),
-                    0.0,
-                    color(*rgba),
-                );
+            .zip(screen.iter().cycle().skip(1))
+            .map(|(a, b)| a.x * b.y - b.x * a.y)
+            .sum();
+        let stroke = self.stroke(role, 2.0);
+        if twice_area.abs() < 2.0 {
+            for (a, b) in screen.iter().zip(screen.iter().cycle().skip(1)) {
+                self.painter.line_segment([*a, *b], stroke);
             }
+        } else {
+            self.painter.add(EguiShape::closed_line(screen, stroke));
         }
     }
 
@@ -383,17 +556,21 @@ impl Draw<'_> {
         let fill = color(self.palette.color(role));
         let inset = if zoom >= 12.0 { 1.0 } else { 0.0 };
         let half = (zoom / 2.0 - inset).max(0.5);
-        // Only cells on screen are drawn: a long line has a million of them.
+        // Only cells on screen are drawn (a long line has a million of them), all in one mesh:
+        // a shape per cell costs egui's tessellator ten times as much.
         let cull = self.rect.expand(zoom);
+        let mut mesh = egui::Mesh::default();
         for &[x, y] in cells {
             let center = self.screen(DVec2::new(x as f64, y as f64));
             if cull.contains(center) {
-                self.painter.rect_filled(
+                mesh.add_colored_rect(
                     Rect::from_center_size(center, Vec2::splat(half * 2.0)),
-                    0.0,
                     fill,
                 );
             }
+        }
+        if !mesh.is_empty() {
+            self.painter.add(EguiShape::mesh(mesh));
         }
     }
 

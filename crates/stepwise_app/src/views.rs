@@ -5,9 +5,11 @@
 //! the app knows an algorithm by name. Everything an input editor, a drag handle or a share link
 //! needs comes from the input's own description ([`stepwise_core::Edit`]).
 
+use std::rc::Rc;
+
 use egui::Ui;
 use stepwise_core::edit::{Click, Drag, Handle, Handles};
-use stepwise_core::{Algorithm, AnyInput, DVec2, Link, Meta, Run};
+use stepwise_core::{Algorithm, AnyInput, DVec2, Link, Meta, Run, Scene, StepInfo};
 
 use crate::editor::{EguiEditor, presets_ui};
 
@@ -18,6 +20,22 @@ pub struct View {
     /// The input as JSON, to tell whether an edit changed it.
     input_json: serde_json::Value,
     run: Result<Box<dyn Run>, String>,
+    /// The scene, info and handles of the step last shown: idle frames, panning and zooming
+    /// redraw them without asking the stepper again.
+    shown: Option<Shown>,
+}
+
+/// What a step looks like, kept while the step and the input stay.
+#[derive(Clone)]
+pub struct Shown {
+    /// The step.
+    pub step: usize,
+    /// Its picture.
+    pub scene: Rc<Scene>,
+    /// Its narration, variables and tables.
+    pub info: Rc<StepInfo>,
+    /// The input's drag handles.
+    pub handles: Rc<Vec<Handle>>,
 }
 
 impl View {
@@ -29,7 +47,26 @@ impl View {
             run: input.start().map_err(|e| e.to_string()),
             input,
             algorithm,
+            shown: None,
         }
+    }
+
+    /// The current step's scene, info and handles: computed once per step shown, and again only
+    /// when the step or the input changes.
+    pub fn shown(&mut self) -> Option<Shown> {
+        let step = self.run()?.step_index();
+        if let Some(shown) = self.shown.as_ref().filter(|shown| shown.step == step) {
+            return Some(shown.clone());
+        }
+        let (scene, info) = self.run()?.shown();
+        let shown = Shown {
+            step,
+            scene: Rc::new(scene),
+            info: Rc::new(info),
+            handles: Rc::new(self.handles()),
+        };
+        self.shown = Some(shown.clone());
+        Some(shown)
     }
 
     /// The algorithm's identity.
@@ -72,6 +109,7 @@ impl View {
         self.input_json = input.to_json();
         self.input = input;
         self.run = Ok(run);
+        self.shown = None;
         Ok(())
     }
 
@@ -86,6 +124,7 @@ impl View {
         self.run = input.start().map_err(|e| e.to_string());
         self.input = input;
         self.input_json = json;
+        self.shown = None;
         if let Ok(run) = &mut self.run {
             run.seek(step);
         }

@@ -196,6 +196,8 @@ pub trait Run {
     fn info(&self) -> StepInfo;
     /// The picture now, captioned with the narration.
     fn scene(&self) -> Scene;
+    /// The picture and the info now, each computed once (the app shows both every frame).
+    fn shown(&self) -> (Scene, StepInfo);
     /// The result as of the current step.
     fn output(&self) -> serde_json::Value;
     /// Milestone steps of the whole run.
@@ -344,9 +346,14 @@ impl<T: AlgorithmSpec> Run for TypedRun<T> {
     }
 
     fn scene(&self) -> Scene {
+        self.shown().0
+    }
+
+    fn shown(&self) -> (Scene, StepInfo) {
+        let info = self.timeline.info();
         let mut scene = self.timeline.scene();
-        scene.caption = self.timeline.info().narration;
-        scene
+        scene.caption.clone_from(&info.narration);
+        (scene, info)
     }
 
     fn output(&self) -> serde_json::Value {

@@ -183,6 +183,8 @@ pub struct Field {
     pub per_component: &'static [Number],
     /// Where its drag handles sit, if it has any.
     pub handle: Option<Place>,
+    /// The scene panel its handles sit on (0: the main one).
+    pub panel: usize,
     /// A click on the canvas background sets this point (the colour to analyse).
     pub picked_by_click: bool,
     /// The field is a colour: the editor shows its swatch.
@@ -220,6 +222,7 @@ impl Field {
             omit_first: false,
             per_component: &[],
             handle: None,
+            panel: 0,
             picked_by_click: false,
             colour: false,
         }
@@ -287,6 +290,13 @@ impl Field {
     #[must_use]
     pub const fn placed(mut self, place: Place) -> Self {
         self.handle = Some(place);
+        self
+    }
+
+    /// Its handles sit on panel `panel` of the scene (0 is the main panel).
+    #[must_use]
+    pub const fn in_panel(mut self, panel: usize) -> Self {
+        self.panel = panel;
         self
     }
 
@@ -934,8 +944,10 @@ impl Editor for Schema {
 pub struct Handle {
     /// What it sets, shown beside it (`from`, `radius`, `A`, ...).
     pub name: String,
-    /// Where it is, in world coordinates.
+    /// Where it is, in the world coordinates of its panel.
     pub at: DVec2,
+    /// The scene panel it sits on (0: the main one).
+    pub panel: usize,
 }
 
 /// The name of vertex `index` of a [`Place::Vertices`] field: `A, B, ...` without a prefix,
@@ -960,7 +972,7 @@ pub const MAX_VERTEX_HANDLES: usize = 26;
 /// Visits the handles of an input in order: gets each handle's name and position and returns
 /// where to move it, if anywhere.
 trait HandleVisitor {
-    fn handle(&mut self, name: String, at: DVec2) -> Option<DVec2>;
+    fn handle(&mut self, field: &Field, name: String, at: DVec2) -> Option<DVec2>;
 }
 
 fn visit_integers(
@@ -994,7 +1006,7 @@ fn visit_reals(
                 return false;
             };
             let at = DVec2::new(vx, vy) * scale;
-            if let Some(world) = visitor.handle(field.label.to_owned(), at) {
+            if let Some(world) = visitor.handle(field, field.label.to_owned(), at) {
                 values[x] = snap(world.x / scale);
                 values[y] = snap(world.y / scale);
                 return true;
@@ -1008,7 +1020,7 @@ fn visit_reals(
                 Along::X => origin + DVec2::new(length, 0.0),
                 Along::Y => origin + DVec2::new(0.0, length),
             };
-            if let Some(world) = visitor.handle(field.label.to_owned(), at) {
+            if let Some(world) = visitor.handle(field, field.label.to_owned(), at) {
                 values[0] = snap(match along {
                     Along::X => (world.x - origin.x).abs(),
                     Along::Y => (world.y - origin.y).abs(),
@@ -1022,13 +1034,13 @@ fn visit_reals(
             }
             let gap = if number.snap > 0.0 { number.snap } else { 1e-3 };
             let low = DVec2::new(values[0], values[1]);
-            if let Some(world) = visitor.handle(format!("{} min", field.label), low) {
+            if let Some(world) = visitor.handle(field, format!("{} min", field.label), low) {
                 values[0] = snap(world.x).min(values[2] - gap);
                 values[1] = snap(world.y).min(values[3] - gap);
                 return true;
             }
             let high = DVec2::new(values[2], values[3]);
-            if let Some(world) = visitor.handle(format!("{} max", field.label), high) {
+            if let Some(world) = visitor.handle(field, format!("{} max", field.label), high) {
                 values[2] = snap(world.x).max(values[0] + gap);
                 values[3] = snap(world.y).max(values[1] + gap);
                 return true;
@@ -1053,7 +1065,7 @@ fn visit_polygons(
     };
     for (index, vertex) in first.iter_mut().take(MAX_VERTEX_HANDLES).enumerate() {
         let at = DVec2::new(vertex[0], vertex[1]);
-        if let Some(world) = visitor.handle(vertex_name(prefix, index), at) {
+        if let Some(world) = visitor.handle(field, vertex_name(prefix, index), at) {
             vertex[0] = number.snapped(world.x);
             vertex[1] = number.snapped(world.y);
             return;
@@ -1109,8 +1121,12 @@ impl Handles {
 }
 
 impl HandleVisitor for Handles {
-    fn handle(&mut self, name: String, at: DVec2) -> Option<DVec2> {
-        self.handles.push(Handle { name, at });
+    fn handle(&mut self, field: &Field, name: String, at: DVec2) -> Option<DVec2> {
+        self.handles.push(Handle {
+            name,
+            at,
+            panel: field.panel,
+        });
         None
     }
 }
@@ -1137,7 +1153,7 @@ impl Drag {
 }
 
 impl HandleVisitor for Drag {
-    fn handle(&mut self, _: String, _: DVec2) -> Option<DVec2> {
+    fn handle(&mut self, _: &Field, _: String, _: DVec2) -> Option<DVec2> {
         self.seen += 1;
         (self.seen == self.index + 1).then_some(self.world)
     }

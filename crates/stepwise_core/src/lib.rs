@@ -42,6 +42,7 @@ mod error;
 pub mod link;
 mod listing;
 mod milestones;
+mod panels;
 mod scene;
 mod step;
 mod stepper;
@@ -56,8 +57,8 @@ pub use link::Link;
 pub use listing::Listing;
 pub use milestones::Milestones;
 pub use scene::{
-    Anchor, Orbit, Palette, Readout, Rgba, Role, SPACE_DIAMETER, Scene, Shape, Shape3, Space,
-    WorldRect, label_interval,
+    Anchor, Image, Orbit, Palette, Panel, Pixels, Readout, Rgba, Role, SPACE_DIAMETER, Scene,
+    Shape, Shape3, Space, WorldRect, label_interval,
 };
 pub use step::{Milestone, Plot, Series, StepEvent, StepInfo, Table, Var, VarValue};
 pub use stepper::Stepper;

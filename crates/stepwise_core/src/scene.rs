@@ -35,6 +35,26 @@ pub enum Role {
     Series(u8),
 }
 
+impl Role {
+    /// A number per role (the series after the named roles), for digests.
+    pub const fn index(self) -> u16 {
+        match self {
+            Self::Grid => 0,
+            Self::Ideal => 1,
+            Self::Set => 2,
+            Self::Candidate => 3,
+            Self::Current => 4,
+            Self::Chosen => 5,
+            Self::Midpoint => 6,
+            Self::Positive => 7,
+            Self::Negative => 8,
+            Self::Guide => 9,
+            Self::Label => 10,
+            Self::Series(n) => 11 + n as u16,
+        }
+    }
+}
+
 /// An axis-aligned rectangle in world coordinates (y grows upwards).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct WorldRect {
@@ -156,23 +176,16 @@ pub enum Shape {
         /// Its meaning.
         role: Role,
     },
-    /// Unit cells shaded from the background (value 0) to the role's colour (value 1): a depth
-    /// buffer, an intensity image.
-    Shades {
-        /// The cells' integer centres.
-        cells: Vec<[i64; 2]>,
-        /// One value in `[0, 1]` per cell.
-        values: Vec<f32>,
-        /// The colour at value 1.
+    /// A raster drawn as one picture with crisp pixels (a frame buffer, a chart's colours).
+    Image(Image),
+    /// An open chain of segments (a curve, a locus).
+    Polyline {
+        /// The points, in order.
+        points: Vec<DVec2>,
+        /// Colour.
         role: Role,
-    },
-    /// Unit cells in true colours (a chromaticity chart, a colour swatch): drawn as given, not
-    /// themed, since the colour is the content.
-    Swatches {
-        /// The cells' integer centres.
-        cells: Vec<[i64; 2]>,
-        /// One sRGB colour per cell.
-        colors: Vec<Rgba>,
+        /// Dashed rather than solid.
+        dashed: bool,
     },
     /// Text placed in the world.
     Text {
@@ -202,6 +215,200 @@ pub struct Scene {
     /// How the app reads out the point under the pointer, when the world's units are not the
     /// scene's own (a chromaticity chart); whole world coordinates otherwise.
     pub readout: Option<Readout>,
+    /// What this panel shows, as its heading (empty: none).
+    pub title: String,
+    /// Further panels shown beside this one (a depth buffer, a tree, a plot), each with its own
+    /// world, pan and zoom. Panels of panels are not drawn.
+    pub panels: Vec<Panel>,
+}
+
+/// A panel beside a scene's main picture.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub enum Panel {
+    /// A plane or a space of its own.
+    Scene(Box<Scene>),
+    /// Curves, which the app draws with a plot widget and exports draw as a scene.
+    Plot(crate::Plot),
+    /// A table (exports draw the step's tables as panels when asked to).
+    Table(crate::Table),
+}
+
+impl Panel {
+    /// The panel's heading.
+    pub fn title(&self) -> &str {
+        match self {
+            Self::Scene(scene) => &scene.title,
+            Self::Plot(plot) => &plot.title,
+            Self::Table(table) => &table.title,
+        }
+    }
+}
+
+/// The pixels of an [`Image`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub enum Pixels {
+    /// True colours (the content is the colour); alpha 0 leaves a pixel empty.
+    Colors(Vec<Rgba>),
+    /// A themed colour per pixel (polygon ids in a frame buffer); `None` is empty.
+    Roles(Vec<Option<Role>>),
+    /// Shades of one role, 0 (faint) to 1 (strong); NaN is empty (a depth buffer).
+    Shades {
+        /// The role shaded.
+        role: Role,
+        /// One value per pixel.
+        values: Vec<f32>,
+    },
+}
+
+/// A raster of `width` x `height` unit pixels, row 0 at the bottom, pixel (i, j) centred on
+/// `origin + (i, j)`; drawn with nearest-neighbour filtering so pixels stay crisp at any zoom.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Image {
+    /// World position of pixel (0, 0)'s centre.
+    pub origin: DVec2,
+    /// Pixels across.
+    pub width: usize,
+    /// Pixels up.
+    pub height: usize,
+    /// The pixels, row by row from the bottom.
+    pub pixels: Pixels,
+    /// A digest of the pixels: the app uploads a new texture only when it changes.
+    pub revision: u64,
+}
+
+impl Image {
+    /// An image, its revision computed from its pixels. Missing pixels are empty; extra ones are
+    /// dropped.
+    pub fn new(origin: DVec2, width: usize, height: usize, mut pixels: Pixels) -> Self {
+        let count = width * height;
+        match &mut pixels {
+            Pixels::Colors(colors) => colors.resize(count, [0; 4]),
+            Pixels::Roles(roles) => roles.resize(count, None),
+            Pixels::Shades { values, .. } => values.resize(count, f32::NAN),
+        }
+        let mut digest = Digest::new();
+        digest.add(width as u64);
+        digest.add(height as u64);
+        match &pixels {
+            Pixels::Colors(colors) => {
+                for c in colors {
+                    digest.add(u64::from(u32::from_le_bytes(*c)));
+                }
+            }
+            Pixels::Roles(roles) => {
+                for role in roles {
+                    digest.add(role.map_or(u64::MAX, |r| u64::from(r.index())));
+                }
+            }
+            Pixels::Shades { role, values } => {
+                digest.add(u64::from(role.index()));
+                for v in values {
+                    digest.add(u64::from(v.to_bits()));
+                }
+            }
+        }
+        Self {
+            origin,
+            width,
+            height,
+            pixels,
+            revision: digest.finish(),
+        }
+    }
+
+    /// The image of true-colour unit cells at integer centres (a chart's colours): as large as the
+    /// cells' bounding box, the cells not given left empty. `None` without cells.
+    pub fn from_cells(cells: &[[i64; 2]], colors: &[Rgba]) -> Option<Self> {
+        let (mut lo, mut hi) = ([i64::MAX; 2], [i64::MIN; 2]);
+        for cell in cells {
+            for axis in 0..2 {
+                lo[axis] = lo[axis].min(cell[axis]);
+                hi[axis] = hi[axis].max(cell[axis]);
+            }
+        }
+        if cells.is_empty() {
+            return None;
+        }
+        let width = usize::try_from(hi[0] - lo[0] + 1).ok()?;
+        let height = usize::try_from(hi[1] - lo[1] + 1).ok()?;
+        let mut pixels = vec![[0; 4]; width.checked_mul(height)?];
+        for (cell, color) in cells.iter().zip(colors) {
+            let (x, y) = ((cell[0] - lo[0]) as usize, (cell[1] - lo[1]) as usize);
+            pixels[y * width + x] = *color;
+        }
+        let origin = DVec2::new(lo[0] as f64, lo[1] as f64);
+        Some(Self::new(origin, width, height, Pixels::Colors(pixels)))
+    }
+
+    /// The colour of pixel `index` (row-major from the bottom) with `palette`; `None` if empty.
+    pub fn color(&self, palette: &Palette, index: usize) -> Option<Rgba> {
+        match &self.pixels {
+            Pixels::Colors(colors) => colors.get(index).copied().filter(|c| c[3] > 0),
+            Pixels::Roles(roles) => roles
+                .get(index)
+                .copied()
+                .flatten()
+                .map(|role| palette.color(role)),
+            Pixels::Shades { role, values } => values
+                .get(index)
+                .filter(|v| !v.is_nan())
+                .map(|v| palette.shade(*role, *v)),
+        }
+    }
+
+    /// Every pixel's colour, rows from the top (the order pictures are stored in); empty pixels
+    /// transparent.
+    pub fn rows_from_top(&self, palette: &Palette) -> Vec<Rgba> {
+        let mut out = Vec::with_capacity(self.width * self.height);
+        for row in (0..self.height).rev() {
+            for column in 0..self.width {
+                out.push(
+                    self.color(palette, row * self.width + column)
+                        .unwrap_or([0; 4]),
+                );
+            }
+        }
+        out
+    }
+
+    /// The world rectangle the image covers.
+    pub fn bounds(&self) -> WorldRect {
+        let half = DVec2::splat(0.5);
+        WorldRect::from_corners(
+            self.origin - half,
+            self.origin + DVec2::new(self.width as f64, self.height as f64) - half,
+        )
+    }
+
+    /// The pixel under a world point, if any.
+    pub fn pixel_at(&self, world: DVec2) -> Option<[usize; 2]> {
+        let local = (world - self.origin + DVec2::splat(0.5)).floor();
+        (local.x >= 0.0
+            && local.y >= 0.0
+            && (local.x as usize) < self.width
+            && (local.y as usize) < self.height)
+            .then(|| [local.x as usize, local.y as usize])
+    }
+}
+
+/// FNV-1a over 64-bit words: a cheap digest for image revisions (not for security).
+struct Digest(u64);
+
+impl Digest {
+    fn new() -> Self {
+        Self(0xcbf2_9ce4_8422_2325)
+    }
+
+    fn add(&mut self, word: u64) {
+        for byte in word.to_le_bytes() {
+            self.0 ^= u64::from(byte);
+            self.0 = self.0.wrapping_mul(0x0100_0000_01b3);
+        }
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
 }
 
 /// The coordinates a scene's world point stands for: `(world - origin) / per_unit`, shown with
@@ -248,7 +455,26 @@ impl Scene {
             caption: String::new(),
             space: None,
             readout: None,
+            title: String::new(),
+            panels: Vec::new(),
         }
+    }
+
+    /// The scene with a heading.
+    #[must_use]
+    pub fn titled(mut self, title: impl Into<String>) -> Self {
+        self.title = title.into();
+        self
+    }
+
+    /// Whether the main panel has nothing to draw: then only the other panels are shown.
+    pub fn main_is_empty(&self) -> bool {
+        self.shapes.is_empty() && self.space.is_none()
+    }
+
+    /// Adds a panel beside this scene.
+    pub fn add_panel(&mut self, panel: Panel) {
+        self.panels.push(panel);
     }
 
     /// An empty scene of shapes in space, first seen from `orbit`.
@@ -257,6 +483,7 @@ impl Scene {
             space: Some(Space {
                 shapes: Vec::new(),
                 orbit,
+                field_of_view: None,
             }),
             ..Self::default()
         }
@@ -268,6 +495,7 @@ impl Scene {
             .get_or_insert_with(|| Space {
                 shapes: Vec::new(),
                 orbit: Orbit::default(),
+                field_of_view: None,
             })
             .shapes
             .push(shape);
@@ -317,9 +545,21 @@ impl Scene {
         let orbit = orbit.unwrap_or(space.orbit);
         let (center, radius) = space.bounds();
         let scale = SPACE_DIAMETER / (2.0 * radius);
+        // A perspective camera sits where the bounding sphere just fills its field of view.
+        let eye_distance = space.field_of_view.map(|degrees| {
+            let half = (degrees.clamp(5.0, 170.0) / 2.0).to_radians();
+            radius / half.sin()
+        });
         let project = |p: DVec3| {
             let (flat, depth) = orbit.project(p - center);
-            (flat * scale, depth)
+            match eye_distance {
+                // Nearer points (negative depth) spread out; the sphere's centre keeps its scale.
+                Some(distance) => {
+                    let w = (distance + depth).max(distance * 1e-3);
+                    (flat * (scale * distance / w), depth)
+                }
+                None => (flat * scale, depth),
+            }
         };
         let mut faces = Vec::new();
         let mut others = Vec::new();
@@ -370,6 +610,8 @@ impl Scene {
         ));
         flat.caption.clone_from(&self.caption);
         flat.readout.clone_from(&self.readout);
+        flat.title.clone_from(&self.title);
+        flat.panels.clone_from(&self.panels);
         flat.shapes = faces.into_iter().map(|(_, shape)| shape).collect();
         flat.shapes.extend(others);
         flat.shapes.extend(self.shapes.iter().cloned());
@@ -529,6 +771,9 @@ pub struct Space {
     pub shapes: Vec<Shape3>,
     /// The initial view direction (exports use it).
     pub orbit: Orbit,
+    /// A perspective camera's vertical field of view in degrees, looking at the shapes' centre
+    /// from the orbit's direction; `None` projects orthographically.
+    pub field_of_view: Option<f64>,
 }
 
 impl Space {

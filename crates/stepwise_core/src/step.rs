@@ -135,8 +135,8 @@ pub struct Table {
     pub highlight: Option<usize>,
 }
 
-/// A plot of curves shown beside the listing (a spectrum, the eye's efficiency), which the app draws
-/// with `egui_plot`; exports draw the scene, which carries the same curves.
+/// A plot of curves (a spectrum, the eye's efficiency): a scene panel, which the app draws with
+/// `egui_plot` and exports draw as a scene ([`Plot::to_scene`]).
 #[derive(Debug, Clone, PartialEq, Default, Serialize)]
 pub struct Plot {
     /// What the plot shows.
@@ -160,6 +160,8 @@ pub struct Series {
     pub role: crate::Role,
     /// Whether the area under the curve is filled (an integral's part so far).
     pub filled: bool,
+    /// Dashed rather than solid (a curve not in use).
+    pub dashed: bool,
 }
 
 /// The wordy description of the state after a step: narration, variables and tables.
@@ -171,8 +173,6 @@ pub struct StepInfo {
     pub vars: Vec<Var>,
     /// Data tables, if the algorithm keeps any.
     pub tables: Vec<Table>,
-    /// Plots of curves, if the algorithm draws any.
-    pub plots: Vec<Plot>,
 }
 
 impl StepInfo {
@@ -182,7 +182,6 @@ impl StepInfo {
             narration: narration.into(),
             vars: Vec::new(),
             tables: Vec::new(),
-            plots: Vec::new(),
         }
     }
 

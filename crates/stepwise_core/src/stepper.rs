@@ -28,12 +28,6 @@ pub trait Stepper: Clone {
         Vec::new()
     }
 
-    /// Plots of the current state (curves of a spectrum); none by default. Like the tables, built
-    /// only for the step shown.
-    fn plots(&self) -> Vec<crate::Plot> {
-        Vec::new()
-    }
-
     /// The picture of the current state. `items` holds everything written so far, in order.
     fn scene(&self, items: &[Self::Item]) -> Scene;
 

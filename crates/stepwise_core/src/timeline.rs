@@ -226,7 +226,6 @@ impl<S: Stepper> Timeline<S> {
             info.mark_changed_since(&previous.info());
         }
         info.tables = self.cursor.stepper.tables();
-        info.plots = self.cursor.stepper.plots();
         info
     }
 

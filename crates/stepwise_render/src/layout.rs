@@ -50,6 +50,8 @@ pub struct Layout {
     pub caption_lines: Vec<String>,
     /// Baseline of the first caption line.
     pub caption_top: f64,
+    /// Baseline of the panel's heading, when it has one.
+    pub title_top: f64,
 }
 
 impl Layout {
@@ -70,6 +72,12 @@ impl Layout {
         let font_px = (scale * 0.5).clamp(11.0, 18.0);
         let margin_left = font_px * 4.0;
         let margin = font_px * 1.5;
+        // A panel's heading sits above its picture.
+        let title_h = if scene.title.is_empty() {
+            0.0
+        } else {
+            font_px.max(14.0) * 1.6
+        };
         let size = scene.view.size() * scale;
         let view_w = size.x.max(1.0);
         let view_h = size.y.max(1.0);
@@ -84,7 +92,8 @@ impl Layout {
         }
         let caption_h = caption_lines.len() as f64 * caption_font * 1.35;
         let grid_labels_h = font_px * 1.8;
-        let height_f = (margin + view_h + grid_labels_h + caption_h + margin * 0.5).ceil();
+        let height_f =
+            (title_h + margin + view_h + grid_labels_h + caption_h + margin * 0.5).ceil();
         if width_f > f64::from(MAX_SIDE) || height_f > f64::from(MAX_SIDE) {
             return Err(RenderError::TooLarge {
                 width: width_f as u64,
@@ -96,10 +105,11 @@ impl Layout {
             width: width_f as u32,
             height: height_f as u32,
             scale,
-            origin: DVec2::new(margin_left, margin),
+            origin: DVec2::new(margin_left, title_h + margin),
             world_top_left: DVec2::new(scene.view.min.x, scene.view.max.y),
             font_px,
-            caption_top: margin + view_h + grid_labels_h + caption_font,
+            caption_top: title_h + margin + view_h + grid_labels_h + caption_font,
+            title_top: font_px.max(14.0) * 1.2,
             caption_lines,
         })
     }
@@ -176,13 +186,6 @@ impl Layout {
         (corner + DVec2::splat(inset), self.scale - 2.0 * inset)
     }
 
-    /// The whole cell, without the gap that sets pixels apart: for swatches, which form an image.
-    pub(crate) fn full_cell(&self, x: i64, y: i64) -> (DVec2, f64) {
-        let corner = self.to_picture(DVec2::new(x as f64 - 0.5, y as f64 + 0.5));
-        // A hair larger, so that anti-aliased neighbours leave no seam.
-        (corner - DVec2::splat(0.25), self.scale + 0.5)
-    }
-
     /// Where a point's label starts: to the right, clear of the cell column the point sits in.
     pub(crate) fn point_label_at(&self, center: DVec2, dot_radius: f64) -> DVec2 {
         center + DVec2::new((self.scale * 0.5 + 4.0).max(dot_radius + 3.0), 0.0)
@@ -190,7 +193,7 @@ impl Layout {
 }
 
 /// Greedy word wrap at `width` characters.
-fn wrap(text: &str, width: usize) -> Vec<String> {
+pub(crate) fn wrap(text: &str, width: usize) -> Vec<String> {
     let mut lines = Vec::new();
     let mut line = String::new();
     for word in text.split_whitespace() {

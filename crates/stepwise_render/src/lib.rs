@@ -14,6 +14,7 @@
 //! assert_eq!(&png[1..4], b"PNG");
 //! ```
 
+mod compose;
 mod golden;
 mod layout;
 mod raster;

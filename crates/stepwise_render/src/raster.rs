@@ -1,27 +1,76 @@
 //! The tiny-skia backend: Scene -> Pixmap -> PNG, and frames -> GIF.
 
 use image::{Delay, Frame, RgbaImage, codecs::gif::GifEncoder};
-use stepwise_core::{Anchor, DVec2, Palette, Rgba, Role, Scene, Shape};
+use stepwise_core::{Anchor, DVec2, Image, Palette, Rgba, Role, Scene, Shape};
 use tiny_skia::{
-    Color, FillRule, LineCap, Paint, PathBuilder, Pixmap, PremultipliedColorU8, Rect, Stroke,
-    StrokeDash, Transform,
+    Color, ColorU8, FillRule, FilterQuality, LineCap, Paint, PathBuilder, Pixmap, PixmapPaint,
+    PremultipliedColorU8, Rect, Stroke, StrokeDash, Transform,
 };
 
 use crate::layout::{arrowhead, dot_px, stroke_px};
 use crate::text::TextPainter;
 use crate::{Layout, RenderError, RenderOptions};
 
-/// Draws `scene` into a new pixmap.
+/// A new pixmap, or the error for a picture too large to allocate.
+fn new_pixmap(width: u32, height: u32) -> Result<Pixmap, RenderError> {
+    Pixmap::new(width, height).ok_or(RenderError::TooLarge {
+        width: u64::from(width),
+        height: u64::from(height),
+        limit: crate::layout::MAX_SIDE,
+    })
+}
+
+/// Draws `scene` into a new pixmap: its panels side by side, the caption under all of them.
 pub fn render_pixmap(scene: &Scene, options: &RenderOptions) -> Result<Pixmap, RenderError> {
+    if scene.panels.is_empty() {
+        return render_panel(scene, options);
+    }
+    let parts = crate::compose::parts(scene);
+    let no_caption = RenderOptions {
+        caption: false,
+        ..*options
+    };
+    let pictures = parts
+        .iter()
+        .map(|part| render_panel(part, &no_caption))
+        .collect::<Result<Vec<_>, _>>()?;
+    let sizes: Vec<(u32, u32)> = pictures.iter().map(|p| (p.width(), p.height())).collect();
+    let frame = crate::compose::Frame::new(&sizes, &scene.caption, options)?;
+    let mut pixmap = new_pixmap(frame.width, frame.height)?;
+    pixmap.fill(color(options.palette.background));
+    for (picture, x) in pictures.iter().zip(&frame.lefts) {
+        pixmap.draw_pixmap(
+            *x as i32,
+            0,
+            picture.as_ref(),
+            &PixmapPaint::default(),
+            Transform::identity(),
+            None,
+        );
+    }
+    let mut text = TextPainter::new();
+    for (i, line) in frame.caption_lines.iter().enumerate() {
+        let y = frame.caption_top + i as f64 * frame.caption_font_px * 1.35;
+        draw_text(
+            &mut pixmap,
+            &mut text,
+            line,
+            DVec2::new(frame.caption_left, y),
+            Anchor::Left,
+            frame.caption_font_px,
+            options.palette.color(Role::Label),
+        );
+    }
+    Ok(pixmap)
+}
+
+/// Draws one panel (its panels ignored) into a new pixmap.
+fn render_panel(scene: &Scene, options: &RenderOptions) -> Result<Pixmap, RenderError> {
     // Shapes in space are drawn from the scene's own orbit.
     let flat = scene.flattened(None);
     let scene: &Scene = &flat;
     let layout = Layout::new(scene, options)?;
-    let mut pixmap = Pixmap::new(layout.width, layout.height).ok_or(RenderError::TooLarge {
-        width: u64::from(layout.width),
-        height: u64::from(layout.height),
-        limit: crate::layout::MAX_SIDE,
-    })?;
+    let mut pixmap = new_pixmap(layout.width, layout.height)?;
     let mut canvas = Canvas {
         pixmap: &mut pixmap,
         layout: &layout,
@@ -31,6 +80,15 @@ pub fn render_pixmap(scene: &Scene, options: &RenderOptions) -> Result<Pixmap, R
     canvas.pixmap.fill(color(options.palette.background));
     for shape in &scene.shapes {
         canvas.shape(shape);
+    }
+    if !scene.title.is_empty() {
+        canvas.text(
+            &scene.title,
+            DVec2::new(layout.origin.x * 0.25, layout.title_top),
+            Anchor::Left,
+            layout.caption_font_px(),
+            Role::Label,
+        );
     }
     for (i, line) in layout.caption_lines.iter().enumerate() {
         let y = layout.caption_top + i as f64 * layout.caption_font_px() * 1.35;
@@ -122,12 +180,6 @@ impl Canvas<'_> {
         match shape {
             Shape::Grid { min, max } => self.grid(*min, *max),
             Shape::Cells { cells, role } => self.cells(cells, *role),
-            Shape::Shades {
-                cells,
-                values,
-                role,
-            } => self.shades(cells, values, *role),
-            Shape::Swatches { cells, colors } => self.swatches(cells, colors),
             Shape::Segment {
                 from,
                 to,
@@ -145,6 +197,24 @@ impl Canvas<'_> {
             Shape::Point { at, label, role } => self.point(*at, label.as_deref(), *role),
             Shape::Arrow { from, to, role } => self.arrow(*from, *to, *role),
             Shape::Polygon { points, role } => self.polygon(points, *role),
+            Shape::Image(image) => self.image(image),
+            Shape::Polyline {
+                points,
+                role,
+                dashed,
+            } => {
+                let mut builder = PathBuilder::new();
+                for (i, p) in points.iter().enumerate() {
+                    let p = self.layout.to_picture(*p);
+                    if i == 0 {
+                        builder.move_to(p.x as f32, p.y as f32);
+                    } else {
+                        builder.line_to(p.x as f32, p.y as f32);
+                    }
+                }
+                let width = stroke_px(self.layout.scale);
+                self.stroke_path(builder, self.palette.color(*role), width, *dashed);
+            }
             Shape::Text {
                 at,
                 text,
@@ -204,28 +274,6 @@ impl Canvas<'_> {
         paint.anti_alias = false;
         for &[x, y] in cells {
             let (corner, side) = self.layout.cell_square(x, y);
-            if let Some(rect) =
-                Rect::from_xywh(corner.x as f32, corner.y as f32, side as f32, side as f32)
-            {
-                self.pixmap
-                    .fill_rect(rect, &paint, Transform::identity(), None);
-            }
-        }
-    }
-
-    fn shades(&mut self, cells: &[[i64; 2]], values: &[f32], role: Role) {
-        let colors: Vec<Rgba> = values
-            .iter()
-            .map(|value| self.palette.shade(role, *value))
-            .collect();
-        self.swatches(cells, &colors);
-    }
-
-    fn swatches(&mut self, cells: &[[i64; 2]], colors: &[Rgba]) {
-        for (&[x, y], rgba) in cells.iter().zip(colors) {
-            let mut paint = paint(*rgba);
-            paint.anti_alias = false;
-            let (corner, side) = self.layout.full_cell(x, y);
             if let Some(rect) =
                 Rect::from_xywh(corner.x as f32, corner.y as f32, side as f32, side as f32)
             {
@@ -326,20 +374,60 @@ impl Canvas<'_> {
 
     fn text(&mut self, text: &str, at: DVec2, anchor: Anchor, size_px: f64, role: Role) {
         let rgba = self.palette.color(role);
-        let (width, height) = (
-            i64::from(self.pixmap.width()),
-            i64::from(self.pixmap.height()),
-        );
-        let pixels = self.pixmap.pixels_mut();
-        self.text.draw(text, at, anchor, size_px, |x, y, coverage| {
-            if (0..width).contains(&x) && (0..height).contains(&y) {
-                let index = (y * width + x) as usize;
-                if let Some(pixel) = pixels.get_mut(index) {
-                    *pixel = blend(*pixel, rgba, coverage);
-                }
-            }
-        });
+        draw_text(self.pixmap, &mut self.text, text, at, anchor, size_px, rgba);
     }
+
+    /// The image in one draw: a pixmap of its pixels, scaled up with nearest-neighbour filtering.
+    fn image(&mut self, image: &Image) {
+        let (Ok(width), Ok(height)) = (u32::try_from(image.width), u32::try_from(image.height))
+        else {
+            return;
+        };
+        let Some(mut source) = Pixmap::new(width, height) else {
+            return;
+        };
+        for (pixel, rgba) in source
+            .pixels_mut()
+            .iter_mut()
+            .zip(image.rows_from_top(&self.palette))
+        {
+            *pixel = ColorU8::from_rgba(rgba[0], rgba[1], rgba[2], rgba[3]).premultiply();
+        }
+        let top_left = self
+            .layout
+            .to_picture(image.bounds().min + DVec2::new(0.0, image.bounds().size().y));
+        let scale = self.layout.scale as f32;
+        let paint = PixmapPaint {
+            quality: FilterQuality::Nearest,
+            ..PixmapPaint::default()
+        };
+        let transform =
+            Transform::from_row(scale, 0.0, 0.0, scale, top_left.x as f32, top_left.y as f32);
+        self.pixmap
+            .draw_pixmap(0, 0, source.as_ref(), &paint, transform, None);
+    }
+}
+
+/// Draws text with `painter` onto `pixmap`, blending its coverage.
+fn draw_text(
+    pixmap: &mut Pixmap,
+    painter: &mut TextPainter,
+    text: &str,
+    at: DVec2,
+    anchor: Anchor,
+    size_px: f64,
+    rgba: Rgba,
+) {
+    let (width, height) = (i64::from(pixmap.width()), i64::from(pixmap.height()));
+    let pixels = pixmap.pixels_mut();
+    painter.draw(text, at, anchor, size_px, |x, y, coverage| {
+        if (0..width).contains(&x) && (0..height).contains(&y) {
+            let index = (y * width + x) as usize;
+            if let Some(pixel) = pixels.get_mut(index) {
+                *pixel = blend(*pixel, rgba, coverage);
+            }
+        }
+    });
 }
 
 /// Source-over blending of a straight-alpha colour with `coverage` onto a premultiplied pixel.

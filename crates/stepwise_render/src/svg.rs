@@ -2,14 +2,69 @@
 
 use std::fmt::Write as _;
 
-use stepwise_core::{Anchor, DVec2, Palette, Rgba, Role, Scene, Shape};
+use base64::Engine as _;
+use stepwise_core::{Anchor, DVec2, Image, Palette, Rgba, Role, Scene, Shape};
 
 use crate::layout::{arrowhead, dot_px, stroke_px};
 use crate::text::FONT_FAMILY;
 use crate::{Layout, RenderError, RenderOptions};
 
-/// Writes `scene` as a standalone SVG document with the geometry of the PNG at the same options.
+/// Writes `scene` as a standalone SVG document with the geometry of the PNG at the same options:
+/// its panels side by side (each a nested `<svg>`), the caption under them.
 pub fn render_svg(scene: &Scene, options: &RenderOptions) -> Result<String, RenderError> {
+    if scene.panels.is_empty() {
+        return render_panel(scene, options).map(|(svg, _)| svg);
+    }
+    let no_caption = RenderOptions {
+        caption: false,
+        ..*options
+    };
+    let parts = crate::compose::parts(scene)
+        .iter()
+        .map(|part| render_panel(part, &no_caption))
+        .collect::<Result<Vec<_>, _>>()?;
+    let sizes: Vec<(u32, u32)> = parts.iter().map(|(_, size)| *size).collect();
+    let frame = crate::compose::Frame::new(&sizes, &scene.caption, options)?;
+    let (w, h) = (frame.width, frame.height);
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}">"#
+    );
+    let _ = writeln!(
+        out,
+        r#"<rect width="{w}" height="{h}" fill="{}"/>"#,
+        css(options.palette.background)
+    );
+    for ((svg, _), x) in parts.iter().zip(&frame.lefts) {
+        // A nested document keeps each panel's coordinates; only its position is added.
+        let inner = svg.replacen(
+            r#"<svg xmlns="http://www.w3.org/2000/svg" "#,
+            &format!(r#"<svg x="{x}" y="0" "#),
+            1,
+        );
+        out.push_str(&inner);
+    }
+    for (i, line) in frame.caption_lines.iter().enumerate() {
+        let y = frame.caption_top + i as f64 * frame.caption_font_px * 1.35;
+        let _ = writeln!(
+            out,
+            r#"<text x="{:.2}" y="{y:.2}" font-family="{FONT_FAMILY}" font-size="{:.1}" fill="{}" dominant-baseline="central">{}</text>"#,
+            frame.caption_left,
+            frame.caption_font_px,
+            css(options.palette.color(Role::Label)),
+            escape(line)
+        );
+    }
+    out.push_str("</svg>\n");
+    Ok(out)
+}
+
+/// One panel (its panels ignored) as a standalone SVG document, with its size.
+fn render_panel(
+    scene: &Scene,
+    options: &RenderOptions,
+) -> Result<(String, (u32, u32)), RenderError> {
     // Shapes in space are drawn from the scene's own orbit.
     let flat = scene.flattened(None);
     let scene: &Scene = &flat;
@@ -23,6 +78,15 @@ pub fn render_svg(scene: &Scene, options: &RenderOptions) -> Result<String, Rend
     for shape in &scene.shapes {
         writer.shape(shape);
     }
+    if !scene.title.is_empty() {
+        writer.text(
+            &scene.title,
+            DVec2::new(layout.origin.x * 0.25, layout.title_top),
+            Anchor::Left,
+            layout.caption_font_px(),
+            Role::Label,
+        );
+    }
     for (i, line) in layout.caption_lines.iter().enumerate() {
         let y = layout.caption_top + i as f64 * layout.caption_font_px() * 1.35;
         writer.text(
@@ -34,7 +98,7 @@ pub fn render_svg(scene: &Scene, options: &RenderOptions) -> Result<String, Rend
         );
     }
     writer.out.push_str("</svg>\n");
-    Ok(writer.out)
+    Ok((writer.out, (layout.width, layout.height)))
 }
 
 fn css(rgba: Rgba) -> String {
@@ -72,12 +136,6 @@ impl SvgWriter<'_> {
         match shape {
             Shape::Grid { min, max } => self.grid(*min, *max),
             Shape::Cells { cells, role } => self.cells(cells, *role),
-            Shape::Shades {
-                cells,
-                values,
-                role,
-            } => self.shades(cells, values, *role),
-            Shape::Swatches { cells, colors } => self.swatches(cells, colors),
             Shape::Segment {
                 from,
                 to,
@@ -153,7 +211,70 @@ impl SvgWriter<'_> {
                 let at = self.layout.to_picture(*at);
                 self.text(text, at, *anchor, self.layout.font_px, *role);
             }
+            Shape::Image(image) => self.image(image),
+            Shape::Polyline {
+                points,
+                role,
+                dashed,
+            } => {
+                let list: Vec<String> = points
+                    .iter()
+                    .map(|p| {
+                        let p = self.layout.to_picture(*p);
+                        format!("{:.2},{:.2}", p.x, p.y)
+                    })
+                    .collect();
+                let width = stroke_px(self.layout.scale);
+                let dash = if *dashed {
+                    format!(
+                        r#" stroke-dasharray="{:.1} {:.1}""#,
+                        width * 3.0,
+                        width * 3.0
+                    )
+                } else {
+                    String::new()
+                };
+                let _ = writeln!(
+                    self.out,
+                    r#"<polyline points="{}" fill="none" stroke="{}" stroke-width="{width:.2}"{dash}/>"#,
+                    list.join(" "),
+                    css(self.palette.color(*role)),
+                );
+            }
         }
+    }
+
+    /// The image as one embedded PNG, scaled up without smoothing.
+    fn image(&mut self, image: &Image) {
+        let (Ok(width), Ok(height)) = (u32::try_from(image.width), u32::try_from(image.height))
+        else {
+            return;
+        };
+        let Some(mut source) = tiny_skia::Pixmap::new(width, height) else {
+            return;
+        };
+        for (pixel, rgba) in source
+            .pixels_mut()
+            .iter_mut()
+            .zip(image.rows_from_top(&self.palette))
+        {
+            *pixel =
+                tiny_skia::ColorU8::from_rgba(rgba[0], rgba[1], rgba[2], rgba[3]).premultiply();
+        }
+        let Ok(png) = source.encode_png() else {
+            return;
+        };
+        let bounds = image.bounds();
+        let top_left = self
+            .layout
+            .to_picture(DVec2::new(bounds.min.x, bounds.max.y));
+        let size = bounds.size() * self.layout.scale;
+        let data = base64::engine::general_purpose::STANDARD.encode(png);
+        let _ = writeln!(
+            self.out,
+            r#"<image x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" preserveAspectRatio="none" image-rendering="pixelated" style="image-rendering:pixelated" href="data:image/png;base64,{data}"/>"#,
+            top_left.x, top_left.y, size.x, size.y
+        );
     }
 
     fn point(&mut self, at: DVec2, label: Option<&str>, role: Role) {
@@ -213,27 +334,6 @@ impl SvgWriter<'_> {
             );
         }
         self.out.push_str("</g>\n");
-    }
-
-    fn shades(&mut self, cells: &[[i64; 2]], values: &[f32], role: Role) {
-        let colors: Vec<Rgba> = values
-            .iter()
-            .map(|value| self.palette.shade(role, *value))
-            .collect();
-        self.swatches(cells, &colors);
-    }
-
-    fn swatches(&mut self, cells: &[[i64; 2]], colors: &[Rgba]) {
-        for (&[x, y], rgba) in cells.iter().zip(colors) {
-            let (corner, side) = self.layout.full_cell(x, y);
-            let _ = writeln!(
-                self.out,
-                r#"<rect x="{:.2}" y="{:.2}" width="{side:.2}" height="{side:.2}" fill="{}"/>"#,
-                corner.x,
-                corner.y,
-                css(*rgba)
-            );
-        }
     }
 
     fn line(&mut self, from: DVec2, to: DVec2, role: Role, width: f64, dashed: bool) {

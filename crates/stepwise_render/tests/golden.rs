@@ -307,7 +307,11 @@ fn scenes_match_their_goldens() {
         };
         check(name, &scene_at(id, input, step), &options, &mut failures);
     }
-    assert!(failures.is_empty(), "golden mismatches:\n{}", failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "golden mismatches:\n{}",
+        failures.join("\n")
+    );
 }
 
 #[test]
@@ -327,9 +331,18 @@ fn every_algorithm_has_a_golden_from_its_presets() {
             .map_or_else(|| algorithm.example(), |(_, input)| input);
         let mut run = input.start().expect("presets start");
         run.seek(run.total_steps() / 2);
-        check(&format!("preset-{id}"), &run.scene(), &options, &mut failures);
+        check(
+            &format!("preset-{id}"),
+            &run.scene(),
+            &options,
+            &mut failures,
+        );
     }
-    assert!(failures.is_empty(), "golden mismatches:\n{}", failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "golden mismatches:\n{}",
+        failures.join("\n")
+    );
 }
 
 #[test]

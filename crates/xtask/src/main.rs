@@ -5,7 +5,8 @@
 //!   end-to-end tests in Chromium, and the desktop app's smoke test under Xvfb;
 //! - `web`: the release site in `web/dist/`, printing the wasm's raw and gzip sizes;
 //! - `serve [--port P]`: builds the site and serves it on `http://127.0.0.1:P/` (default 8080);
-//! - `bench`: the timeline benchmarks (a long Bresenham line, a 10,000-vertex polygon fill), which
+//! - `bench`: the timeline benchmarks (a long Bresenham line, a 10,000-vertex polygon fill) and
+//!   the app's frame benchmark (an image panel, a full grid, each chapter's largest preset), which
 //!   print their figures and the budgets.
 //!
 //! Each task prints the commands it runs, so a failure can be rerun by hand. Missing system pieces
@@ -136,5 +137,9 @@ fn serve_site(root: &Path, args: &[String]) -> anyhow::Result<()> {
 fn bench(root: &Path) -> anyhow::Result<()> {
     let mut bench = cargo();
     bench.args(["bench", "-p", "stepwise_algorithms"]);
-    run(root, bench)
+    run(root, bench)?;
+    // The app's frame time: an image panel, a full grid, each chapter's largest preset.
+    let mut frame = cargo();
+    frame.args(["bench", "-p", "stepwise_app", "--bench", "frame"]);
+    run(root, frame)
 }

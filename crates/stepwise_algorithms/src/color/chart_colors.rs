@@ -32,6 +32,7 @@ use stepwise_core::{
     AlgorithmSpec, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, Shape, StepEvent,
     StepInfo, Stepper, Table, VarValue,
 };
+use stepwise_core::{Image, Rgba};
 
 use super::calibration::{Calibrated, CalibrationInput, Matrix3, apply, calibrate, presets};
 use super::chromaticity::inside_spectral_locus;
@@ -662,14 +663,13 @@ impl Stepper for ChartColorsStepper {
     fn scene(&self, items: &[ChartPixel]) -> Scene {
         let chart = ChartPlacement::scaled(self.n as f64);
         let mut scene = chart_frame_at(chart);
-        if !items.is_empty() {
-            scene.push(Shape::Swatches {
-                cells: items.iter().map(|p| p.cell).collect(),
-                colors: items
-                    .iter()
-                    .map(|p| [p.rgb[0], p.rgb[1], p.rgb[2], 255])
-                    .collect(),
-            });
+        let cells: Vec<[i64; 2]> = items.iter().map(|p| p.cell).collect();
+        let colors: Vec<Rgba> = items
+            .iter()
+            .map(|p| [p.rgb[0], p.rgb[1], p.rgb[2], 255])
+            .collect();
+        if let Some(image) = Image::from_cells(&cells, &colors) {
+            scene.push(Shape::Image(image));
         }
         draw_locus_at(&mut scene, chart);
         let primaries = self.primaries.calibration().primaries.all();

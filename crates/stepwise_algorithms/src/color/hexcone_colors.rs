@@ -28,6 +28,7 @@ use stepwise_core::{
     AlgorithmSpec, Anchor, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, Shape,
     StepEvent, StepInfo, Stepper, VarValue, WorldRect,
 };
+use stepwise_core::{Image, Rgba};
 
 use super::hsv_to_rgb::hsv_to_rgb;
 use super::{check_finite, num, to_byte, triple};
@@ -479,14 +480,13 @@ impl Stepper for HexconeColorsStepper {
             DVec2::splat(-r - margin),
             DVec2::splat(r + margin),
         ));
-        if !items.is_empty() {
-            scene.push(Shape::Swatches {
-                cells: items.iter().map(|p| p.cell).collect(),
-                colors: items
-                    .iter()
-                    .map(|p| [p.rgb[0], p.rgb[1], p.rgb[2], 255])
-                    .collect(),
-            });
+        let cells: Vec<[i64; 2]> = items.iter().map(|p| p.cell).collect();
+        let colors: Vec<Rgba> = items
+            .iter()
+            .map(|p| [p.rgb[0], p.rgb[1], p.rgb[2], 255])
+            .collect();
+        if let Some(image) = Image::from_cells(&cells, &colors) {
+            scene.push(Shape::Image(image));
         }
         let names = [
             "R 0°",

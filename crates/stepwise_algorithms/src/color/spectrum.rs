@@ -36,8 +36,8 @@ use serde_json::{Value, json};
 use stepwise_core::Edit;
 use stepwise_core::edit::{Choice, Editor, Field, Number};
 use stepwise_core::{
-    AlgorithmSpec, Anchor, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, Shape,
-    StepInfo, VarValue, WorldRect,
+    AlgorithmSpec, Anchor, DVec2, InputError, Listing, Meta, Milestone, Panel, Plot, Role, Scene,
+    Series, Shape, StepInfo, VarValue, WorldRect,
 };
 
 use super::chromaticity::{chart_spectral_locus, purple_line};
@@ -384,51 +384,15 @@ pub struct SpectrumState {
     pub xy: Option<[f64; 2]>,
 }
 
-/// Plot units: world x per nanometre and world y per unit of a normalised curve.
-const PLOT_X: f64 = 0.1;
-const PLOT_Y: f64 = 12.0;
-/// Where the inset chart sits.
-const INSET: ChartPlacement = ChartPlacement {
-    scale: 16.0,
-    origin: DVec2::new(57.0, 1.0),
-};
-
-fn plot(nm: f64, value: f64) -> DVec2 {
-    DVec2::new((nm - f64::from(CMF_FIRST_NM)) * PLOT_X, value * PLOT_Y)
-}
+/// Where the chart panel's chart sits.
+const INSET: ChartPlacement = ChartPlacement::scaled(16.0);
 
 fn polyline(scene: &mut Scene, points: &[DVec2], role: Role, dashed: bool) {
-    for pair in points.windows(2) {
-        scene.push(Shape::Segment {
-            from: pair[0],
-            to: pair[1],
-            role,
-            dashed,
-        });
-    }
-}
-
-/// The curve of `f` every `step` nm over `first..=last` (where it has values).
-fn curve(first: u32, last: u32, step: usize, f: impl Fn(f64) -> Option<f64>) -> Vec<DVec2> {
-    (first..=last)
-        .step_by(step)
-        .chain(std::iter::once(last))
-        .filter_map(|nm| {
-            let nm = f64::from(nm);
-            f(nm).map(|v| plot(nm, v))
-        })
-        .collect()
-}
-
-/// The area under `f` over a band, as a polygon.
-fn band_area(band: (u32, u32), f: impl Fn(f64) -> Option<f64>) -> Option<Vec<DVec2>> {
-    let (from, to) = band;
-    let top = curve(from, to, 1, f);
-    let (first, last) = (top.first()?.x, top.last()?.x);
-    let mut points = vec![DVec2::new(first, 0.0)];
-    points.extend(top);
-    points.push(DVec2::new(last, 0.0));
-    Some(points)
+    scene.push(Shape::Polyline {
+        points: points.to_vec(),
+        role,
+        dashed,
+    });
 }
 
 fn pair(xy: [f64; 2]) -> String {
@@ -436,37 +400,6 @@ fn pair(xy: [f64; 2]) -> String {
 }
 
 impl SpectrumState {
-    fn flux_bands(&self) -> Vec<(u32, u32)> {
-        let (first, last) = self.vision.range();
-        bands(first, last)
-    }
-
-    fn draw_axes(scene: &mut Scene) {
-        let (first, last) = (f64::from(CMF_FIRST_NM), f64::from(CMF_LAST_NM));
-        scene.segment(plot(first, 0.0), plot(last, 0.0), Role::Grid);
-        scene.segment(plot(first, 0.0), plot(first, 1.8), Role::Grid);
-        for nm in (400..=800).step_by(50) {
-            let nm = f64::from(nm);
-            scene.segment(plot(nm, 0.0), plot(nm, -0.03), Role::Grid);
-            scene.text(
-                plot(nm, -0.08),
-                format!("{nm:.0}"),
-                Anchor::Center,
-                Role::Label,
-            );
-        }
-        scene.text(plot(last, -0.08), "λ / nm", Anchor::Left, Role::Label);
-        for value in [0.5, 1.0, 1.5] {
-            scene.segment(plot(first, value), plot(last, value), Role::Grid);
-            scene.text(
-                plot(first, value) - DVec2::new(0.4, 0.0),
-                num(value),
-                Anchor::Right,
-                Role::Label,
-            );
-        }
-    }
-
     fn draw_inset(&self, scene: &mut Scene) {
         let at = |xy: [f64; 2]| INSET.at(xy);
         scene.segment(at([0.0, 0.0]), at([0.8, 0.0]), Role::Grid);
@@ -522,42 +455,46 @@ fn samples(first: u32, last: u32, step: usize, f: impl Fn(f64) -> Option<f64>) -
         .collect()
 }
 
-impl Snapshot for SpectrumState {
-    type Item = SpectrumItem;
-
-    fn plots(&self) -> Vec<stepwise_core::Plot> {
-        use stepwise_core::Series;
+impl SpectrumState {
+    /// The curves of the step: the eye's efficiency (the chosen one solid), the source's spectrum,
+    /// the matching functions while X, Y, Z are summed, and the integrand summed so far with the
+    /// band being added.
+    fn plot(&self) -> Plot {
         let (first, last) = (CMF_FIRST_NM, CMF_LAST_NM);
-        let series = |name: &str, points: Vec<[f64; 2]>, role: Role, filled: bool| Series {
+        let series = |name: &str, points: Vec<[f64; 2]>, role: Role| Series {
             name: name.to_owned(),
             points,
             role,
-            filled,
+            filled: false,
+            dashed: false,
         };
-        let mut plot = stepwise_core::Plot {
+        let chosen = self.vision == Vision::Photopic;
+        let (s_first, s_last) = Vision::Scotopic.range();
+        let mut plot = Plot {
             title: "Spectrum and the eye's efficiency".to_owned(),
             x_label: "λ / nm".to_owned(),
             y_label: "relative".to_owned(),
             series: vec![
-                series(
-                    "V(λ) photopic",
-                    samples(first, last, 2, data::photopic_v),
-                    Role::Series(2),
-                    false,
-                ),
-                {
-                    let (s_first, s_last) = Vision::Scotopic.range();
-                    series(
+                Series {
+                    dashed: !chosen,
+                    ..series(
+                        "V(λ) photopic",
+                        samples(first, last, 2, data::photopic_v),
+                        Role::Series(2),
+                    )
+                },
+                Series {
+                    dashed: chosen,
+                    ..series(
                         "V'(λ) scotopic",
                         samples(s_first, s_last, 2, |nm| data::scotopic_v().at(nm)),
                         Role::Series(4),
-                        false,
                     )
                 },
             ],
         };
         if self.phase == Phase::Start {
-            return vec![plot];
+            return plot;
         }
         let peak = self.source.peak();
         let source = self.source;
@@ -566,28 +503,118 @@ impl Snapshot for SpectrumState {
             "Φe(λ) / max",
             samples(first, last, 2, relative),
             Role::Ideal,
-            false,
         ));
         let vision = self.vision;
-        // The integrand summed so far (the flux phase) or in full (afterwards), filled.
-        let summed_to = match self.phase {
-            Phase::Flux(_) => Some(self.band.1),
-            Phase::Start | Phase::Source => None,
-            _ => Some(vision.range().1),
-        };
-        if let Some(to) = summed_to {
-            let (from, _) = vision.range();
-            plot.series.push(series(
-                "Φe(λ) V(λ) summed",
-                samples(from, to.max(from), 1, move |nm| {
-                    Some(relative(nm)? * vision.efficiency(nm)?)
-                }),
-                Role::Set,
-                true,
+        let weighted = move |nm: f64| Some(relative(nm)? * vision.efficiency(nm)?);
+        match self.phase {
+            Phase::Flux(_) => {
+                let (from, _) = vision.range();
+                let (band_from, band_to) = self.band;
+                if band_from > from {
+                    plot.series.push(Series {
+                        filled: true,
+                        ..series(
+                            "Φe(λ) V(λ) summed",
+                            samples(from, band_from, 1, weighted),
+                            Role::Set,
+                        )
+                    });
+                }
+                plot.series.push(Series {
+                    filled: true,
+                    ..series(
+                        "this band",
+                        samples(band_from, band_to, 1, weighted),
+                        Role::Current,
+                    )
+                });
+            }
+            Phase::Xyz(_) | Phase::Chromaticity => {
+                for (k, name, role) in [(0, "xbar", Role::Series(5)), (2, "zbar", Role::Series(0))]
+                {
+                    plot.series.push(series(
+                        name,
+                        samples(first, last, 2, |nm| data::cmf(nm).map(|c| c[k])),
+                        role,
+                    ));
+                }
+                if self.phase != Phase::Chromaticity {
+                    let (band_from, band_to) = self.band;
+                    for (k, name, role) in [
+                        (0, "X band", Role::Series(5)),
+                        (1, "Y band", Role::Series(2)),
+                        (2, "Z band", Role::Series(0)),
+                    ] {
+                        plot.series.push(Series {
+                            filled: true,
+                            ..series(
+                                name,
+                                samples(band_from, band_to, 1, |nm| {
+                                    Some(relative(nm)? * data::cmf(nm)?[k])
+                                }),
+                                role,
+                            )
+                        });
+                    }
+                }
+            }
+            Phase::Start | Phase::Source => {}
+        }
+        if !matches!(self.phase, Phase::Start | Phase::Source | Phase::Flux(_)) {
+            let (from, to) = vision.range();
+            plot.series.push(Series {
+                filled: true,
+                ..series(
+                    "Φe(λ) V(λ) summed",
+                    samples(from, to, 1, weighted),
+                    Role::Set,
+                )
+            });
+        }
+        plot
+    }
+
+    /// The chromaticity chart with the colour found, and the sums so far as text.
+    fn chart_panel(&self) -> Scene {
+        let mut scene = Scene::new(WorldRect::from_corners(
+            INSET.at([-0.12, -0.1]),
+            INSET.at([0.85, 1.2]),
+        ))
+        .titled("The colour in the chart");
+        self.draw_inset(&mut scene);
+        let mut lines = Vec::new();
+        if let Some(flux) = self.flux {
+            lines.push(format!(
+                "Φ = {} {}",
+                compact(flux),
+                self.source.source.flux_unit()
             ));
         }
-        vec![plot]
+        if let Some([x, y, z]) = self.xyz {
+            lines.push(format!(
+                "X, Y, Z = {}, {}, {}",
+                compact(x),
+                compact(y),
+                compact(z)
+            ));
+        }
+        if let Some(xy) = self.xy {
+            lines.push(format!("x, y = {}", pair(xy)));
+        }
+        for (k, line) in lines.iter().enumerate() {
+            scene.text(
+                INSET.at([0.3, 1.1 - 0.07 * k as f64]),
+                line.clone(),
+                Anchor::Left,
+                Role::Label,
+            );
+        }
+        scene
     }
+}
+
+impl Snapshot for SpectrumState {
+    type Item = SpectrumItem;
 
     fn vars(&self, info: StepInfo) -> StepInfo {
         let in_band = matches!(self.phase, Phase::Flux(_) | Phase::Xyz(_));
@@ -613,98 +640,10 @@ impl Snapshot for SpectrumState {
     }
 
     fn scene(&self, _items: &[SpectrumItem]) -> Scene {
-        let mut scene = Scene::new(WorldRect::from_corners(
-            DVec2::new(-4.0, -3.0),
-            DVec2::new(INSET.origin.x + 0.85 * INSET.scale, 1.9 * PLOT_Y),
-        ));
-        Self::draw_axes(&mut scene);
-        let (first, last) = (CMF_FIRST_NM, CMF_LAST_NM);
-        let peak = self.source.peak();
-        let source = self.source;
-        let relative = move |nm: f64| source.power(nm).map(|p| p / peak);
-        // The efficiency curves: the chosen one solid.
-        let photopic = curve(first, last, 5, data::photopic_v);
-        let (s_first, s_last) = Vision::Scotopic.range();
-        let scotopic = curve(s_first, s_last, 5, |nm| data::scotopic_v().at(nm));
-        let chosen = self.vision == Vision::Photopic;
-        polyline(&mut scene, &photopic, Role::Series(2), !chosen);
-        polyline(&mut scene, &scotopic, Role::Series(4), chosen);
-        scene.text(plot(555.0, 1.04), "V(λ)", Anchor::Left, Role::Series(2));
-        scene.text(plot(507.0, 1.04), "V'(λ)", Anchor::Right, Role::Series(4));
-        let xyz_phase = matches!(self.phase, Phase::Xyz(_) | Phase::Chromaticity);
-        if xyz_phase {
-            let x_bar = curve(first, last, 5, |nm| data::cmf(nm).map(|c| c[0]));
-            let z_bar = curve(first, last, 5, |nm| data::cmf(nm).map(|c| c[2]));
-            polyline(&mut scene, &x_bar, Role::Series(5), false);
-            polyline(&mut scene, &z_bar, Role::Series(0), false);
-            scene.text(plot(600.0, 1.1), "xbar", Anchor::Left, Role::Series(5));
-            scene.text(plot(446.0, 1.8), "zbar", Anchor::Left, Role::Series(0));
-        }
-        if self.phase != Phase::Start {
-            let spectrum = curve(first, last, 5, relative);
-            polyline(&mut scene, &spectrum, Role::Ideal, false);
-            if let Some(end) = spectrum.last() {
-                scene.text(
-                    *end + DVec2::new(0.3, 0.0),
-                    "Φe(λ) / max",
-                    Anchor::Left,
-                    Role::Ideal,
-                );
-            }
-        }
-        let vision = self.vision;
-        let weighted = move |nm: f64| Some(relative(nm)? * vision.efficiency(nm)?);
-        match self.phase {
-            Phase::Flux(index) => {
-                for (k, band) in self.flux_bands().iter().enumerate().take(index + 1) {
-                    let role = if k == index { Role::Current } else { Role::Set };
-                    if let Some(points) = band_area(*band, weighted) {
-                        scene.push(Shape::Polygon { points, role });
-                    }
-                }
-            }
-            Phase::Xyz(_) => {
-                for (k, role) in [
-                    (0, Role::Series(5)),
-                    (1, Role::Series(2)),
-                    (2, Role::Series(0)),
-                ] {
-                    let area = band_area(self.band, |nm| Some(relative(nm)? * data::cmf(nm)?[k]));
-                    if let Some(points) = area {
-                        scene.push(Shape::Polygon { points, role });
-                    }
-                }
-            }
-            _ => {}
-        }
-        let mut lines = Vec::new();
-        if let Some(flux) = self.flux {
-            lines.push(format!(
-                "Φ = {} {}",
-                compact(flux),
-                self.source.source.flux_unit()
-            ));
-        }
-        if let Some([x, y, z]) = self.xyz {
-            lines.push(format!(
-                "X, Y, Z = {}, {}, {}",
-                compact(x),
-                compact(y),
-                compact(z)
-            ));
-        }
-        if let Some(xy) = self.xy {
-            lines.push(format!("x, y = {}", pair(xy)));
-        }
-        for (k, line) in lines.iter().enumerate() {
-            scene.text(
-                plot(640.0, 1.75 - 0.12 * k as f64),
-                line.clone(),
-                Anchor::Left,
-                Role::Label,
-            );
-        }
-        self.draw_inset(&mut scene);
+        // The curves are a plot panel; the colour found is a chart panel beside it.
+        let mut scene = Scene::default();
+        scene.add_panel(Panel::Plot(self.plot()));
+        scene.add_panel(Panel::Scene(Box::new(self.chart_panel())));
         scene
     }
 }

@@ -24,11 +24,6 @@ pub trait Snapshot: Clone + std::fmt::Debug + 'static {
 
     /// The picture, given everything written so far.
     fn scene(&self, items: &[Self::Item]) -> Scene;
-
-    /// Plots of the state; none by default.
-    fn plots(&self) -> Vec<stepwise_core::Plot> {
-        Vec::new()
-    }
 }
 
 /// The state after one recorded line.
@@ -87,10 +82,6 @@ impl<S: Snapshot> Stepper for TraceStepper<S> {
 
     fn tables(&self) -> Vec<Table> {
         self.state().tables()
-    }
-
-    fn plots(&self) -> Vec<stepwise_core::Plot> {
-        self.state().plots()
     }
 
     fn scene(&self, items: &[S::Item]) -> Scene {

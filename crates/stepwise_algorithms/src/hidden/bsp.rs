@@ -35,7 +35,7 @@ use stepwise_core::Edit;
 use stepwise_core::edit::{Choice, Editor, Field, Place};
 use stepwise_core::{
     AlgorithmSpec, Anchor, DEFAULT_MAX_STEPS, DVec2, DVec3, InputError, Listing, Meta, Milestone,
-    Role, Scene, Shape, StepEvent, StepInfo, Stepper, Table, WorldRect,
+    Panel, Role, Scene, Shape, StepEvent, StepInfo, Stepper, Table, WorldRect,
 };
 
 use super::{
@@ -1368,7 +1368,7 @@ impl BspStepper {
     }
 
     /// The top view: pieces as their x-z projections, the current node's plane, the viewer with
-    /// lines of sight, drawing numbers, and the tree diagram beside.
+    /// lines of sight, drawing numbers; the tree diagram is a panel beside it.
     #[allow(
         clippy::too_many_lines,
         reason = "the layers of the picture are drawn in order, each a few lines"
@@ -1377,18 +1377,7 @@ impl BspStepper {
         let fixed = &self.fixed;
         let tree = &fixed.tree;
         let bounds = fixed.bounds;
-        let mut view = bounds;
-        if let Some(layout) = &fixed.layout {
-            view = WorldRect::around(
-                [view.min, view.max].into_iter().chain(
-                    layout
-                        .iter()
-                        .map(|p| *p + DVec2::new(1.0, -1.0) * bounds.size().y * 0.04),
-                ),
-            )
-            .unwrap_or(view);
-        }
-        let mut scene = Scene::new(view);
+        let mut scene = Scene::new(bounds).titled("top view (x across, z up)");
         let top = |p: DVec3| DVec2::new(p.x, p.z);
         let size = bounds.size().max_element();
 
@@ -1559,15 +1548,19 @@ impl BspStepper {
                 role,
             );
         }
-        self.draw_diagram(&mut scene);
+        if let Some(diagram) = self.diagram() {
+            scene.add_panel(Panel::Scene(Box::new(diagram)));
+        }
         scene
     }
 
-    /// The tree diagram beside the top view: nodes made so far, front children on the left.
-    fn draw_diagram(&self, scene: &mut Scene) {
-        let Some(layout) = &self.fixed.layout else {
-            return;
-        };
+    /// The tree diagram: nodes made so far, front children on the left.
+    fn diagram(&self) -> Option<Scene> {
+        let layout = self.fixed.layout.as_ref()?;
+        let margin = DVec2::splat(self.fixed.bounds.size().y * 0.08);
+        let view = WorldRect::around(layout.iter().copied())?;
+        let view = WorldRect::from_corners(view.min - margin, view.max + margin);
+        let mut scene = Scene::new(view).titled("BSP tree (front left, back right)");
         let current = self.current_node();
         for (index, node) in self
             .fixed
@@ -1596,20 +1589,12 @@ impl BspStepper {
             };
             scene.point(layout[index], self.node_name(index).to_owned(), role);
         }
-        if let Some(first) = layout.first() {
-            let size = self.fixed.bounds.size().y;
-            scene.text(
-                *first + DVec2::new(0.0, size * 0.06),
-                "BSP tree (front left, back right)",
-                Anchor::Center,
-                Role::Label,
-            );
-        }
+        Some(scene)
     }
 }
 
 /// Positions of the nodes in the tree diagram: in-order across (front subtrees left), depth down,
-/// placed right of the top view at its scale.
+/// at the top view's scale.
 fn diagram_layout(tree: &BspTree, bounds: WorldRect) -> Vec<DVec2> {
     let count = tree.nodes.len();
     let mut column = vec![0_usize; count];

@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 use stepwise_core::Edit;
 use stepwise_core::edit::{Editor, Field, Number, Place, Polygons};
-use stepwise_core::{DVec2, DVec3, InputError, Role, Scene, Shape3};
+use stepwise_core::{DVec2, DVec3, Image, InputError, Pixels, Role, Scene, Shape3};
 
 /// The largest width or height of the image buffers.
 pub const MAX_BUFFER_SIDE: u32 = 256;
@@ -544,6 +544,17 @@ pub fn draw_faces(scene: &mut Scene, faces: &[Face]) {
             role: Role::Label,
         });
     }
+}
+
+/// An id buffer as an image: each polygon's pixels in its colour, pixel (x, y) at world (x, y)
+/// shifted by `origin`.
+pub fn id_image(buffer: &IdBuffer, origin: DVec2) -> Image {
+    let roles = buffer
+        .ids
+        .iter()
+        .map(|id| usize::try_from(*id).ok().map(face_role))
+        .collect();
+    Image::new(origin, buffer.width, buffer.height, Pixels::Roles(roles))
 }
 
 /// Cells of an id buffer grouped by id, for drawing one `Cells` shape per polygon.

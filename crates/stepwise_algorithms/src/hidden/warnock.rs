@@ -47,10 +47,10 @@ use stepwise_core::{
 };
 
 use super::{
-    Face, IdBuffer, Plane, PolygonSpec, SceneInput, cells_by_id, covered_pixels, edit_scene,
-    face_name, face_role,
+    Face, IdBuffer, Plane, PolygonSpec, SceneInput, covered_pixels, edit_scene, face_name,
+    face_role, id_image,
 };
-use crate::clip::num;
+use crate::clip::{draw_outline, num};
 
 /// The registry entry.
 pub struct Warnock;
@@ -1126,20 +1126,15 @@ impl WarnockStepper {
         let (w, h) = (f64::from(fixed.width), f64::from(fixed.height));
         let image = WorldRect::from_corners(DVec2::splat(-0.5), DVec2::new(w - 0.5, h - 0.5));
         let mut scene = Scene::new(image.expand(1.0));
+        let buffer = id_buffer(fixed.width, fixed.height, items);
+        scene.push(Shape::Image(id_image(&buffer, DVec2::ZERO)));
         scene.push(Shape::Grid {
             min: [0, 0],
             max: [i64::from(fixed.width) - 1, i64::from(fixed.height) - 1],
         });
-        let buffer = id_buffer(fixed.width, fixed.height, items);
-        for (id, cells) in cells_by_id(&buffer, [0, 0]) {
-            scene.cells(cells, face_role(id));
-        }
         // Outlines of the projections, clipped by the renderer to the view.
         for (id, points) in &fixed.outlines {
-            let count = points.len();
-            for i in 0..count {
-                scene.segment(points[i], points[(i + 1) % count], face_role(*id));
-            }
+            draw_outline(&mut scene, points, face_role(*id), false);
         }
         // Decided cells with their case labels (small ones unlabelled when there are many).
         let many = items.len() > 600;
@@ -1200,14 +1195,7 @@ fn outline(scene: &mut Scene, rect: WorldRect, role: Role, dashed: bool) {
         rect.max,
         DVec2::new(rect.min.x, rect.max.y),
     ];
-    for i in 0..4 {
-        scene.push(Shape::Segment {
-            from: corners[i],
-            to: corners[(i + 1) % 4],
-            role,
-            dashed,
-        });
-    }
+    draw_outline(scene, &corners, role, dashed);
 }
 
 /// Tables longer than this show their first rows and a count of the rest.

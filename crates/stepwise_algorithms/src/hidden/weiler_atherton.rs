@@ -29,13 +29,13 @@ use std::rc::Rc;
 
 use serde_json::{Value, json};
 use stepwise_core::{
-    AlgorithmSpec, Anchor, DEFAULT_MAX_STEPS, DVec2, InputError, Listing, Meta, Milestone, Role,
-    Scene, Shape, StepEvent, StepInfo, Stepper, Table, WorldRect,
+    AlgorithmSpec, Anchor, DEFAULT_MAX_STEPS, DVec2, InputError, Listing, Meta, Milestone, Panel,
+    Role, Scene, Shape, StepEvent, StepInfo, Stepper, Table, WorldRect,
 };
 
 use super::polygon_clip::{clip_polygon, signed_area};
 use super::{Face, SceneInput, face_name, face_role, paint};
-use crate::clip::num;
+use crate::clip::{draw_outline, num};
 
 /// The registry entry.
 pub struct WeilerAtherton;
@@ -951,16 +951,33 @@ impl Stepper for WeilerAthertonStepper {
         }
         // The polygons' outlines, faint, with their names.
         for &id in &fixed.sorted {
-            outline(&mut scene, self.outline(id), Role::Grid, true);
+            draw_outline(&mut scene, self.outline(id), Role::Grid, true);
             let centre = centroid(self.outline(id));
             scene.text(centre, face_name(id), Anchor::Center, Role::Label);
         }
+        // The picture so far is the main panel; the clip at work is a panel beside it.
+        let mut work = Scene::new(fixed.view);
+        if let Some(frame) = self.frame() {
+            work.title = format!(
+                "clipping by {}: inside solid, outside dashed",
+                face_name(frame.clip)
+            );
+        } else {
+            work.title = "the list still to display".to_owned();
+        }
+        work.push(Shape::Grid {
+            min: [0, 0],
+            max: [fixed.width as i64 - 1, fixed.height as i64 - 1],
+        });
+        scene.title = "displayed so far".to_owned();
+        let scene_main = scene;
+        let mut scene = work;
         if let Some(frame) = self.frame() {
             for piece in &frame.list[frame.clipped.min(frame.list.len())..] {
-                outline(&mut scene, &piece.points, face_role(piece.id), true);
+                draw_outline(&mut scene, &piece.points, face_role(piece.id), true);
             }
             for entry in &frame.inside {
-                outline(
+                draw_outline(
                     &mut scene,
                     &entry.piece.points,
                     face_role(entry.piece.id),
@@ -968,15 +985,15 @@ impl Stepper for WeilerAthertonStepper {
                 );
             }
             for piece in &frame.outside {
-                outline(&mut scene, &piece.points, face_role(piece.id), true);
+                draw_outline(&mut scene, &piece.points, face_role(piece.id), true);
             }
             for clip in self.stack() {
-                outline(&mut scene, self.outline(clip), Role::Guide, true);
+                draw_outline(&mut scene, self.outline(clip), Role::Guide, true);
             }
-            outline(&mut scene, self.outline(frame.clip), Role::Current, false);
+            draw_outline(&mut scene, self.outline(frame.clip), Role::Current, false);
         } else {
             for piece in &self.list {
-                outline(&mut scene, &piece.points, face_role(piece.id), true);
+                draw_outline(&mut scene, &piece.points, face_role(piece.id), true);
             }
         }
         match &self.last {
@@ -991,18 +1008,20 @@ impl Stepper for WeilerAthertonStepper {
                 }
             }
             Last::Displayed { piece, .. } => {
-                outline(&mut scene, &piece.points, Role::Chosen, false);
+                draw_outline(&mut scene, &piece.points, Role::Chosen, false);
             }
             Last::Clipped { .. } => {
                 if let Some(frame) = self.frame()
                     && let Some(piece) = frame.list.get(frame.clipped.wrapping_sub(1))
                 {
-                    outline(&mut scene, &piece.points, Role::Chosen, false);
+                    draw_outline(&mut scene, &piece.points, Role::Chosen, false);
                 }
             }
             _ => {}
         }
-        scene
+        let mut main = scene_main;
+        main.add_panel(Panel::Scene(Box::new(scene)));
+        main
     }
 
     fn state_bytes(&self) -> usize {
@@ -1139,18 +1158,6 @@ fn capped(mut table: Table) -> Table {
 
 fn piece_polygon(piece: &Piece) -> String {
     face_name(piece.id)
-}
-
-fn outline(scene: &mut Scene, points: &[DVec2], role: Role, dashed: bool) {
-    let count = points.len();
-    for i in 0..count {
-        let (from, to) = (points[i], points[(i + 1) % count]);
-        if dashed {
-            scene.dashed(from, to, role);
-        } else {
-            scene.segment(from, to, role);
-        }
-    }
 }
 
 fn centroid(points: &[DVec2]) -> DVec2 {

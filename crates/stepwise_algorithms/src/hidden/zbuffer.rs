@@ -24,12 +24,12 @@ use std::rc::Rc;
 
 use serde_json::{Value, json};
 use stepwise_core::{
-    AlgorithmSpec, Anchor, DEFAULT_MAX_STEPS, DVec2, InputError, Listing, Meta, Milestone, Role,
-    Scene, Shape, StepEvent, StepInfo, Stepper, Table, WorldRect,
+    AlgorithmSpec, DEFAULT_MAX_STEPS, DVec2, Image, InputError, Listing, Meta, Milestone, Panel,
+    Pixels, Role, Scene, Shape, StepEvent, StepInfo, Stepper, Table, WorldRect,
 };
 
-use super::{Face, IdBuffer, SceneInput, cells_by_id, covered_pixels, face_name, face_role};
-use crate::clip::num;
+use super::{Face, IdBuffer, SceneInput, covered_pixels, face_name, id_image};
+use crate::clip::{draw_outline, num};
 
 /// The registry entry.
 pub struct ZBuffer;
@@ -455,72 +455,49 @@ impl Stepper for ZBufferStepper {
     fn scene(&self, _items: &[ZBufferItem]) -> Scene {
         let fixed = &self.fixed;
         let (w, h) = (fixed.width as i64, fixed.height as i64);
-        let offset = w + 2;
         let view = WorldRect::from_corners(
             DVec2::new(-1.5, -1.5),
-            DVec2::new((offset + w) as f64 + 0.5, h as f64 + 1.5),
+            DVec2::new(w as f64 + 0.5, h as f64 + 0.5),
         );
-        let mut scene = Scene::new(view);
-        scene.push(Shape::Grid {
+        // Two panels of the same size: the frame buffer, and the depth buffer beside it.
+        let mut frame = Scene::new(view).titled("frame buffer");
+        frame.push(Shape::Image(id_image(&self.frame_buffer(), DVec2::ZERO)));
+        frame.push(Shape::Grid {
             min: [0, 0],
             max: [w - 1, h - 1],
         });
-        // The depth buffer's own grid, drawn as lines so that its labels do not read x + offset.
-        let (left, right) = (offset as f64 - 0.5, (offset + w) as f64 - 0.5);
-        for column in 0..=w {
-            let x = (offset + column) as f64 - 0.5;
-            scene.segment(
-                DVec2::new(x, -0.5),
-                DVec2::new(x, h as f64 - 0.5),
-                Role::Grid,
-            );
-        }
-        for row in 0..=h {
-            let y = row as f64 - 0.5;
-            scene.segment(DVec2::new(left, y), DVec2::new(right, y), Role::Grid);
-        }
-        for (id, cells) in cells_by_id(&self.frame_buffer(), [0, 0]) {
-            scene.cells(cells, face_role(id));
-        }
+        let mut depth = Scene::new(view).titled("z-buffer (nearer = stronger shade; blank = R)");
         let (near, far) = fixed.z_range;
-        let mut cells = Vec::new();
-        let mut values = Vec::new();
-        for (at, z) in self.depth.iter().enumerate() {
-            if z.is_finite() {
-                let (x, y) = ((at % fixed.width) as i64, (at / fixed.width) as i64);
-                cells.push([offset + x, y]);
-                values.push(shade(*z, near, far));
-            }
-        }
-        if !cells.is_empty() {
-            scene.push(Shape::Shades {
-                cells,
-                values,
-                role: Role::Ideal,
-            });
-        }
-        let top = h as f64 + 0.4;
-        scene.text(
-            DVec2::new(w as f64 / 2.0 - 0.5, top),
-            "frame buffer",
-            Anchor::Center,
-            Role::Label,
-        );
-        scene.text(
-            DVec2::new((offset + w / 2) as f64 - 0.5, top),
-            "z-buffer (nearer = stronger shade; blank = R)",
-            Anchor::Center,
-            Role::Label,
-        );
+        let values = self
+            .depth
+            .iter()
+            .map(|z| {
+                if z.is_finite() {
+                    shade(*z, near, far)
+                } else {
+                    f32::NAN
+                }
+            })
+            .collect();
+        let shades = Pixels::Shades {
+            role: Role::Ideal,
+            values,
+        };
+        depth.push(Shape::Image(Image::new(
+            DVec2::ZERO,
+            fixed.width,
+            fixed.height,
+            shades,
+        )));
+        depth.push(Shape::Grid {
+            min: [0, 0],
+            max: [w - 1, h - 1],
+        });
         let converting = !matches!(self.last, Last::Nothing | Last::Init | Last::Finished);
         if converting && let Some(polygon) = self.current() {
             let points = polygon.face.projected();
-            for shift in [0.0, offset as f64] {
-                for (i, a) in points.iter().enumerate() {
-                    let b = points[(i + 1) % points.len()];
-                    let d = DVec2::new(shift, 0.0);
-                    scene.segment(*a + d, b + d, Role::Chosen);
-                }
+            for panel in [&mut frame, &mut depth] {
+                draw_outline(panel, &points, Role::Chosen, false);
             }
         }
         if matches!(self.last, Last::RowStart { .. } | Last::Pixel { .. })
@@ -531,16 +508,17 @@ impl Stepper for ZBufferStepper {
                 Last::Pixel { written: false, .. } => Role::Negative,
                 _ => Role::Current,
             };
-            for shift in [0, offset] {
-                outline_cell(&mut scene, [shift + self.x as i64, run.y as i64], role);
-            }
-            scene.point(
-                DVec2::new((offset + self.x as i64) as f64, run.y as f64),
+            let at = [self.x as i64, run.y as i64];
+            outline_cell(&mut frame, at, role);
+            outline_cell(&mut depth, at, role);
+            depth.point(
+                DVec2::new(at[0] as f64, at[1] as f64),
                 format!("z = {}", num(self.z)),
                 Role::Current,
             );
         }
-        scene
+        frame.add_panel(Panel::Scene(Box::new(depth)));
+        frame
     }
 
     fn state_bytes(&self) -> usize {
@@ -687,9 +665,7 @@ fn outline_cell(scene: &mut Scene, [x, y]: [i64; 2], role: Role) {
         DVec2::new(x + 0.5, y + 0.5),
         DVec2::new(x - 0.5, y + 0.5),
     ];
-    for i in 0..4 {
-        scene.segment(corners[i], corners[(i + 1) % 4], role);
-    }
+    draw_outline(scene, &corners, role, false);
 }
 
 fn real_text(value: f64) -> String {
