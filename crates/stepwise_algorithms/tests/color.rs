@@ -1327,10 +1327,16 @@ fn the_spectrum_steps_band_by_band() {
     assert!(band.filled && summed.filled);
     let band_from = band.points.first().expect("points")[0];
     let summed_to = summed.points.last().expect("points")[0];
-    assert!((band_from - summed_to).abs() < 1e-9, "{band_from} {summed_to}");
+    assert!(
+        (band_from - summed_to).abs() < 1e-9,
+        "{band_from} {summed_to}"
+    );
     // 18 bands before this one (19 drawn, as before), 10 nm each, from the first wavelength.
     let first = summed.points.first().expect("points")[0];
-    assert!((band_from - first - 180.0).abs() < 1e-9, "{first} {band_from}");
+    assert!(
+        (band_from - first - 180.0).abs() < 1e-9,
+        "{first} {band_from}"
+    );
     let spectrum = Registered::<Spectrum>::boxed();
     assert_eq!(
         refusal(spectrum.as_ref(), &json!({"temperature": 500.0})).0,

@@ -303,19 +303,7 @@ impl Canvas {
         for &(index, handle) in handles {
             let at = self.to_screen(rect, handle.at);
             let active = handle_hovered == Some(index);
-            let ring = color(palette.midpoint);
-            painter.circle_stroke(
-                at,
-                handle_radius,
-                Stroke::new(if active { 3.5 } else { 2.0 } * stroke_scale, ring),
-            );
-            painter.text(
-                at + vec2(handle_radius + 4.0, handle_radius + 2.0),
-                Align2::LEFT_TOP,
-                &handle.name,
-                FontId::proportional(13.0),
-                ring,
-            );
+            handle_ui(&painter, at, &handle.name, active, palette, stroke_scale);
         }
         if scene_orbit.is_some() {
             painter.text(
@@ -340,6 +328,31 @@ impl Canvas {
         }
         out
     }
+}
+
+/// A drag handle: a ring with its name, thicker while the pointer is on it.
+fn handle_ui(
+    painter: &egui::Painter,
+    at: Pos2,
+    name: &str,
+    active: bool,
+    palette: Palette,
+    stroke_scale: f32,
+) {
+    let radius = 9.0 * stroke_scale.sqrt();
+    let ring = color(palette.midpoint);
+    painter.circle_stroke(
+        at,
+        radius,
+        Stroke::new(if active { 3.5 } else { 2.0 } * stroke_scale, ring),
+    );
+    painter.text(
+        at + vec2(radius + 4.0, radius + 2.0),
+        Align2::LEFT_TOP,
+        name,
+        FontId::proportional(13.0),
+        ring,
+    );
 }
 
 /// Cells as an image of their bounding box, when that is small enough to be a texture.

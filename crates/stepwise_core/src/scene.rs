@@ -387,7 +387,7 @@ impl Image {
             && local.y >= 0.0
             && (local.x as usize) < self.width
             && (local.y as usize) < self.height)
-            .then(|| [local.x as usize, local.y as usize])
+            .then_some([local.x as usize, local.y as usize])
     }
 }
 

@@ -216,32 +216,34 @@ impl SvgWriter<'_> {
                 points,
                 role,
                 dashed,
-            } => {
-                let list: Vec<String> = points
-                    .iter()
-                    .map(|p| {
-                        let p = self.layout.to_picture(*p);
-                        format!("{:.2},{:.2}", p.x, p.y)
-                    })
-                    .collect();
-                let width = stroke_px(self.layout.scale);
-                let dash = if *dashed {
-                    format!(
-                        r#" stroke-dasharray="{:.1} {:.1}""#,
-                        width * 3.0,
-                        width * 3.0
-                    )
-                } else {
-                    String::new()
-                };
-                let _ = writeln!(
-                    self.out,
-                    r#"<polyline points="{}" fill="none" stroke="{}" stroke-width="{width:.2}"{dash}/>"#,
-                    list.join(" "),
-                    css(self.palette.color(*role)),
-                );
-            }
+            } => self.polyline(points, *role, *dashed),
         }
+    }
+
+    fn polyline(&mut self, points: &[DVec2], role: Role, dashed: bool) {
+        let list: Vec<String> = points
+            .iter()
+            .map(|p| {
+                let p = self.layout.to_picture(*p);
+                format!("{:.2},{:.2}", p.x, p.y)
+            })
+            .collect();
+        let width = stroke_px(self.layout.scale);
+        let dash = if dashed {
+            format!(
+                r#" stroke-dasharray="{:.1} {:.1}""#,
+                width * 3.0,
+                width * 3.0
+            )
+        } else {
+            String::new()
+        };
+        let _ = writeln!(
+            self.out,
+            r#"<polyline points="{}" fill="none" stroke="{}" stroke-width="{width:.2}"{dash}/>"#,
+            list.join(" "),
+            css(self.palette.color(role)),
+        );
     }
 
     /// The image as one embedded PNG, scaled up without smoothing.

@@ -504,6 +504,25 @@ impl SpectrumState {
             samples(first, last, 2, relative),
             Role::Ideal,
         ));
+        self.add_integrand(&mut plot.series, relative);
+        plot
+    }
+
+    /// The integrand's series: summed so far and the band being added (the flux), the matching
+    /// functions and their bands (X, Y, Z), the whole sum once it is known.
+    fn add_integrand(&self, out: &mut Vec<Series>, relative: impl Fn(f64) -> Option<f64> + Copy) {
+        let (first, last) = (CMF_FIRST_NM, CMF_LAST_NM);
+        let series = |name: &str, points: Vec<[f64; 2]>, role: Role| Series {
+            name: name.to_owned(),
+            points,
+            role,
+            filled: false,
+            dashed: false,
+        };
+        let mut plot = Plot {
+            series: std::mem::take(out),
+            ..Plot::default()
+        };
         let vision = self.vision;
         let weighted = move |nm: f64| Some(relative(nm)? * vision.efficiency(nm)?);
         match self.phase {
@@ -571,7 +590,7 @@ impl SpectrumState {
                 )
             });
         }
-        plot
+        *out = plot.series;
     }
 
     /// The chromaticity chart with the colour found, and the sums so far as text.

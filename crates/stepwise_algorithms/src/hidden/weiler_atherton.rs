@@ -956,20 +956,21 @@ impl Stepper for WeilerAthertonStepper {
             scene.text(centre, face_name(id), Anchor::Center, Role::Label);
         }
         // The picture so far is the main panel; the clip at work is a panel beside it.
-        let mut work = Scene::new(fixed.view);
-        if let Some(frame) = self.frame() {
-            work.title = format!(
-                "clipping by {}: inside solid, outside dashed",
-                face_name(frame.clip)
-            );
-        } else {
-            work.title = "the list still to display".to_owned();
-        }
+        let title = self.frame().map_or_else(
+            || "the list still to display".to_owned(),
+            |frame| {
+                format!(
+                    "clipping by {}: inside solid, outside dashed",
+                    face_name(frame.clip)
+                )
+            },
+        );
+        let mut work = Scene::new(fixed.view).titled(title);
         work.push(Shape::Grid {
             min: [0, 0],
             max: [fixed.width as i64 - 1, fixed.height as i64 - 1],
         });
-        scene.title = "displayed so far".to_owned();
+        "displayed so far".clone_into(&mut scene.title);
         let scene_main = scene;
         let mut scene = work;
         if let Some(frame) = self.frame() {
