@@ -46,6 +46,8 @@ pub struct Export {
     first_milestone: usize,
     last_milestone: usize,
     frame_ms: u32,
+    /// Whether the step's tables go into the picture.
+    tables: bool,
     #[cfg(not(target_arch = "wasm32"))]
     dialog: Option<(egui_file::FileDialog, Vec<u8>)>,
 }
@@ -59,9 +61,26 @@ impl Default for Export {
             first_milestone: 1,
             last_milestone: usize::MAX,
             frame_ms: 400,
+            tables: false,
             #[cfg(not(target_arch = "wasm32"))]
             dialog: None,
         }
+    }
+}
+
+/// What goes into a picture besides the scene's panels.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Contents {
+    /// The step's tables, as panels beside the picture.
+    pub tables: bool,
+}
+
+/// The scene to draw for the current step.
+fn scene(run: &dyn Run, contents: Contents) -> stepwise_core::Scene {
+    if contents.tables {
+        run.scene_with_tables()
+    } else {
+        run.scene()
     }
 }
 
@@ -70,12 +89,12 @@ pub fn render(
     run: &mut dyn Run,
     format: Format,
     options: &RenderOptions,
-    milestones: (usize, usize),
+    (milestones, contents): ((usize, usize), Contents),
     frame_ms: u32,
 ) -> Result<Vec<u8>, String> {
     match format {
-        Format::Png => render_png(&run.scene(), options).map_err(|e| e.to_string()),
-        Format::Svg => render_svg(&run.scene(), options)
+        Format::Png => render_png(&scene(run, contents), options).map_err(|e| e.to_string()),
+        Format::Svg => render_svg(&scene(run, contents), options)
             .map(String::into_bytes)
             .map_err(|e| e.to_string()),
         Format::Gif => {
@@ -95,7 +114,7 @@ pub fn render(
                 .into_iter()
                 .map(|step| {
                     run.seek(step);
-                    run.scene()
+                    scene(run, contents)
                 })
                 .collect();
             run.seek(here);
@@ -143,6 +162,7 @@ impl Export {
                     ui.selectable_value(&mut self.format, Format::Gif, "GIF (milestones)");
                 });
                 ui.add(egui::Slider::new(&mut self.scale, 4.0..=64.0).text("pixels per cell"));
+                ui.checkbox(&mut self.tables, "with the step's tables");
                 if self.format == Format::Gif {
                     let max = milestone_count.max(1);
                     self.last_milestone = self.last_milestone.min(max);
@@ -194,7 +214,10 @@ impl Export {
             .min(run.milestones().len())
             .max(self.first_milestone);
         let range = (self.first_milestone.max(1), last);
-        match render(run, self.format, &options, range, self.frame_ms) {
+        let contents = Contents {
+            tables: self.tables,
+        };
+        match render(run, self.format, &options, (range, contents), self.frame_ms) {
             Ok(bytes) => self.deliver(run, bytes),
             Err(error) => format!("Export failed: {error}"),
         }

@@ -1,7 +1,7 @@
 //! The Stepwise desktop app.
 //!
 //! ```text
-//! stepwise_app [--open '#line.bresenham?from=0,0&to=11,4&step=12'] [--screenshot out.png]
+//! stepwise_app [--open '#<algorithm id>?<key>=<value>&...&step=<k>'] [--screenshot out.png]
 //! ```
 //!
 //! `--open` takes a share link's hash (the part from `#`). `--screenshot` saves the first frames'
@@ -37,7 +37,7 @@ mod native {
                 "--open" => {
                     args.open = Some(
                         iter.next()
-                            .context("--open needs a link such as '#line.dda?from=0,0&to=5,2'")?,
+                            .context("--open needs a share link such as '#<algorithm id>?<key>=<value>&step=<k>'")?,
                     );
                 }
                 "--screenshot" => {

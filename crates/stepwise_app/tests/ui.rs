@@ -289,7 +289,10 @@ fn gif_export_renders_one_frame_per_milestone() {
         run.as_mut(),
         stepwise_app::Format::Gif,
         &options,
-        (1, usize::MAX),
+        (
+            (1, usize::MAX),
+            stepwise_app::export::Contents { tables: false },
+        ),
         100,
     )
     .expect("renders");

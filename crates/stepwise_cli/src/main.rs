@@ -2,12 +2,14 @@
 //!
 //! ```text
 //! stepwise list
-//! stepwise describe line.bresenham
-//! stepwise run line.bresenham --input '{"from": [0, 0], "to": [5, 2]}' --step 7 --events
-//! stepwise export circle.midpoint --input '{"center": [0, 0], "radius": 6}' --out circle.gif
-//! stepwise run --link '#line.bresenham?from=0,0&to=11,4&step=12'
-//! stepwise link line.bresenham --input '{"from": [0, 0], "to": [11, 4]}' --step 12
+//! stepwise describe <id>
+//! stepwise run <id> --input '<JSON>' --step 7 --events
+//! stepwise export <id> --input '<JSON>' --out picture.gif
+//! stepwise run --link '#<id>?<key>=<value>&...&step=<k>'
+//! stepwise link <id> --input '<JSON>' --step 12
 //! ```
+//!
+//! The ids come from the algorithm registry (`stepwise list`); the README shows examples.
 //!
 //! `--link` takes a share link copied from the app instead of an id and an input (its step is the
 //! default `--step`); `link` turns an input back into such a link.
@@ -38,7 +40,7 @@ enum Command {
     List,
     /// The algorithm's section, example input, input fields, presets and pseudocode, as JSON.
     Describe {
-        /// Algorithm id, e.g. `line.bresenham`.
+        /// Algorithm id, as `stepwise list` prints it.
         id: String,
     },
     /// Prints the share link of an input (the part of the app's address from `#`).
@@ -85,6 +87,9 @@ enum Command {
         /// Colour theme.
         #[arg(long, value_enum, default_value_t = Theme::Light)]
         theme: Theme,
+        /// Draw the step's tables (edge tables, stacks, lists) as panels beside the picture.
+        #[arg(long)]
+        tables: bool,
         /// The file to write; its extension (.png, .svg, .gif) picks the format.
         #[arg(long)]
         out: PathBuf,
@@ -100,7 +105,7 @@ struct Source {
     /// The input as JSON (see `describe` for an example).
     #[arg(long, required_unless_present = "link", conflicts_with = "link")]
     input: Option<String>,
-    /// A share link from the app (`#line.bresenham?from=0,0&to=11,4&step=12`) instead of an id
+    /// A share link from the app (`#<id>?<key>=<value>&...&step=<k>`) instead of an id
     /// and an input; its step is the default for --step.
     #[arg(long, conflicts_with = "id")]
     link: Option<String>,
@@ -205,6 +210,7 @@ fn execute(command: Command) -> Result<(), Failure> {
             frame_ms,
             scale,
             theme,
+            tables,
             out,
         } => {
             if !(scale.is_finite() && (1.0..=256.0).contains(&scale)) {
@@ -220,15 +226,13 @@ fn execute(command: Command) -> Result<(), Failure> {
             };
             let (mut run, link_step) = start(&source)?;
             let step = seek(run.as_mut(), step.or(link_step))?;
-            export(
-                run.as_mut(),
-                step,
+            let picture = Picture {
                 from_step,
                 every_step,
                 frame_ms,
-                &options,
-                &out,
-            )
+                tables,
+            };
+            export(run.as_mut(), step, &picture, &options, &out)
         }
     }
 }
@@ -351,23 +355,45 @@ fn write_stdout(text: &str) -> Result<(), Failure> {
     }
 }
 
-fn export(
-    run: &mut dyn Run,
-    step: usize,
+/// What an export draws besides the step: the GIF's frames and the tables.
+struct Picture {
     from_step: usize,
     every_step: bool,
     frame_ms: u32,
+    tables: bool,
+}
+
+impl Picture {
+    fn scene(&self, run: &dyn Run) -> stepwise_core::Scene {
+        if self.tables {
+            run.scene_with_tables()
+        } else {
+            run.scene()
+        }
+    }
+}
+
+fn export(
+    run: &mut dyn Run,
+    step: usize,
+    picture: &Picture,
     options: &RenderOptions,
     out: &Path,
 ) -> Result<(), Failure> {
+    let Picture {
+        from_step,
+        every_step,
+        frame_ms,
+        ..
+    } = *picture;
     let extension = out
         .extension()
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase)
         .unwrap_or_default();
     let bytes = match extension.as_str() {
-        "png" => render_png(&run.scene(), options).map_err(|e| usage(e.to_string()))?,
-        "svg" => render_svg(&run.scene(), options)
+        "png" => render_png(&picture.scene(run), options).map_err(|e| usage(e.to_string()))?,
+        "svg" => render_svg(&picture.scene(run), options)
             .map_err(|e| usage(e.to_string()))?
             .into_bytes(),
         "gif" => {
@@ -388,7 +414,7 @@ fn export(
                 .into_iter()
                 .map(|frame| {
                     run.seek(frame);
-                    run.scene()
+                    picture.scene(run)
                 })
                 .collect();
             render_gif(&scenes, options, frame_ms).map_err(|e| usage(e.to_string()))?

@@ -198,6 +198,14 @@ pub trait Run {
     fn scene(&self) -> Scene;
     /// The picture and the info now, each computed once (the app shows both every frame).
     fn shown(&self) -> (Scene, StepInfo);
+    /// The picture now with the step's tables as panels beside it (exports with tables).
+    fn scene_with_tables(&self) -> Scene {
+        let (mut scene, info) = self.shown();
+        scene
+            .panels
+            .extend(info.tables.into_iter().map(crate::Panel::Table));
+        scene
+    }
     /// The result as of the current step.
     fn output(&self) -> serde_json::Value;
     /// Milestone steps of the whole run.

@@ -22,7 +22,7 @@
 //!         (self.n < 3).then(|| {
 //!             self.n += 1;
 //!             out.push(self.n);
-//!             StepEvent::new(0, Milestone::Write)
+//!             StepEvent::new(0_u16, Milestone::Write)
 //!         })
 //!     }
 //!     fn info(&self) -> StepInfo { StepInfo::new(format!("n = {}", self.n)) }

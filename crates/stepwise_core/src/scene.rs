@@ -1001,6 +1001,105 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_perspective_camera_shrinks_what_is_farther() {
+        let edge = |z: f64| {
+            let mut scene = Scene::new_space(Orbit {
+                yaw: 0.0,
+                pitch: 0.0,
+            });
+            if let Some(space) = scene.space.as_mut() {
+                space.field_of_view = Some(60.0);
+            }
+            // Two unit segments across x, one near the viewer (+z) and one far (-z).
+            scene.segment3(
+                DVec3::new(-1.0, 0.0, z),
+                DVec3::new(1.0, 0.0, z),
+                Role::Ideal,
+                false,
+            );
+            scene.segment3(
+                DVec3::new(-1.0, 0.0, -z),
+                DVec3::new(1.0, 0.0, -z),
+                Role::Ideal,
+                false,
+            );
+            let flat = scene.flattened(None);
+            let lengths: Vec<f64> = flat
+                .shapes
+                .iter()
+                .filter_map(|shape| match shape {
+                    Shape::Segment { from, to, .. } => Some(from.distance(*to)),
+                    _ => None,
+                })
+                .collect();
+            (lengths[0], lengths[1])
+        };
+        let (near, far) = edge(2.0);
+        assert!(near > far * 1.5, "{near} {far}");
+        // Orthographic: the same length.
+        let mut scene = Scene::new_space(Orbit {
+            yaw: 0.0,
+            pitch: 0.0,
+        });
+        scene.segment3(
+            DVec3::new(-1.0, 0.0, 2.0),
+            DVec3::new(1.0, 0.0, 2.0),
+            Role::Ideal,
+            false,
+        );
+        scene.segment3(
+            DVec3::new(-1.0, 0.0, -2.0),
+            DVec3::new(1.0, 0.0, -2.0),
+            Role::Ideal,
+            false,
+        );
+        let flat = scene.flattened(None);
+        let lengths: Vec<f64> = flat
+            .shapes
+            .iter()
+            .filter_map(|shape| match shape {
+                Shape::Segment { from, to, .. } => Some(from.distance(*to)),
+                _ => None,
+            })
+            .collect();
+        assert!((lengths[0] - lengths[1]).abs() < 1e-9);
+    }
+
+    #[test]
+    fn images_digest_their_pixels_and_find_the_pixel_under_a_point() {
+        let image = |c: u8| {
+            Image::new(
+                DVec2::new(10.0, 20.0),
+                3,
+                2,
+                Pixels::Colors(vec![[c, 0, 0, 255]; 6]),
+            )
+        };
+        assert_eq!(image(1).revision, image(1).revision);
+        assert_ne!(image(1).revision, image(2).revision);
+        let one = image(1);
+        assert_eq!(one.pixel_at(DVec2::new(10.0, 20.0)), Some([0, 0]));
+        assert_eq!(one.pixel_at(DVec2::new(12.4, 21.4)), Some([2, 1]));
+        assert_eq!(one.pixel_at(DVec2::new(12.6, 21.0)), None);
+        assert_eq!(one.pixel_at(DVec2::new(9.4, 20.0)), None);
+        // Rows come out top first.
+        let rows = Image::new(
+            DVec2::ZERO,
+            1,
+            2,
+            Pixels::Roles(vec![Some(Role::Set), None]),
+        )
+        .rows_from_top(&Palette::LIGHT);
+        assert_eq!(rows, vec![[0, 0, 0, 0], Palette::LIGHT.color(Role::Set)]);
+        let cells = Image::from_cells(&[[2, 3], [4, 3]], &[[9, 9, 9, 255]; 2]).expect("an image");
+        assert_eq!(
+            (cells.width, cells.height, cells.origin),
+            (3, 1, DVec2::new(2.0, 3.0))
+        );
+        assert_eq!(cells.color(&Palette::LIGHT, 1), None);
+    }
+
+    #[test]
     fn a_positive_pitch_looks_down_from_above() {
         let orbit = Orbit {
             yaw: 0.0,

@@ -34,9 +34,13 @@ pub struct StepEvent {
 }
 
 impl StepEvent {
-    /// A step that executed `line` at level `milestone`.
-    pub const fn new(line: u16, milestone: Milestone) -> Self {
-        Self { line, milestone }
+    /// A step that executed `line` (a line named by [`crate::listing!`], or its index) at level
+    /// `milestone`.
+    pub fn new(line: impl Into<u16>, milestone: Milestone) -> Self {
+        Self {
+            line: line.into(),
+            milestone,
+        }
     }
 }
 
@@ -133,6 +137,20 @@ pub struct Table {
     pub rows: Vec<Vec<String>>,
     /// The row the last step wrote, read or removed.
     pub highlight: Option<usize>,
+}
+
+impl Table {
+    /// `rows` (the first of `total`) with a last row `... n more` when some were left out: long
+    /// tables show their head and a count, so a step's info stays small.
+    pub fn capped(mut rows: Vec<Vec<String>>, total: usize) -> Vec<Vec<String>> {
+        if total > rows.len() {
+            let columns = rows.first().map_or(1, Vec::len);
+            let mut last = vec![format!("... {} more", total - rows.len())];
+            last.resize(columns, String::new());
+            rows.push(last);
+        }
+        rows
+    }
 }
 
 /// A plot of curves (a spectrum, the eye's efficiency): a scene panel, which the app draws with

@@ -291,9 +291,9 @@ mod tests {
             self.at += 1;
             if self.at.is_multiple_of(3) {
                 out.push(self.at);
-                Some(StepEvent::new(1, Milestone::Write))
+                Some(StepEvent::new(1_u16, Milestone::Write))
             } else {
-                Some(StepEvent::new(0, Milestone::Line))
+                Some(StepEvent::new(0_u16, Milestone::Line))
             }
         }
         fn info(&self) -> StepInfo {

@@ -23,18 +23,31 @@ use super::{
 /// The registry entry.
 pub struct CohenSutherland;
 
-const LISTING: Listing = Listing::new(&[
-    "code0 = outcode(P0)       -- bits: top bottom right left",
-    "code1 = outcode(P1)",
-    "if (code0 | code1) == 0:  accept P0 P1, stop   -- inside",
-    "if (code0 & code1) != 0:  reject, stop         -- outside",
-    "out = code0 if code0 != 0 else code1",
-    "if out has TOP:     I = (x0 + (x1 - x0)(ymax - y0)/(y1 - y0), ymax)",
-    "elif out has BOTTOM: I = (x0 + (x1 - x0)(ymin - y0)/(y1 - y0), ymin)",
-    "elif out has RIGHT:  I = (xmax, y0 + (y1 - y0)(xmax - x0)/(x1 - x0))",
-    "elif out has LEFT:   I = (xmin, y0 + (y1 - y0)(xmin - x0)/(x1 - x0))",
-    "move that endpoint to I, recompute its code; repeat from line 3",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// P0's outcode.
+        Code0 => "code0 = outcode(P0)       -- bits: top bottom right left",
+        /// P1's outcode.
+        Code1 => "code1 = outcode(P1)",
+        /// The trivial accept.
+        Accept => "if (code0 | code1) == 0:  accept P0 P1, stop   -- inside",
+        /// The trivial reject.
+        Reject => "if (code0 & code1) != 0:  reject, stop         -- outside",
+        /// Choose the endpoint outside.
+        Choose => "out = code0 if code0 != 0 else code1",
+        /// Intersect with the top edge.
+        Top => "if out has TOP:     I = (x0 + (x1 - x0)(ymax - y0)/(y1 - y0), ymax)",
+        /// Intersect with the bottom edge.
+        Bottom => "elif out has BOTTOM: I = (x0 + (x1 - x0)(ymin - y0)/(y1 - y0), ymin)",
+        /// Intersect with the right edge.
+        Right => "elif out has RIGHT:  I = (xmax, y0 + (y1 - y0)(xmax - x0)/(x1 - x0))",
+        /// Intersect with the left edge.
+        Left => "elif out has LEFT:   I = (xmin, y0 + (y1 - y0)(xmin - x0)/(x1 - x0))",
+        /// Move the endpoint to the intersection.
+        Move => "move that endpoint to I, recompute its code; repeat from line 3",
+    }
+}
 
 /// Outcode bits, valued as in the script's C code.
 const TOP: u8 = 8;
@@ -131,7 +144,7 @@ pub struct CohenSutherlandStepper {
     removed: Vec<[DVec2; 2]>,
     rows: Vec<Row>,
     verdict: Option<bool>,
-    last: Option<u16>,
+    last: Option<Line>,
 }
 
 impl CohenSutherlandStepper {
@@ -206,13 +219,13 @@ impl Stepper for CohenSutherlandStepper {
             Next::Code0 => {
                 self.code[0] = Some(outcode(&rect, self.p[0]));
                 self.next = Next::Code1;
-                (0, Milestone::Line)
+                (Line::Code0, Milestone::Line)
             }
             Next::Code1 => {
                 self.code[1] = Some(outcode(&rect, self.p[1]));
                 self.push_row();
                 self.next = Next::AcceptTest;
-                (1, Milestone::Line)
+                (Line::Code1, Milestone::Line)
             }
             Next::AcceptTest => {
                 let [c0, c1] = self.codes();
@@ -222,10 +235,10 @@ impl Stepper for CohenSutherlandStepper {
                     out.push(LineVerdict {
                         segment: Some(self.p),
                     });
-                    (2, Milestone::Phase)
+                    (Line::Accept, Milestone::Phase)
                 } else {
                     self.next = Next::RejectTest;
-                    (2, Milestone::Line)
+                    (Line::Accept, Milestone::Line)
                 }
             }
             Next::RejectTest => {
@@ -234,10 +247,10 @@ impl Stepper for CohenSutherlandStepper {
                     self.verdict = Some(false);
                     self.next = Next::Done;
                     out.push(LineVerdict { segment: None });
-                    (3, Milestone::Phase)
+                    (Line::Reject, Milestone::Phase)
                 } else {
                     self.next = Next::Choose;
-                    (3, Milestone::Line)
+                    (Line::Reject, Milestone::Line)
                 }
             }
             Next::Choose => {
@@ -245,7 +258,7 @@ impl Stepper for CohenSutherlandStepper {
                 self.intersection = None;
                 self.edge = None;
                 self.next = Next::Intersect;
-                (4, Milestone::Line)
+                (Line::Choose, Milestone::Line)
             }
             Next::Intersect => {
                 let index = self.out.unwrap_or(0);
@@ -258,7 +271,10 @@ impl Stepper for CohenSutherlandStepper {
                 self.edge = Some(bit);
                 self.intersection = Some(self.intersect(bit));
                 self.next = Next::Move;
-                (5 + position as u16, Milestone::Line)
+                (
+                    [Line::Top, Line::Bottom, Line::Right, Line::Left][position],
+                    Milestone::Line,
+                )
             }
             Next::Move => {
                 let index = self.out.unwrap_or(0);
@@ -274,7 +290,7 @@ impl Stepper for CohenSutherlandStepper {
                 self.names[index] = format!("I{}", self.removed.len());
                 self.push_row();
                 self.next = Next::AcceptTest;
-                (9, Milestone::Write)
+                (Line::Move, Milestone::Write)
             }
         };
         self.last = Some(line);
@@ -289,31 +305,35 @@ impl Stepper for CohenSutherlandStepper {
                 point_text(self.p[0]),
                 point_text(self.p[1])
             ),
-            Some(0) => format!(
+            Some(Line::Code0) => format!(
                 "{} = {}: code0 = {}.",
                 self.names[0],
                 point_text(self.p[0]),
                 code_words(c0)
             ),
-            Some(1) => format!(
+            Some(Line::Code1) => format!(
                 "{} = {}: code1 = {}.",
                 self.names[1],
                 point_text(self.p[1]),
                 code_words(c1)
             ),
-            Some(2) if self.verdict == Some(true) => format!(
+            Some(Line::Accept) if self.verdict == Some(true) => format!(
                 "code0 | code1 = 0000: both endpoints are inside. Accept {} -> {}.",
                 point_text(self.p[0]),
                 point_text(self.p[1])
             ),
-            Some(2) => format!("code0 | code1 = {}: not both inside.", code_text(c0 | c1)),
-            Some(3) if self.verdict == Some(false) => format!(
+            Some(Line::Accept) => {
+                format!("code0 | code1 = {}: not both inside.", code_text(c0 | c1))
+            }
+            Some(Line::Reject) if self.verdict == Some(false) => format!(
                 "code0 & code1 = {}: both endpoints lie beyond the same edge. Reject.",
                 code_text(c0 & c1)
             ),
-            Some(3) => "code0 & code1 = 0000: no edge has both endpoints beyond it, so subdivide."
-                .to_owned(),
-            Some(4) => {
+            Some(Line::Reject) => {
+                "code0 & code1 = 0000: no edge has both endpoints beyond it, so subdivide."
+                    .to_owned()
+            }
+            Some(Line::Choose) => {
                 let index = self.out.unwrap_or(0);
                 format!(
                     "{} is outside (code {}): it will move.",
@@ -321,7 +341,7 @@ impl Stepper for CohenSutherlandStepper {
                     code_text(self.codes()[index])
                 )
             }
-            Some(9) => {
+            Some(Line::Move) => {
                 let index = self.out.unwrap_or(0);
                 format!(
                     "Cut off the piece beyond the {} edge; {} = {} has code {}.",
@@ -428,7 +448,11 @@ impl Stepper for CohenSutherlandStepper {
             }
         }
         draw_rect(&mut scene, &rect, Role::Ideal);
-        if let Some(bit) = self.edge.filter(|_| matches!(self.last, Some(5..=8))) {
+        let intersected = matches!(
+            self.last,
+            Some(Line::Top | Line::Bottom | Line::Right | Line::Left)
+        );
+        if let Some(bit) = self.edge.filter(|_| intersected) {
             let (a, b) = match bit {
                 TOP => (
                     DVec2::new(view.min.x, rect.ymax),
@@ -505,7 +529,7 @@ impl AlgorithmSpec for CohenSutherland {
     }
 
     fn listing(_input: &LineClipInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &LineClipInput) -> Result<CohenSutherlandStepper, InputError> {

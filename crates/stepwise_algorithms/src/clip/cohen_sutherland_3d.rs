@@ -34,15 +34,26 @@ use super::{num, point3_text};
 /// The registry entry.
 pub struct CohenSutherland3d;
 
-const LISTING: Listing = Listing::new(&[
-    "code0 = outcode(P0)        -- bits: top bottom right left back front",
-    "code1 = outcode(P1)",
-    "loop:",
-    "  if (code0 OR code1) = 000000:  accept P0 P1, stop           -- both inside",
-    "  if (code0 AND code1) != 000000:  reject, stop               -- both beyond one plane",
-    "  out = P0 if code0 != 0, else P1;  plane = first bit set in its code",
-    "  t = where P0 P1 meets the plane;  out = P0 + t (P1 - P0);  recompute its code",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// P0's outcode.
+        Code0 => "code0 = outcode(P0)        -- bits: top bottom right left back front",
+        /// P1's outcode.
+        Code1 => "code1 = outcode(P1)",
+        /// The loop.
+        #[allow(dead_code, reason = "each pass starts with the accept test's step")]
+        Loop => "loop:",
+        /// The trivial accept.
+        Accept => "  if (code0 OR code1) = 000000:  accept P0 P1, stop           -- both inside",
+        /// The trivial reject.
+        Reject => "  if (code0 AND code1) != 000000:  reject, stop               -- both beyond one plane",
+        /// Choose the endpoint outside and its plane.
+        Choose => "  out = P0 if code0 != 0, else P1;  plane = first bit set in its code",
+        /// Move the endpoint onto the plane.
+        Intersect => "  t = where P0 P1 meets the plane;  out = P0 + t (P1 - P0);  recompute its code",
+    }
+}
 
 /// What the next step does.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -179,7 +190,10 @@ impl Stepper for CohenSutherland3dStepper {
                     self.start_pass();
                     Next::Accept
                 };
-                (end as u16, Milestone::Line)
+                (
+                    if end == 0 { Line::Code0 } else { Line::Code1 },
+                    Milestone::Line,
+                )
             }
             Next::Accept => {
                 let accepted = self.code[0].or(self.code[1]).is_zero();
@@ -193,10 +207,10 @@ impl Stepper for CohenSutherland3dStepper {
                         segment: Some(self.p),
                     });
                     self.next = Next::Done;
-                    (3, Milestone::Phase)
+                    (Line::Accept, Milestone::Phase)
                 } else {
                     self.next = Next::Reject;
-                    (3, Milestone::Line)
+                    (Line::Accept, Milestone::Line)
                 }
             }
             Next::Reject => {
@@ -207,10 +221,10 @@ impl Stepper for CohenSutherland3dStepper {
                     self.verdict = Some(Verdict3 { segment: None });
                     out.push(Verdict3 { segment: None });
                     self.next = Next::Done;
-                    (4, Milestone::Phase)
+                    (Line::Reject, Milestone::Phase)
                 } else {
                     self.next = Next::Choose;
-                    (4, Milestone::Line)
+                    (Line::Reject, Milestone::Line)
                 }
             }
             Next::Choose => {
@@ -220,7 +234,7 @@ impl Stepper for CohenSutherland3dStepper {
                 self.decide(Decision::Clip { end, plane });
                 self.last = Last::Chose { end, plane };
                 self.next = Next::Intersect { end, plane };
-                (5, Milestone::Line)
+                (Line::Choose, Milestone::Line)
             }
             Next::Intersect { end, plane } => {
                 let volume = *self.volume();
@@ -245,7 +259,7 @@ impl Stepper for CohenSutherland3dStepper {
                 });
                 self.start_pass();
                 self.next = Next::Accept;
-                (6, Milestone::Write)
+                (Line::Intersect, Milestone::Write)
             }
         };
         Some(StepEvent::new(line, milestone))
@@ -523,7 +537,7 @@ impl AlgorithmSpec for CohenSutherland3d {
     }
 
     fn listing(_input: &Line3ClipInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &Line3ClipInput) -> Result<CohenSutherland3dStepper, InputError> {

@@ -26,18 +26,31 @@ use super::{
 /// The registry entry.
 pub struct CyrusBeck;
 
-const LISTING: Listing = Listing::new(&[
-    "D = P1 - P0;  for every clip edge i: outward normal N[i], a point PE[i] on it",
-    "if D == 0:  the segment is a point: visible iff inside every edge",
-    "tE = 0; tL = 1",
-    "for each clip edge i:",
-    "    if N[i].D == 0 (parallel):  reject if N[i].(P0 - PE[i]) > 0  -- script: ignored",
-    "    t = N[i].(P0 - PE[i]) / -N[i].D",
-    "    if N[i].D < 0 (PE, entering):  tE = max(tE, t)",
-    "    if N[i].D > 0 (PL, leaving):   tL = min(tL, t)",
-    "if tE > tL:  reject",
-    "else:  accept P(tE) .. P(tL)",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// The direction and every edge's normal.
+        Normals => "D = P1 - P0;  for every clip edge i: outward normal N[i], a point PE[i] on it",
+        /// A segment of length zero.
+        Point => "if D == 0:  the segment is a point: visible iff inside every edge",
+        /// The whole segment.
+        Init => "tE = 0; tL = 1",
+        /// The edge loop: N.D and N.(P0 - PE).
+        Edge => "for each clip edge i:",
+        /// A parallel edge.
+        Parallel => "    if N[i].D == 0 (parallel):  reject if N[i].(P0 - PE[i]) > 0  -- script: ignored",
+        /// The parameter of the cut.
+        Cut => "    t = N[i].(P0 - PE[i]) / -N[i].D",
+        /// An entering cut raises tE.
+        Enter => "    if N[i].D < 0 (PE, entering):  tE = max(tE, t)",
+        /// A leaving cut lowers tL.
+        Leave => "    if N[i].D > 0 (PL, leaving):   tL = min(tL, t)",
+        /// The reject test.
+        Reject => "if tE > tL:  reject",
+        /// Accept the visible part.
+        Accept => "else:  accept P(tE) .. P(tL)",
+    }
+}
 
 /// One clip edge with the values the algorithm computes for it.
 #[derive(Debug, Clone, PartialEq)]
@@ -79,14 +92,14 @@ struct EdgeResult {
 pub struct CyrusBeckStepper {
     fixed: Rc<Fixed>,
     /// The next line to execute.
-    next: u16,
+    next: Line,
     /// The edge being handled.
     edge: usize,
     results: Vec<EdgeResult>,
     t_enter: f64,
     t_leave: f64,
     verdict: Option<bool>,
-    last: Option<u16>,
+    last: Option<Line>,
 }
 
 /// Outward normals of a counter-clockwise polygon's edges, named `e1`, `e2`, ... or, for a window,
@@ -123,7 +136,7 @@ impl CyrusBeckStepper {
                 from,
                 to,
             }),
-            next: 0,
+            next: Line::Normals,
             edge: 0,
             results: Vec::new(),
             t_enter: 0.0,
@@ -162,18 +175,18 @@ impl Stepper for CyrusBeckStepper {
         let line = self.next;
         let mut milestone = Milestone::Line;
         match line {
-            0 => self.next = 1,
-            1 => {
+            Line::Normals => self.next = Line::Point,
+            Line::Point => {
                 if self.d() == DVec2::ZERO {
                     let inside = self.fixed.clip.contains(self.fixed.from);
                     self.decide(out, inside);
                     milestone = Milestone::Phase;
                 } else {
-                    self.next = 2;
+                    self.next = Line::Init;
                 }
             }
-            2 => self.next = 3,
-            3 => {
+            Line::Init => self.next = Line::Edge,
+            Line::Edge => {
                 let edge = &self.fixed.edges[self.edge];
                 let n_dot_d = edge.normal.dot(self.d());
                 let numerator = edge.normal.dot(self.fixed.from - edge.from);
@@ -182,50 +195,58 @@ impl Stepper for CyrusBeckStepper {
                     numerator,
                     t: None,
                 });
-                self.next = if n_dot_d == 0.0 { 4 } else { 5 };
+                self.next = if n_dot_d == 0.0 {
+                    Line::Parallel
+                } else {
+                    Line::Cut
+                };
             }
-            4 => {
+            Line::Parallel => {
                 if self.current().is_some_and(|r| r.numerator > 0.0) {
                     self.decide(out, false);
                     milestone = Milestone::Phase;
                 } else {
                     self.edge += 1;
                     self.next = if self.edge < self.fixed.edges.len() {
-                        3
+                        Line::Edge
                     } else {
-                        8
+                        Line::Reject
                     };
                 }
             }
-            5 => {
+            Line::Cut => {
                 if let Some(result) = self.results.last_mut() {
                     result.t = Some(result.numerator / -result.n_dot_d);
-                    self.next = if result.n_dot_d < 0.0 { 6 } else { 7 };
+                    self.next = if result.n_dot_d < 0.0 {
+                        Line::Enter
+                    } else {
+                        Line::Leave
+                    };
                 }
             }
-            6 | 7 => {
+            Line::Enter | Line::Leave => {
                 let t = self.current().and_then(|r| r.t).unwrap_or(0.0);
-                if line == 6 {
+                if line == Line::Enter {
                     self.t_enter = self.t_enter.max(t);
                 } else {
                     self.t_leave = self.t_leave.min(t);
                 }
                 self.edge += 1;
                 self.next = if self.edge < self.fixed.edges.len() {
-                    3
+                    Line::Edge
                 } else {
-                    8
+                    Line::Reject
                 };
             }
-            8 => {
+            Line::Reject => {
                 if self.t_enter > self.t_leave {
                     self.decide(out, false);
                     milestone = Milestone::Phase;
                 } else {
-                    self.next = 9;
+                    self.next = Line::Accept;
                 }
             }
-            _ => {
+            Line::Accept => {
                 self.decide(out, true);
                 milestone = Milestone::Phase;
             }
@@ -246,29 +267,31 @@ impl Stepper for CyrusBeckStepper {
                 point_text(fixed.to),
                 fixed.edges.len()
             ),
-            Some(0) => format!(
+            Some(Line::Normals) => format!(
                 "D = P1 - P0 = {}; each edge's outward normal points away from the polygon.",
                 point_text(self.d())
             ),
-            Some(1) if self.verdict == Some(true) => {
+            Some(Line::Point) if self.verdict == Some(true) => {
                 "D = 0: the segment is a point inside every edge, so it is visible.".to_owned()
             }
-            Some(1) if self.verdict == Some(false) => {
+            Some(Line::Point) if self.verdict == Some(false) => {
                 "D = 0: the segment is a point outside an edge, so it is invisible.".to_owned()
             }
-            Some(1) => "D is not zero: a proper segment.".to_owned(),
-            Some(2) => "Start with the whole segment: tE = 0, tL = 1.".to_owned(),
-            Some(3) => format!(
+            Some(Line::Point) => "D is not zero: a proper segment.".to_owned(),
+            Some(Line::Init) => "Start with the whole segment: tE = 0, tL = 1.".to_owned(),
+            Some(Line::Edge) => format!(
                 "Edge {edge_name}: N = {}, N.D = {}, N.(P0 - PE) = {}.",
                 point_text(edge.map_or(DVec2::ZERO, |e| e.normal)),
                 num(result.map_or(0.0, |r| r.n_dot_d)),
                 num(result.map_or(0.0, |r| r.numerator)),
             ),
-            Some(4) if self.verdict == Some(false) => {
+            Some(Line::Parallel) if self.verdict == Some(false) => {
                 format!("Parallel to {edge_name} and on its outer side (N.(P0 - PE) > 0): reject.")
             }
-            Some(4) => format!("Parallel to {edge_name} but on its inner side: no cut, next edge."),
-            Some(5) => {
+            Some(Line::Parallel) => {
+                format!("Parallel to {edge_name} but on its inner side: no cut, next edge.")
+            }
+            Some(Line::Cut) => {
                 let class = if result.is_some_and(|r| r.n_dot_d < 0.0) {
                     "N.D < 0, so the segment enters here (PE)"
                 } else {
@@ -281,19 +304,19 @@ impl Stepper for CyrusBeckStepper {
                     num(result.and_then(|r| r.t).unwrap_or(0.0))
                 )
             }
-            Some(6) => format!("tE = max(tE, t) = {}.", num(self.t_enter)),
-            Some(7) => format!("tL = min(tL, t) = {}.", num(self.t_leave)),
-            Some(8) if self.verdict == Some(false) => format!(
+            Some(Line::Enter) => format!("tE = max(tE, t) = {}.", num(self.t_enter)),
+            Some(Line::Leave) => format!("tL = min(tL, t) = {}.", num(self.t_leave)),
+            Some(Line::Reject) if self.verdict == Some(false) => format!(
                 "tE = {} > tL = {}: the segment leaves before it enters. Reject.",
                 num(self.t_enter),
                 num(self.t_leave)
             ),
-            Some(8) => format!(
+            Some(Line::Reject) => format!(
                 "tE = {} <= tL = {}: a part is visible.",
                 num(self.t_enter),
                 num(self.t_leave)
             ),
-            Some(_) => format!(
+            Some(Line::Accept) => format!(
                 "Accept P(tE) = {} .. P(tL) = {}.",
                 point_text(self.at(self.t_enter)),
                 point_text(self.at(self.t_leave))
@@ -353,7 +376,12 @@ impl Stepper for CyrusBeckStepper {
             .results
             .len()
             .checked_sub(1)
-            .filter(|_| matches!(self.last, Some(3..=7)))
+            .filter(|_| {
+                matches!(
+                    self.last,
+                    Some(Line::Edge | Line::Parallel | Line::Cut | Line::Enter | Line::Leave)
+                )
+            })
             .map(|i| &fixed.edges[i]);
         let marks = self
             .results
@@ -533,7 +561,7 @@ impl AlgorithmSpec for CyrusBeck {
     }
 
     fn listing(_input: &LineClipInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &LineClipInput) -> Result<CyrusBeckStepper, InputError> {

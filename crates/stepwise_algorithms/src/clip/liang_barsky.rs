@@ -21,17 +21,29 @@ use super::{AxisMark, LineClipInput, LineVerdict, Rect, line_output, num, point_
 /// The registry entry.
 pub struct LiangBarsky;
 
-const LISTING: Listing = Listing::new(&[
-    "dx = x1 - x0;  dy = y1 - y0",
-    "if dx == 0 and dy == 0 and P0 is inside:  visible (a point)",
-    "tE = 0; tL = 1",
-    "CLIPt(denom, num) for left (dx, xmin - x0), right (-dx, x0 - xmax), bottom (dy, ymin - y0), top (-dy, y0 - ymax):",
-    "    denom > 0 (PE):  t = num / denom;  if t > tL: reject  elif t > tE: tE = t",
-    "    denom < 0 (PL):  t = num / denom;  if t < tE: reject  elif t < tL: tL = t",
-    "    denom = 0 (parallel):  if num > 0: reject",
-    "visible:  if tL < 1:  P1 = P0 + tL (dx, dy)",
-    "          if tE > 0:  P0 = P0 + tE (dx, dy)",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// The deltas.
+        Deltas => "dx = x1 - x0;  dy = y1 - y0",
+        /// A segment of length zero.
+        Point => "if dx == 0 and dy == 0 and P0 is inside:  visible (a point)",
+        /// The whole segment.
+        Init => "tE = 0; tL = 1",
+        /// A `CLIPt` call for the next edge.
+        Clip => "CLIPt(denom, num) for left (dx, xmin - x0), right (-dx, x0 - xmax), bottom (dy, ymin - y0), top (-dy, y0 - ymax):",
+        /// An entering cut.
+        Enter => "    denom > 0 (PE):  t = num / denom;  if t > tL: reject  elif t > tE: tE = t",
+        /// A leaving cut.
+        Leave => "    denom < 0 (PL):  t = num / denom;  if t < tE: reject  elif t < tL: tL = t",
+        /// A parallel edge.
+        Parallel => "    denom = 0 (parallel):  if num > 0: reject",
+        /// Move the end to tL.
+        MoveEnd => "visible:  if tL < 1:  P1 = P0 + tL (dx, dy)",
+        /// Move the start to tE.
+        MoveStart => "          if tE > 0:  P0 = P0 + tE (dx, dy)",
+    }
+}
 
 /// The edges in the order `Clip2D` calls `CLIPt`.
 const EDGE_NAMES: [&str; 4] = ["left", "right", "bottom", "top"];
@@ -57,14 +69,14 @@ struct Call {
 #[derive(Debug, Clone)]
 pub struct LiangBarskyStepper {
     fixed: Rc<Fixed>,
-    next: u16,
+    next: Line,
     calls: Vec<Call>,
     t_enter: f64,
     t_leave: f64,
     /// The clipped endpoints, as they are computed.
     p: [DVec2; 2],
     verdict: Option<bool>,
-    last: Option<u16>,
+    last: Option<Line>,
 }
 
 impl LiangBarskyStepper {
@@ -90,7 +102,7 @@ impl LiangBarskyStepper {
                 from,
                 to,
             }),
-            next: 0,
+            next: Line::Deltas,
             calls: Vec::new(),
             t_enter: 0.0,
             t_leave: 1.0,
@@ -127,14 +139,15 @@ impl LiangBarskyStepper {
         });
     }
 
-    /// After the last endpoint update (or none): accept.
-    fn after_updates(&mut self, from_line: u16) -> u16 {
-        if from_line < 7 && self.t_leave < 1.0 {
-            7
-        } else if from_line < 8 && self.t_enter > 0.0 {
-            8
+    /// The endpoint update after the `CLIPt` calls (or after the end moved), `None` when none is
+    /// left: accept.
+    fn after_updates(&self, end_moved: bool) -> Option<Line> {
+        if !end_moved && self.t_leave < 1.0 {
+            Some(Line::MoveEnd)
+        } else if self.t_enter > 0.0 {
+            Some(Line::MoveStart)
         } else {
-            9
+            None
         }
     }
 }
@@ -149,18 +162,18 @@ impl Stepper for LiangBarskyStepper {
         let line = self.next;
         let mut milestone = Milestone::Line;
         match line {
-            0 => self.next = 1,
-            1 => {
+            Line::Deltas => self.next = Line::Point,
+            Line::Point => {
                 let d = self.d();
                 if d == DVec2::ZERO && self.fixed.rect.contains(self.fixed.from) {
                     self.accept(out);
                     milestone = Milestone::Phase;
                 } else {
-                    self.next = 2;
+                    self.next = Line::Init;
                 }
             }
-            2 => self.next = 3,
-            3 => {
+            Line::Init => self.next = Line::Clip,
+            Line::Clip => {
                 let (denom, numerator) = self.arguments(self.calls.len());
                 self.calls.push(Call {
                     denom,
@@ -169,19 +182,19 @@ impl Stepper for LiangBarskyStepper {
                     accepted: true,
                 });
                 self.next = if denom > 0.0 {
-                    4
+                    Line::Enter
                 } else if denom < 0.0 {
-                    5
+                    Line::Leave
                 } else {
-                    6
+                    Line::Parallel
                 };
             }
-            4..=6 => {
+            Line::Enter | Line::Leave | Line::Parallel => {
                 let (t_enter, t_leave) = (self.t_enter, self.t_leave);
                 let call = self.calls.last_mut()?;
                 let t = call.numerator / call.denom;
                 match line {
-                    4 => {
+                    Line::Enter => {
                         call.t = Some(t);
                         if t > t_leave {
                             call.accepted = false;
@@ -189,7 +202,7 @@ impl Stepper for LiangBarskyStepper {
                             self.t_enter = t;
                         }
                     }
-                    5 => {
+                    Line::Leave => {
                         call.t = Some(t);
                         if t < t_enter {
                             call.accepted = false;
@@ -200,12 +213,14 @@ impl Stepper for LiangBarskyStepper {
                     _ => call.accepted = call.numerator <= 0.0,
                 }
                 if call.accepted {
-                    self.next = if self.calls.len() < 4 {
-                        3
+                    let next = if self.calls.len() < 4 {
+                        Some(Line::Clip)
                     } else {
-                        self.after_updates(6)
+                        self.after_updates(false)
                     };
-                    if self.next == 9 {
+                    if let Some(next) = next {
+                        self.next = next;
+                    } else {
                         // No endpoint moves: accept on this step.
                         self.accept(out);
                         milestone = Milestone::Phase;
@@ -215,16 +230,17 @@ impl Stepper for LiangBarskyStepper {
                     milestone = Milestone::Phase;
                 }
             }
-            7 => {
+            Line::MoveEnd => {
                 self.p[1] = self.fixed.from + self.d() * self.t_leave;
                 milestone = Milestone::Write;
-                self.next = self.after_updates(7);
-                if self.next == 9 {
+                if let Some(next) = self.after_updates(true) {
+                    self.next = next;
+                } else {
                     self.accept(out);
                     milestone = Milestone::Phase;
                 }
             }
-            _ => {
+            Line::MoveStart => {
                 self.p[0] = self.fixed.from + self.d() * self.t_enter;
                 self.accept(out);
                 milestone = Milestone::Phase;
@@ -248,38 +264,38 @@ impl Stepper for LiangBarskyStepper {
                 point_text(fixed.from),
                 point_text(fixed.to)
             ),
-            Some(0) => format!("dx = {}, dy = {}.", num(self.d().x), num(self.d().y)),
-            Some(1) if self.verdict == Some(true) => {
+            Some(Line::Deltas) => format!("dx = {}, dy = {}.", num(self.d().x), num(self.d().y)),
+            Some(Line::Point) if self.verdict == Some(true) => {
                 "The segment is a point inside the window: visible.".to_owned()
             }
-            Some(1) if self.d() == DVec2::ZERO => {
+            Some(Line::Point) if self.d() == DVec2::ZERO => {
                 "The segment is a point outside the window; the CLIPt calls will reject it."
                     .to_owned()
             }
-            Some(1) => "Not a point.".to_owned(),
-            Some(2) => "Start with the whole segment: tE = 0, tL = 1.".to_owned(),
-            Some(3) => format!(
+            Some(Line::Point) => "Not a point.".to_owned(),
+            Some(Line::Init) => "Start with the whole segment: tE = 0, tL = 1.".to_owned(),
+            Some(Line::Clip) => format!(
                 "CLIPt for the {edge} edge: denom = {}, num = {}.",
                 num(call.map_or(0.0, |c| c.denom)),
                 num(call.map_or(0.0, |c| c.numerator))
             ),
-            Some(line @ 4..=6) => {
+            Some(line @ (Line::Enter | Line::Leave | Line::Parallel)) => {
                 let t = call.and_then(|c| c.t).map_or_else(|| "-".to_owned(), num);
                 let rejected = self.verdict == Some(false);
                 match (line, rejected) {
-                    (4, true) => format!(
+                    (Line::Enter, true) => format!(
                         "denom > 0: entering at t = {t}, after tL = {}: reject.",
                         num(self.t_leave)
                     ),
-                    (4, false) => format!(
+                    (Line::Enter, false) => format!(
                         "denom > 0: entering at t = {t}; tE = {}.",
                         num(self.t_enter)
                     ),
-                    (5, true) => format!(
+                    (Line::Leave, true) => format!(
                         "denom < 0: leaving at t = {t}, before tE = {}: reject.",
                         num(self.t_enter)
                     ),
-                    (5, false) => {
+                    (Line::Leave, false) => {
                         format!("denom < 0: leaving at t = {t}; tL = {}.", num(self.t_leave))
                     }
                     (_, true) => format!(
@@ -290,18 +306,18 @@ impl Stepper for LiangBarskyStepper {
                     ),
                 }
             }
-            Some(7) => format!(
+            Some(Line::MoveEnd) => format!(
                 "tL = {} < 1: the end moves to P1 = {}.",
                 num(self.t_leave),
                 point_text(self.p[1])
             ),
-            Some(_) => format!(
+            Some(Line::MoveStart) => format!(
                 "tE = {} > 0: the start moves to P0 = {}.",
                 num(self.t_enter),
                 point_text(self.p[0])
             ),
         };
-        let narration = if self.verdict == Some(true) && self.last != Some(1) {
+        let narration = if self.verdict == Some(true) && self.last != Some(Line::Point) {
             format!(
                 "{narration} Visible: {} -> {}.",
                 point_text(self.p[0]),
@@ -366,7 +382,12 @@ impl Stepper for LiangBarskyStepper {
             .calls
             .len()
             .checked_sub(1)
-            .filter(|_| matches!(self.last, Some(3..=6)))
+            .filter(|_| {
+                matches!(
+                    self.last,
+                    Some(Line::Clip | Line::Enter | Line::Leave | Line::Parallel)
+                )
+            })
             .map(|i| &fixed.edges[i]);
         let marks = self
             .calls
@@ -424,7 +445,7 @@ impl AlgorithmSpec for LiangBarsky {
     }
 
     fn listing(_input: &LineClipInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &LineClipInput) -> Result<LiangBarskyStepper, InputError> {

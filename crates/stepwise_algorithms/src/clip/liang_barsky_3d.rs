@@ -36,15 +36,26 @@ use super::{num, point3_text};
 /// The registry entry.
 pub struct LiangBarsky3d;
 
-const LISTING: Listing = Listing::new(&[
-    "tE = 0;  tL = 1;  D = P1 - P0        -- tE, tL: the script's tmin, tmax",
-    "for each plane (right, left, bottom, top, front, back):  CLIPt(denom = -N.D, num = N.(P0 - PE))",
-    "  denom > 0, PE:  t = num/denom;  if t > tL: reject, stop;  else if t > tE: tE = t",
-    "  denom < 0, PL:  t = num/denom;  if t < tE: reject, stop;  else if t < tL: tL = t",
-    "  denom = 0, parallel:  if num > 0: reject, stop    -- P0 outside the plane",
-    "accept:  if tL < 1:  P1 = P0 + tL D",
-    "         if tE > 0:  P0 = P0 + tE D",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// The whole segment and its direction.
+        Start => "tE = 0;  tL = 1;  D = P1 - P0        -- tE, tL: the script's tmin, tmax",
+        /// The loop over the planes.
+        #[allow(dead_code, reason = "each call is the step of its case")]
+        Planes => "for each plane (right, left, bottom, top, front, back):  CLIPt(denom = -N.D, num = N.(P0 - PE))",
+        /// An entering cut.
+        Enter => "  denom > 0, PE:  t = num/denom;  if t > tL: reject, stop;  else if t > tE: tE = t",
+        /// A leaving cut.
+        Leave => "  denom < 0, PL:  t = num/denom;  if t < tE: reject, stop;  else if t < tL: tL = t",
+        /// A parallel plane.
+        Parallel => "  denom = 0, parallel:  if num > 0: reject, stop    -- P0 outside the plane",
+        /// Move the end to tL.
+        MoveEnd => "accept:  if tL < 1:  P1 = P0 + tL D",
+        /// Move the start to tE.
+        MoveStart => "         if tE > 0:  P0 = P0 + tE D",
+    }
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Next {
@@ -152,7 +163,7 @@ impl Stepper for LiangBarsky3dStepper {
             Next::Start => {
                 self.last = Last::Started;
                 self.next = Next::Plane(0);
-                (0, Milestone::Line)
+                (Line::Start, Milestone::Line)
             }
             Next::Plane(index) => {
                 let plane = self.volume().plane(plane_at(index));
@@ -164,9 +175,9 @@ impl Stepper for LiangBarsky3dStepper {
                 self.calls.push(call);
                 self.last = Last::Called(index);
                 let line = match call.cut {
-                    Cut::Enter => 2,
-                    Cut::Leave => 3,
-                    Cut::Parallel => 4,
+                    Cut::Enter => Line::Enter,
+                    Cut::Leave => Line::Leave,
+                    Cut::Parallel => Line::Parallel,
                 };
                 if call.accept {
                     self.next = if index + 1 < 6 {
@@ -187,7 +198,7 @@ impl Stepper for LiangBarsky3dStepper {
                 }
                 self.last = Last::Leave { computed };
                 self.next = Next::Enter;
-                (5, Milestone::Line)
+                (Line::MoveEnd, Milestone::Line)
             }
             Next::Enter => {
                 let computed = self.t_enter > 0.0;
@@ -202,7 +213,7 @@ impl Stepper for LiangBarsky3dStepper {
                     segment: Some(self.p),
                 });
                 self.next = Next::Done;
-                (6, Milestone::Phase)
+                (Line::MoveStart, Milestone::Phase)
             }
         };
         Some(StepEvent::new(line, milestone))
@@ -454,7 +465,7 @@ impl AlgorithmSpec for LiangBarsky3d {
     }
 
     fn listing(_input: &Line3ClipInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &Line3ClipInput) -> Result<LiangBarsky3dStepper, InputError> {

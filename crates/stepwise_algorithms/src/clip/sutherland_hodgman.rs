@@ -33,20 +33,30 @@ pub struct SutherlandHodgman;
 /// The most clip edges accepted: each is a stage of the run and a column of the table of stages.
 pub const MAX_CLIP_EDGES: usize = 64;
 
-const LISTING: Listing = Listing::new(&[
-    "for each clip edge A -> B:  input = Q (at first the subject);  Q = empty list",
-    "  F = first input vertex;  if z(F) <= 0: append F to Q   -- z(X) = ((X - A) x (B - A)).z",
-    "  for each further input vertex P, with S the vertex before it:",
-    "    S inside, P inside:  append P",
-    "    S inside, P outside:  append I = intersection of SP with the clip line",
-    "    S outside, P outside:  append nothing",
-    "    S outside, P inside:  append I, then P",
-    "  closing edge S -> F:  append I if it crosses   -- script: as any edge, F twice",
-    "clipped polygon = Q",
-]);
-
-/// Line of the first of the four cases; the others follow in [`Case`] order.
-const FIRST_CASE_LINE: u16 = 3;
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// A clip edge's stage begins.
+        Begin => "for each clip edge A -> B:  input = Q (at first the subject);  Q = empty list",
+        /// The first input vertex.
+        First => "  F = first input vertex;  if z(F) <= 0: append F to Q   -- z(X) = ((X - A) x (B - A)).z",
+        /// The loop over the further vertices.
+        #[allow(dead_code, reason = "each pass is the step of its case")]
+        Further => "  for each further input vertex P, with S the vertex before it:",
+        /// Both inside.
+        InIn => "    S inside, P inside:  append P",
+        /// Leaving.
+        InOut => "    S inside, P outside:  append I = intersection of SP with the clip line",
+        /// Both outside.
+        OutOut => "    S outside, P outside:  append nothing",
+        /// Entering.
+        OutIn => "    S outside, P inside:  append I, then P",
+        /// The closing edge.
+        Closing => "  closing edge S -> F:  append I if it crosses   -- script: as any edge, F twice",
+        /// The clipped polygon.
+        Result => "clipped polygon = Q",
+    }
+}
 
 /// What Sutherland-Hodgman writes: the vertices appended to each stage's `Q`, then the end.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -184,14 +194,13 @@ impl Case {
         }
     }
 
-    fn line(self) -> u16 {
-        FIRST_CASE_LINE
-            + match self {
-                Self::InIn => 0,
-                Self::InOut => 1,
-                Self::OutOut => 2,
-                Self::OutIn => 3,
-            }
+    fn line(self) -> Line {
+        match self {
+            Self::InIn => Line::InIn,
+            Self::InOut => Line::InOut,
+            Self::OutOut => Line::OutOut,
+            Self::OutIn => Line::OutIn,
+        }
     }
 }
 
@@ -398,7 +407,7 @@ impl Stepper for SutherlandHodgmanStepper {
                 self.q.clear();
                 self.next = Next::First;
                 self.last = Last::Began;
-                (0, Milestone::Phase)
+                (Line::Begin, Milestone::Phase)
             }
             Next::First => {
                 let first = self.input[0];
@@ -413,7 +422,7 @@ impl Stepper for SutherlandHodgmanStepper {
                     Next::Closing
                 };
                 self.last = Last::First { z };
-                (1, write_level(written))
+                (Line::First, write_level(written))
             }
             Next::Pair(p) => {
                 let before = self.q.len();
@@ -435,13 +444,13 @@ impl Stepper for SutherlandHodgmanStepper {
                 } else {
                     Next::Begin
                 };
-                (7, write_level(self.q.len() > before))
+                (Line::Closing, write_level(self.q.len() > before))
             }
             Next::Finish => {
                 out.push(ShItem::Result { stage: self.stage });
                 self.next = Next::Done;
                 self.last = Last::Finished;
-                (8, Milestone::Phase)
+                (Line::Result, Milestone::Phase)
             }
             Next::Done => return None,
         };
@@ -842,7 +851,7 @@ impl AlgorithmSpec for SutherlandHodgman {
     }
 
     fn listing(_input: &PolygonClipInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &PolygonClipInput) -> Result<SutherlandHodgmanStepper, InputError> {

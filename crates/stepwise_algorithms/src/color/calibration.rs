@@ -241,17 +241,29 @@ fn white_xyz([x, y]: [f64; 2]) -> [f64; 3] {
     [x / y, 1.0, (1.0 - x - y) / y]
 }
 
-const LISTING: Listing = Listing::new(&[
-    "Xw = xw / yw;  Yw = 1;  Zw = (1 - xw - yw) / yw     -- the white with luminance 1",
-    "P = [xR xG xB; yR yG yB; zR zG zB],  z = 1 - x - y  -- the phosphors' chromaticities",
-    "det = det P                                         -- not 0: the primaries span a triangle",
-    "CR = det(P with column R replaced by W) / det       -- Cramer's rule for P C = W",
-    "CG = det(P with column G replaced by W) / det",
-    "CB = det(P with column B replaced by W) / det",
-    "M = P * diag(CR, CG, CB)                            -- RGB to XYZ (2.10)",
-    "M^-1 = adj(M) / det M                               -- XYZ to RGB",
-    "check: M (1, 1, 1) = (Xw, Yw, Zw)",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// The white point's XYZ.
+        White => "Xw = xw / yw;  Yw = 1;  Zw = (1 - xw - yw) / yw     -- the white with luminance 1",
+        /// The phosphors' chromaticity matrix.
+        Primaries => "P = [xR xG xB; yR yG yB; zR zG zB],  z = 1 - x - y  -- the phosphors' chromaticities",
+        /// Its determinant.
+        Det => "det = det P                                         -- not 0: the primaries span a triangle",
+        /// Red's brightness by Cramer's rule.
+        Cr => "CR = det(P with column R replaced by W) / det       -- Cramer's rule for P C = W",
+        /// Green's brightness.
+        Cg => "CG = det(P with column G replaced by W) / det",
+        /// Blue's brightness.
+        Cb => "CB = det(P with column B replaced by W) / det",
+        /// The RGB to XYZ matrix.
+        RgbToXyz => "M = P * diag(CR, CG, CB)                            -- RGB to XYZ (2.10)",
+        /// Its inverse.
+        XyzToRgb => "M^-1 = adj(M) / det M                               -- XYZ to RGB",
+        /// Check that white maps to white.
+        Check => "check: M (1, 1, 1) = (Xw, Yw, Zw)",
+    }
+}
 
 /// What the calibration writes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -372,7 +384,7 @@ pub fn run(input: &CalibrationInput) -> Result<TraceStepper<CalibrationState>, I
     let white = white_xyz(input.white);
     st.white = Some(white);
     rec.line(
-        0,
+        Line::White,
         format!(
             "The white with luminance 1: (Xw, Yw, Zw) = {}.",
             triple(white)
@@ -382,14 +394,14 @@ pub fn run(input: &CalibrationInput) -> Result<TraceStepper<CalibrationState>, I
     let p = chromaticity_matrix(input.primaries.all());
     st.p = Some(p);
     rec.line(
-        1,
+        Line::Primaries,
         "The columns of P are the phosphors' (x, y, z); only their brightness is unknown.",
         &st,
     );
     let det = det3(&p);
     st.det = Some(det);
     rec.line(
-        2,
+        Line::Det,
         format!("det P = {}: the primaries span a triangle.", num(det)),
         &st,
     );
@@ -397,7 +409,7 @@ pub fn run(input: &CalibrationInput) -> Result<TraceStepper<CalibrationState>, I
         st.c[k] = Some(*c);
         let name = ["CR", "CG", "CB"][k];
         rec.line(
-            3 + k as u16,
+            [Line::Cr, Line::Cg, Line::Cb][k],
             format!(
                 "{name} = {}: how bright the {} phosphor must glow for the white.",
                 num(*c),
@@ -408,7 +420,7 @@ pub fn run(input: &CalibrationInput) -> Result<TraceStepper<CalibrationState>, I
     }
     st.m = Some(result.rgb_to_xyz);
     rec.write(
-        6,
+        Line::RgbToXyz,
         Milestone::Write,
         format!(
             "M = P diag(CR, CG, CB); its middle row {} is the luminance of each primary.",
@@ -419,7 +431,7 @@ pub fn run(input: &CalibrationInput) -> Result<TraceStepper<CalibrationState>, I
     );
     st.inverse = Some(result.xyz_to_rgb);
     rec.write(
-        7,
+        Line::XyzToRgb,
         Milestone::Write,
         format!(
             "M^-1 takes XYZ to the monitor's RGB (det M = {}).",
@@ -431,7 +443,7 @@ pub fn run(input: &CalibrationInput) -> Result<TraceStepper<CalibrationState>, I
     let check = apply(&result.rgb_to_xyz, [1.0; 3]);
     st.check = Some(check);
     rec.write(
-        8,
+        Line::Check,
         Milestone::Phase,
         format!(
             "R = G = B = 1 gives {}, the white point: the monitor is calibrated.",
@@ -463,7 +475,7 @@ impl AlgorithmSpec for Calibration {
     }
 
     fn listing(_input: &CalibrationInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &CalibrationInput) -> Result<Self::Stepper, InputError> {

@@ -259,19 +259,34 @@ pub fn chart_color(xy: [f64; 2], xyz_to_rgb: &Matrix3, gamut: GamutHandling) -> 
     })
 }
 
-const LISTING_CLIP: Listing = Listing::new(&[
-    "for each row j:                                  -- y = j / N, N = 10 * resolution",
-    "  for each column i:  (x, y) = (i / N, j / N)    -- the pixel's chromaticity",
-    "    if (x, y) is outside the spectral locus:  skip      -- no light: background",
-    "    (X, Y, Z) = (x / y, 1, (1 - x - y) / y)      -- luminance Y = 1",
-    "    (R, G, B) = M^-1 (X, Y, Z)                   -- the monitor's linear RGB",
-    "    if a component < 0:  set it to 0             -- out of gamut: clip",
-    "    (R, G, B) = (R, G, B) / max(R, G, B)         -- as bright as the monitor can",
-    "    (R', G', B') = sRGB transfer of (R, G, B)    -- display values",
-    "    write the pixel (R', G', B') in 8 bits",
-    "done",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing that clips (`Line::LISTING`); the one that desaturates numbers its
+    /// lines alike.
+    enum Line {
+        /// The row loop.
+        Row => "for each row j:                                  -- y = j / N, N = 10 * resolution",
+        /// The column loop: the pixel's chromaticity.
+        Cell => "  for each column i:  (x, y) = (i / N, j / N)    -- the pixel's chromaticity",
+        /// Skip pixels outside the spectral locus.
+        Inside => "    if (x, y) is outside the spectral locus:  skip      -- no light: background",
+        /// The chromaticity's XYZ.
+        Xyz => "    (X, Y, Z) = (x / y, 1, (1 - x - y) / y)      -- luminance Y = 1",
+        /// The monitor's linear RGB.
+        Rgb => "    (R, G, B) = M^-1 (X, Y, Z)                   -- the monitor's linear RGB",
+        /// Bring the colour into the gamut.
+        Gamut => "    if a component < 0:  set it to 0             -- out of gamut: clip",
+        /// Scale to full brightness.
+        Scale => "    (R, G, B) = (R, G, B) / max(R, G, B)         -- as bright as the monitor can",
+        /// The display values.
+        Transfer => "    (R', G', B') = sRGB transfer of (R, G, B)    -- display values",
+        /// Write the pixel.
+        Write => "    write the pixel (R', G', B') in 8 bits",
+        /// The chart is done.
+        Done => "done",
+    }
+}
 
+/// The listing that desaturates, numbered as `Line`.
 const LISTING_DESATURATE: Listing = Listing::new(&[
     "for each row j:                                  -- y = j / N, N = 10 * resolution",
     "  for each column i:  (x, y) = (i / N, j / N)    -- the pixel's chromaticity",
@@ -552,14 +567,14 @@ impl Stepper for ChartColorsStepper {
                 self.last = Last::Row;
                 self.inside = None;
                 self.color = None;
-                (0, Milestone::Phase)
+                (Line::Row, Milestone::Phase)
             }
             Next::Cell => {
                 self.inside = None;
                 self.color = None;
                 self.next = Next::Inside;
                 self.last = Last::Cell;
-                (1, Milestone::Line)
+                (Line::Cell, Milestone::Line)
             }
             Next::Inside => {
                 let xy = self.xy();
@@ -574,13 +589,13 @@ impl Stepper for ChartColorsStepper {
                 } else {
                     self.advance();
                 }
-                (2, Milestone::Line)
+                (Line::Inside, Milestone::Line)
             }
-            Next::Xyz => self.line(Next::Rgb, Last::Xyz, 3),
-            Next::Rgb => self.line(Next::Gamut, Last::Rgb, 4),
-            Next::Gamut => self.line(Next::Scale, Last::Gamut, 5),
-            Next::Scale => self.line(Next::Transfer, Last::Scale, 6),
-            Next::Transfer => self.line(Next::Write, Last::Transfer, 7),
+            Next::Xyz => self.line(Next::Rgb, Last::Xyz, Line::Xyz),
+            Next::Rgb => self.line(Next::Gamut, Last::Rgb, Line::Rgb),
+            Next::Gamut => self.line(Next::Scale, Last::Gamut, Line::Gamut),
+            Next::Scale => self.line(Next::Transfer, Last::Scale, Line::Scale),
+            Next::Transfer => self.line(Next::Write, Last::Transfer, Line::Transfer),
             Next::Write => {
                 if let Some(color) = self.color {
                     out.push(ChartPixel {
@@ -594,14 +609,14 @@ impl Stepper for ChartColorsStepper {
                 }
                 self.last = Last::Write;
                 self.advance();
-                (8, Milestone::Write)
+                (Line::Write, Milestone::Write)
             }
             Next::Done => {
                 self.next = Next::Finished;
                 self.last = Last::Done;
                 self.inside = None;
                 self.color = None;
-                (9, Milestone::Phase)
+                (Line::Done, Milestone::Phase)
             }
             Next::Finished => return None,
         };
@@ -698,7 +713,7 @@ impl Stepper for ChartColorsStepper {
 }
 
 impl ChartColorsStepper {
-    fn line(&mut self, next: Next, last: Last, line: u16) -> (u16, Milestone) {
+    fn line(&mut self, next: Next, last: Last, line: Line) -> (Line, Milestone) {
         self.next = next;
         self.last = last;
         (line, Milestone::Line)
@@ -726,7 +741,7 @@ impl AlgorithmSpec for ChartColors {
 
     fn listing(input: &ChartColorsInput) -> Listing {
         match input.gamut {
-            GamutHandling::Clip => LISTING_CLIP,
+            GamutHandling::Clip => Line::LISTING,
             GamutHandling::Desaturate => LISTING_DESATURATE,
         }
     }

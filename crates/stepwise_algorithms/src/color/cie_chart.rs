@@ -176,30 +176,59 @@ pub mod presets {
     }
 }
 
-const LISTING: Listing = Listing::new(&[
-    "for λ = 380, 385, ..., 780 nm:  (x, y) of (xbar(λ), ybar(λ), zbar(λ))    -- the spectral locus",
-    "join 380 nm to 780 nm                                         -- the purple line",
-    "for W in A, B, C, D65:  mark the white point W",
-    "for T = 1000 ... 25000 K:  (x, y) of Planck's spectrum at T    -- the Planckian locus",
-    "for each set of primaries:  draw its triangle                 -- the gamuts",
-    "done",
-]);
+stepwise_core::listing! {
+    /// The lines of the chart's listing.
+    enum Line {
+        /// The spectral locus.
+        Locus => "for λ = 380, 385, ..., 780 nm:  (x, y) of (xbar(λ), ybar(λ), zbar(λ))    -- the spectral locus",
+        /// The purple line.
+        Purple => "join 380 nm to 780 nm                                         -- the purple line",
+        /// The white points.
+        Whites => "for W in A, B, C, D65:  mark the white point W",
+        /// The Planckian locus.
+        Planck => "for T = 1000 ... 25000 K:  (x, y) of Planck's spectrum at T    -- the Planckian locus",
+        /// The gamuts.
+        Gamuts => "for each set of primaries:  draw its triangle                 -- the gamuts",
+        /// The chart is done.
+        Done => "done",
+    }
+}
 
-/// The listing when a point is analysed: the chart, then the construction.
-const LISTING_POINT: Listing = Listing::new(&[
-    "for λ = 380, 385, ..., 780 nm:  (x, y) of (xbar(λ), ybar(λ), zbar(λ))    -- the spectral locus",
-    "join 380 nm to 780 nm                                         -- the purple line",
-    "for W in A, B, C, D65:  mark the white point W",
-    "for T = 1000 ... 25000 K:  (x, y) of Planck's spectrum at T    -- the Planckian locus",
-    "for each set of primaries:  draw its triangle                 -- the gamuts",
-    "P = the colour's (x, y);  W = the chosen white point",
-    "d = P - W                                   -- from the white through the colour",
-    "B = W + t d with the largest t > 0 on the boundary   -- where the ray leaves the chart",
-    "if B is on the spectral locus:  λd = B's wavelength       -- the dominant wavelength",
-    "else:  C = where W - t d meets the locus;  λc = C's wavelength   -- complementary",
-    "purity = |P - W| / |B - W|                  -- excitation purity",
-    "done",
-]);
+stepwise_core::listing! {
+    /// The listing when a point is analysed: the chart (its lines numbered as `Line`), then the
+    /// construction.
+    enum PointLine {
+        /// The spectral locus, as `Line::Locus`.
+        #[allow(dead_code, reason = "recorded as the chart's `Line`, numbered alike")]
+        Locus => "for λ = 380, 385, ..., 780 nm:  (x, y) of (xbar(λ), ybar(λ), zbar(λ))    -- the spectral locus",
+        /// The purple line, as `Line::Purple`.
+        #[allow(dead_code, reason = "recorded as the chart's `Line`, numbered alike")]
+        Purple => "join 380 nm to 780 nm                                         -- the purple line",
+        /// The white points, as `Line::Whites`.
+        #[allow(dead_code, reason = "recorded as the chart's `Line`, numbered alike")]
+        Whites => "for W in A, B, C, D65:  mark the white point W",
+        /// The Planckian locus, as `Line::Planck`.
+        #[allow(dead_code, reason = "recorded as the chart's `Line`, numbered alike")]
+        Planck => "for T = 1000 ... 25000 K:  (x, y) of Planck's spectrum at T    -- the Planckian locus",
+        /// The gamuts, as `Line::Gamuts`.
+        #[allow(dead_code, reason = "recorded as the chart's `Line`, numbered alike")]
+        Gamuts => "for each set of primaries:  draw its triangle                 -- the gamuts",
+        /// The colour and the white point.
+        Point => "P = the colour's (x, y);  W = the chosen white point",
+        /// The direction from the white through the colour.
+        Direction => "d = P - W                                   -- from the white through the colour",
+        /// Where the ray leaves the chart.
+        Boundary => "B = W + t d with the largest t > 0 on the boundary   -- where the ray leaves the chart",
+        /// The dominant wavelength.
+        Dominant => "if B is on the spectral locus:  λd = B's wavelength       -- the dominant wavelength",
+        /// Or the complementary wavelength.
+        Complementary => "else:  C = where W - t d meets the locus;  λc = C's wavelength   -- complementary",
+        /// The excitation purity.
+        Purity => "purity = |P - W| / |B - W|                  -- excitation purity",
+        /// The chart and the construction are done.
+        Done => "done",
+    }
+}
 
 /// What the construction writes.
 #[derive(Debug, Clone, PartialEq)]
@@ -521,7 +550,7 @@ pub fn run_with(input: &ChartInput) -> Result<TraceStepper<ChartState>, InputErr
             dominant,
             stage: 0,
         };
-        let mut advance = |rec: &mut Recorder<ChartState>, line: u16, stage: u8, item| {
+        let mut advance = |rec: &mut Recorder<ChartState>, line: PointLine, stage: u8, item| {
             construction.stage = stage;
             st.construction = Some(construction);
             let narration = construction.narration();
@@ -533,17 +562,25 @@ pub fn run_with(input: &ChartInput) -> Result<TraceStepper<ChartState>, InputErr
                 None => rec.line(line, narration, &st),
             }
         };
-        advance(&mut rec, 5, 1, None);
-        advance(&mut rec, 6, 2, None);
-        advance(&mut rec, 7, 3, None);
-        advance(&mut rec, 8, 4, None);
+        advance(&mut rec, PointLine::Point, 1, None);
+        advance(&mut rec, PointLine::Direction, 2, None);
+        advance(&mut rec, PointLine::Boundary, 3, None);
+        advance(&mut rec, PointLine::Dominant, 4, None);
         if dominant.complementary {
-            advance(&mut rec, 9, 5, None);
+            advance(&mut rec, PointLine::Complementary, 5, None);
         }
-        advance(&mut rec, 10, 6, Some(ChartItem::Dominant(dominant)));
-        (11, "The chart and the construction are complete.")
+        advance(
+            &mut rec,
+            PointLine::Purity,
+            6,
+            Some(ChartItem::Dominant(dominant)),
+        );
+        (
+            u16::from(PointLine::Done),
+            "The chart and the construction are complete.",
+        )
     } else {
-        (5, "The chart is complete.")
+        (u16::from(Line::Done), "The chart is complete.")
     };
     rec.write(done_line.0, Milestone::Phase, done_line.1, &st, Vec::new());
     Ok(rec.finish())
@@ -554,7 +591,7 @@ pub fn run() -> TraceStepper<ChartState> {
     let mut rec = chart_steps();
     let st = rec.last_state();
     rec.write(
-        5,
+        Line::Done,
         Milestone::Phase,
         "The chart is complete.",
         &st,
@@ -572,7 +609,7 @@ fn chart_steps() -> Recorder<ChartState> {
     );
     let write = |rec: &mut Recorder<ChartState>,
                  st: &mut ChartState,
-                 line: u16,
+                 line: Line,
                  milestone: Milestone,
                  narration: String,
                  item: ChartItem| {
@@ -589,7 +626,7 @@ fn chart_steps() -> Recorder<ChartState> {
         write(
             &mut rec,
             &mut st,
-            0,
+            Line::Locus,
             Milestone::Write,
             narration,
             ChartItem::Locus(point),
@@ -599,7 +636,7 @@ fn chart_steps() -> Recorder<ChartState> {
     write(
         &mut rec,
         &mut st,
-        1,
+        Line::Purple,
         Milestone::Phase,
         "The purple line joins 380 nm to 780 nm: mixtures of violet and red, no spectral colour."
             .to_owned(),
@@ -619,7 +656,7 @@ fn chart_steps() -> Recorder<ChartState> {
         write(
             &mut rec,
             &mut st,
-            2,
+            Line::Whites,
             Milestone::Write,
             narration,
             ChartItem::White(white),
@@ -635,7 +672,7 @@ fn chart_steps() -> Recorder<ChartState> {
         write(
             &mut rec,
             &mut st,
-            3,
+            Line::Planck,
             Milestone::Write,
             narration,
             ChartItem::Planck(point),
@@ -650,7 +687,7 @@ fn chart_steps() -> Recorder<ChartState> {
         write(
             &mut rec,
             &mut st,
-            4,
+            Line::Gamuts,
             Milestone::Write,
             narration,
             ChartItem::Gamut(k),
@@ -680,9 +717,9 @@ impl AlgorithmSpec for CieChart {
 
     fn listing(input: &ChartInput) -> Listing {
         if input.point.is_some() {
-            LISTING_POINT
+            PointLine::LISTING
         } else {
-            LISTING
+            Line::LISTING
         }
     }
 

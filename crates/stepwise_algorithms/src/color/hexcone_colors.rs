@@ -151,16 +151,27 @@ pub fn hexcone_hs(p: [f64; 2]) -> Option<[f64; 2]> {
     ])
 }
 
-const LISTING: Listing = Listing::new(&[
-    "for each row j:                               -- v = j / R",
-    "  for each column i:  (u, v) = (i, j) / R     -- a point of the slice",
-    "    if (u, v) is outside the hexagon:  skip   -- background",
-    "    k = sector of the direction (u, v);  f = where the ray meets rim edge k;  h = 60 (k + f)",
-    "    s = |(u, v)| / |rim point|                -- 0 on the axis, 1 on the rim",
-    "    (r, g, b) = hsv_to_rgb(h, s, V)           -- the script's conversion",
-    "    write the pixel (r, g, b) in 8 bits       -- display values already",
-    "done",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// The row loop.
+        Row => "for each row j:                               -- v = j / R",
+        /// The column loop: the point of the slice.
+        Cell => "  for each column i:  (u, v) = (i, j) / R     -- a point of the slice",
+        /// Skip points outside the hexagon.
+        Inside => "    if (u, v) is outside the hexagon:  skip   -- background",
+        /// The hue from the direction.
+        Hue => "    k = sector of the direction (u, v);  f = where the ray meets rim edge k;  h = 60 (k + f)",
+        /// The saturation from the distance.
+        Saturation => "    s = |(u, v)| / |rim point|                -- 0 on the axis, 1 on the rim",
+        /// Convert to RGB.
+        Convert => "    (r, g, b) = hsv_to_rgb(h, s, V)           -- the script's conversion",
+        /// Write the pixel.
+        Write => "    write the pixel (r, g, b) in 8 bits       -- display values already",
+        /// The slice is done.
+        Done => "done",
+    }
+}
 
 /// A written pixel.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -271,7 +282,7 @@ impl HexconeColorsStepper {
         }
     }
 
-    fn stage(&mut self, stage: u8, next: Next, line: u16) -> (u16, Milestone) {
+    fn stage(&mut self, stage: u8, next: Next, line: Line) -> (Line, Milestone) {
         if let Some(work) = &mut self.work {
             work.stage = stage;
         }
@@ -362,7 +373,7 @@ impl Stepper for HexconeColorsStepper {
                 self.work = None;
                 self.row_started = true;
                 self.next = Next::Cell;
-                (0, Milestone::Phase)
+                (Line::Row, Milestone::Phase)
             }
             Next::Cell => {
                 self.work = Some(Work {
@@ -376,7 +387,7 @@ impl Stepper for HexconeColorsStepper {
                     rgb: [0.0; 3],
                 });
                 self.next = Next::Inside;
-                (1, Milestone::Line)
+                (Line::Cell, Milestone::Line)
             }
             Next::Inside => {
                 let uv = self.uv([self.i, self.j]);
@@ -398,11 +409,11 @@ impl Stepper for HexconeColorsStepper {
                 } else {
                     self.advance();
                 }
-                (2, Milestone::Line)
+                (Line::Inside, Milestone::Line)
             }
-            Next::Hue => self.stage(3, Next::Saturation, 3),
-            Next::Saturation => self.stage(4, Next::Convert, 4),
-            Next::Convert => self.stage(5, Next::Write, 5),
+            Next::Hue => self.stage(3, Next::Saturation, Line::Hue),
+            Next::Saturation => self.stage(4, Next::Convert, Line::Saturation),
+            Next::Convert => self.stage(5, Next::Write, Line::Convert),
             Next::Write => {
                 if let Some(work) = &mut self.work {
                     work.stage = 6;
@@ -414,13 +425,13 @@ impl Stepper for HexconeColorsStepper {
                     self.written += 1;
                 }
                 self.advance();
-                (6, Milestone::Write)
+                (Line::Write, Milestone::Write)
             }
             Next::Done => {
                 self.work = None;
                 self.done = true;
                 self.next = Next::Finished;
-                (7, Milestone::Phase)
+                (Line::Done, Milestone::Phase)
             }
             Next::Finished => return None,
         };
@@ -562,7 +573,7 @@ impl AlgorithmSpec for HexconeColors {
     }
 
     fn listing(_input: &HexconeColorsInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &HexconeColorsInput) -> Result<Self::Stepper, InputError> {

@@ -80,25 +80,46 @@ impl HsvInput {
     }
 }
 
-const LISTING: Listing = Listing::new(&[
-    "if s == 0:                            -- achromatic",
-    "  if h == -1:  r = g = b = v          -- a grey",
-    "  else:  error                        -- refused with the input",
-    "else:                                 -- chromatic",
-    "  if h == 360:  h = 0",
-    "  h = h / 60                          -- in sixths of a turn",
-    "  i = floor(h);  f = h - i            -- the sector and how far into it",
-    "  m = v * (1 - s)",
-    "  n = v * (1 - s * f)",
-    "  k = v * (1 - s * (1 - f))",
-    "  if i == 0:  (r, g, b) = (v, k, m)",
-    "  if i == 1:  (r, g, b) = (n, v, m)",
-    "  if i == 2:  (r, g, b) = (m, v, k)",
-    "  if i == 3:  (r, g, b) = (m, n, v)",
-    "  if i == 4:  (r, g, b) = (k, m, v)",
-    "  if i == 5:  (r, g, b) = (v, m, n)",
-    "return (r, g, b)",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// The achromatic test.
+        Achromatic => "if s == 0:                            -- achromatic",
+        /// A grey.
+        Grey => "  if h == -1:  r = g = b = v          -- a grey",
+        /// Otherwise an error, refused with the input.
+        #[allow(dead_code, reason = "the input check refuses the colour before the run")]
+        Error => "  else:  error                        -- refused with the input",
+        /// The chromatic branch.
+        Chromatic => "else:                                 -- chromatic",
+        /// A hue of 360 is 0.
+        Wrap => "  if h == 360:  h = 0",
+        /// The hue in sixths of a turn.
+        Sixths => "  h = h / 60                          -- in sixths of a turn",
+        /// The sector and the fraction into it.
+        Sector => "  i = floor(h);  f = h - i            -- the sector and how far into it",
+        /// The smallest component.
+        M => "  m = v * (1 - s)",
+        /// The falling component.
+        N => "  n = v * (1 - s * f)",
+        /// The rising component.
+        K => "  k = v * (1 - s * (1 - f))",
+        /// Sector 0's arrangement.
+        Sector0 => "  if i == 0:  (r, g, b) = (v, k, m)",
+        /// Sector 1's arrangement.
+        Sector1 => "  if i == 1:  (r, g, b) = (n, v, m)",
+        /// Sector 2's arrangement.
+        Sector2 => "  if i == 2:  (r, g, b) = (m, v, k)",
+        /// Sector 3's arrangement.
+        Sector3 => "  if i == 3:  (r, g, b) = (m, n, v)",
+        /// Sector 4's arrangement.
+        Sector4 => "  if i == 4:  (r, g, b) = (k, m, v)",
+        /// Sector 5's arrangement.
+        Sector5 => "  if i == 5:  (r, g, b) = (v, m, n)",
+        /// Return the colour.
+        Return => "return (r, g, b)",
+    }
+}
 
 /// The values known after a line.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -192,51 +213,55 @@ pub fn run(hsv: [f64; 3]) -> TraceStepper<RgbState> {
     };
     let mut rec = Recorder::new(format!("Convert hsv {} to RGB.", triple(hsv)), &st);
     if s == 0.0 {
-        rec.line(0, "s == 0: the colour is achromatic.", &st);
+        rec.line(Line::Achromatic, "s == 0: the colour is achromatic.", &st);
         st.rgb = Some([v; 3]);
         rec.line(
-            1,
+            Line::Grey,
             format!("h == -1: a grey, r = g = b = v = {}.", num(v)),
             &st,
         );
     } else {
-        rec.line(0, format!("s = {} is not 0.", num(s)), &st);
-        rec.line(3, "The colour is chromatic.", &st);
+        rec.line(Line::Achromatic, format!("s = {} is not 0.", num(s)), &st);
+        rec.line(Line::Chromatic, "The colour is chromatic.", &st);
         if st.h == 360.0 {
             st.h = 0.0;
-            rec.line(4, "h == 360 is the same hue as 0: h = 0.", &st);
+            rec.line(Line::Wrap, "h == 360 is the same hue as 0: h = 0.", &st);
         } else {
-            rec.line(4, format!("h = {} is not 360.", num(st.h)), &st);
+            rec.line(Line::Wrap, format!("h = {} is not 360.", num(st.h)), &st);
         }
         st.h /= 60.0;
-        rec.line(5, format!("h / 60 = {} sixths of a turn.", num(st.h)), &st);
+        rec.line(
+            Line::Sixths,
+            format!("h / 60 = {} sixths of a turn.", num(st.h)),
+            &st,
+        );
         let i = st.h.floor();
         let f = st.h - i;
         st.i = Some(i as i64);
         st.f = Some(f);
         rec.line(
-            6,
+            Line::Sector,
             format!("Sector i = {}, a fraction f = {} into it.", num(i), num(f)),
             &st,
         );
         let m = v * (1.0 - s);
         st.m = Some(m);
         rec.line(
-            7,
+            Line::M,
             format!("m = v (1 - s) = {}: the smallest component.", num(m)),
             &st,
         );
         let n = v * (1.0 - s * f);
         st.n = Some(n);
         rec.line(
-            8,
+            Line::N,
             format!("n = v (1 - s f) = {}: falling through the sector.", num(n)),
             &st,
         );
         let k = v * (1.0 - s * (1.0 - f));
         st.k = Some(k);
         rec.line(
-            9,
+            Line::K,
             format!(
                 "k = v (1 - s (1 - f)) = {}: rising through the sector.",
                 num(k)
@@ -260,7 +285,14 @@ pub fn run(hsv: [f64; 3]) -> TraceStepper<RgbState> {
             "magenta to red",
         ];
         for (sector, rgb) in arrangements.iter().enumerate() {
-            let line = 10 + sector as u16;
+            let line = [
+                Line::Sector0,
+                Line::Sector1,
+                Line::Sector2,
+                Line::Sector3,
+                Line::Sector4,
+                Line::Sector5,
+            ][sector];
             if st.i == Some(sector as i64) {
                 st.rgb = Some(*rgb);
                 rec.line(
@@ -280,7 +312,7 @@ pub fn run(hsv: [f64; 3]) -> TraceStepper<RgbState> {
     st.returned = true;
     let rgb = st.rgb.unwrap_or([0.0; 3]);
     rec.write(
-        16,
+        Line::Return,
         Milestone::Phase,
         format!("rgb = {}.", triple(rgb)),
         &st,
@@ -307,7 +339,7 @@ impl AlgorithmSpec for HsvToRgb {
     }
 
     fn listing(_input: &HsvInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &HsvInput) -> Result<Self::Stepper, InputError> {

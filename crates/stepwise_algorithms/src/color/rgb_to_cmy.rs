@@ -17,12 +17,19 @@ use super::{RGB_CORNERS, RgbInput, maybe, num, presets, rgb_cube, triple};
 /// The registry entry.
 pub struct RgbToCmy;
 
-const LISTING: Listing = Listing::new(&[
-    "C = 1 - R                             -- cyan: the red that is missing",
-    "M = 1 - G                             -- magenta: the missing green",
-    "Y = 1 - B                             -- yellow: the missing blue",
-    "return (C, M, Y)",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// Cyan from red.
+        Cyan => "C = 1 - R                             -- cyan: the red that is missing",
+        /// Magenta from green.
+        Magenta => "M = 1 - G                             -- magenta: the missing green",
+        /// Yellow from blue.
+        Yellow => "Y = 1 - B                             -- yellow: the missing blue",
+        /// Return the colour.
+        Return => "return (C, M, Y)",
+    }
+}
 
 /// The values known after a line.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -95,7 +102,7 @@ pub fn run(rgb: [f64; 3]) -> TraceStepper<CmyState> {
         let value = 1.0 - rgb[k];
         st.cmy[k] = Some(value);
         rec.line(
-            k as u16,
+            [Line::Cyan, Line::Magenta, Line::Yellow][k],
             format!(
                 "{name} = 1 - {from} = {}: that much {colour} ink filters out {}.",
                 num(value),
@@ -107,7 +114,7 @@ pub fn run(rgb: [f64; 3]) -> TraceStepper<CmyState> {
     st.returned = true;
     let cmy = rgb_to_cmy(rgb);
     rec.write(
-        3,
+        Line::Return,
         Milestone::Phase,
         format!("cmy = {}.", triple(cmy)),
         &st,
@@ -136,7 +143,7 @@ impl AlgorithmSpec for RgbToCmy {
     }
 
     fn listing(_input: &RgbInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &RgbInput) -> Result<Self::Stepper, InputError> {

@@ -19,25 +19,45 @@ use super::{RgbInput, hex_slice, hexcone, hexcone_point, maybe, num, presets, tr
 /// The registry entry.
 pub struct RgbToHsv;
 
-const LISTING: Listing = Listing::new(&[
-    "v = max(r, g, b)                      -- the value",
-    "temp = min(r, g, b)",
-    "if v == 0:",
-    "  s = 0                               -- black",
-    "else:  s = (v - temp) / v             -- the saturation",
-    "if s == 0:",
-    "  h = -1                              -- grey: the hue is undefined",
-    "else:",
-    "  cr = (v - r) / (v - temp)           -- how far each component lies below the maximum",
-    "  cg = (v - g) / (v - temp)",
-    "  cb = (v - b) / (v - temp)",
-    "  if r == v:  h = cb - cg             -- between yellow and magenta",
-    "  if g == v:  h = 2 + cr - cb         -- between cyan and yellow",
-    "  if b == v:  h = 4 + cg - cr         -- between magenta and cyan",
-    "  h = 60 * h                          -- to degrees",
-    "  if h < 0:  h = h + 360",
-    "return (h, s, v)",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// The value.
+        Value => "v = max(r, g, b)                      -- the value",
+        /// The smallest component.
+        Min => "temp = min(r, g, b)",
+        /// The black test.
+        Black => "if v == 0:",
+        /// Black has no saturation.
+        BlackSaturation => "  s = 0                               -- black",
+        /// The saturation.
+        Saturation => "else:  s = (v - temp) / v             -- the saturation",
+        /// The grey test.
+        Grey => "if s == 0:",
+        /// A grey has no hue.
+        NoHue => "  h = -1                              -- grey: the hue is undefined",
+        /// The chromatic branch.
+        Hue => "else:",
+        /// How far red lies below the maximum.
+        Cr => "  cr = (v - r) / (v - temp)           -- how far each component lies below the maximum",
+        /// How far green lies below the maximum.
+        Cg => "  cg = (v - g) / (v - temp)",
+        /// How far blue lies below the maximum.
+        Cb => "  cb = (v - b) / (v - temp)",
+        /// The hue when red is the maximum.
+        RedMax => "  if r == v:  h = cb - cg             -- between yellow and magenta",
+        /// The hue when green is the maximum.
+        GreenMax => "  if g == v:  h = 2 + cr - cb         -- between cyan and yellow",
+        /// The hue when blue is the maximum.
+        BlueMax => "  if b == v:  h = 4 + cg - cr         -- between magenta and cyan",
+        /// The hue in degrees.
+        Degrees => "  h = 60 * h                          -- to degrees",
+        /// A negative hue turns once around.
+        Wrap => "  if h < 0:  h = h + 360",
+        /// Return the colour.
+        Return => "return (h, s, v)",
+    }
+}
 
 /// The values known after a line.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -119,19 +139,19 @@ pub fn run(rgb: [f64; 3]) -> TraceStepper<HsvState> {
     let v = r.max(g).max(b);
     st.v = Some(v);
     rec.line(
-        0,
+        Line::Value,
         format!("The value is the largest component: v = {}.", num(v)),
         &st,
     );
     let temp = r.min(g).min(b);
     st.temp = Some(temp);
     rec.line(
-        1,
+        Line::Min,
         format!("The smallest component: temp = {}.", num(temp)),
         &st,
     );
     rec.line(
-        2,
+        Line::Black,
         if v == 0.0 {
             "v == 0: the colour is black.".to_owned()
         } else {
@@ -141,13 +161,17 @@ pub fn run(rgb: [f64; 3]) -> TraceStepper<HsvState> {
     );
     let s = if v == 0.0 {
         st.s = Some(0.0);
-        rec.line(3, "Black has no saturation: s = 0.", &st);
+        rec.line(
+            Line::BlackSaturation,
+            "Black has no saturation: s = 0.",
+            &st,
+        );
         0.0
     } else {
         let s = (v - temp) / v;
         st.s = Some(s);
         rec.line(
-            4,
+            Line::Saturation,
             format!(
                 "s = (v - temp) / v = ({} - {}) / {} = {}.",
                 num(v),
@@ -160,17 +184,17 @@ pub fn run(rgb: [f64; 3]) -> TraceStepper<HsvState> {
         s
     };
     let h = if s == 0.0 {
-        rec.line(5, "s == 0: all three components are equal.", &st);
+        rec.line(Line::Grey, "s == 0: all three components are equal.", &st);
         st.h = Some(-1.0);
-        rec.line(6, "A grey has no hue: h = -1 (undefined).", &st);
+        rec.line(Line::NoHue, "A grey has no hue: h = -1 (undefined).", &st);
         -1.0
     } else {
         rec.line(
-            5,
+            Line::Grey,
             format!("s = {} is not 0, so the colour has a hue.", num(s)),
             &st,
         );
-        rec.line(7, "Compute the hue.", &st);
+        rec.line(Line::Hue, "Compute the hue.", &st);
         let spread = v - temp;
         let names = ["cr", "cg", "cb"];
         let mut c = [0.0; 3];
@@ -178,7 +202,7 @@ pub fn run(rgb: [f64; 3]) -> TraceStepper<HsvState> {
             c[k] = (v - component) / spread;
             st.c[k] = Some(c[k]);
             rec.line(
-                8 + k as u16,
+                [Line::Cr, Line::Cg, Line::Cb][k],
                 format!(
                     "{} = (v - {}) / (v - temp) = {}: how far {} lies below the maximum.",
                     names[k],
@@ -194,40 +218,56 @@ pub fn run(rgb: [f64; 3]) -> TraceStepper<HsvState> {
         // formulas give the same hue (see the tests), so the last one that applies stands.
         let mut h = f64::NAN;
         let tests = [
-            (r == v, cb - cg, "r == v: h = cb - cg", "red"),
-            (g == v, 2.0 + cr - cb, "g == v: h = 2 + cr - cb", "green"),
-            (b == v, 4.0 + cg - cr, "b == v: h = 4 + cg - cr", "blue"),
+            (Line::RedMax, r == v, cb - cg, "r == v: h = cb - cg", "red"),
+            (
+                Line::GreenMax,
+                g == v,
+                2.0 + cr - cb,
+                "g == v: h = 2 + cr - cb",
+                "green",
+            ),
+            (
+                Line::BlueMax,
+                b == v,
+                4.0 + cg - cr,
+                "b == v: h = 4 + cg - cr",
+                "blue",
+            ),
         ];
-        for (k, (holds, value, text, name)) in tests.into_iter().enumerate() {
+        for (line, holds, value, text, name) in tests {
             if holds {
                 h = value;
                 st.h = Some(h);
                 rec.line(
-                    11 + k as u16,
+                    line,
                     format!("{text} = {} (sixths of a turn from red).", num(h)),
                     &st,
                 );
             } else {
-                rec.line(11 + k as u16, format!("{name} is not the maximum."), &st);
+                rec.line(line, format!("{name} is not the maximum."), &st);
             }
         }
         h *= 60.0;
         st.h = Some(h);
         st.degrees = true;
-        rec.line(14, format!("In degrees: h = {}.", num(h)), &st);
+        rec.line(Line::Degrees, format!("In degrees: h = {}.", num(h)), &st);
         if h < 0.0 {
             h += 360.0;
             st.h = Some(h);
-            rec.line(15, format!("h < 0, so add 360: h = {}.", num(h)), &st);
+            rec.line(
+                Line::Wrap,
+                format!("h < 0, so add 360: h = {}.", num(h)),
+                &st,
+            );
         } else {
-            rec.line(15, "h >= 0: nothing to add.", &st);
+            rec.line(Line::Wrap, "h >= 0: nothing to add.", &st);
         }
         h
     };
     let hsv = [h, s, v];
     st.hsv = Some(hsv);
     rec.write(
-        16,
+        Line::Return,
         Milestone::Phase,
         format!(
             "hsv = {}{}.",
@@ -262,7 +302,7 @@ impl AlgorithmSpec for RgbToHsv {
     }
 
     fn listing(_input: &RgbInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &RgbInput) -> Result<Self::Stepper, InputError> {

@@ -27,12 +27,19 @@ pub const YIQ_MATRIX: [[f64; 3]; 3] = [
     [0.212, -0.523, 0.311],
 ];
 
-const LISTING: Listing = Listing::new(&[
-    "Y = 0.299 R + 0.587 G + 0.114 B       -- luminance",
-    "I = 0.596 R - 0.275 G - 0.321 B       -- in-phase: orange to cyan",
-    "Q = 0.212 R - 0.523 G + 0.311 B       -- quadrature: green to magenta",
-    "return (Y, I, Q)",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// The luminance Y.
+        Luminance => "Y = 0.299 R + 0.587 G + 0.114 B       -- luminance",
+        /// The in-phase signal I.
+        InPhase => "I = 0.596 R - 0.275 G - 0.321 B       -- in-phase: orange to cyan",
+        /// The quadrature signal Q.
+        Quadrature => "Q = 0.212 R - 0.523 G + 0.311 B       -- quadrature: green to magenta",
+        /// Return the colour.
+        Return => "return (Y, I, Q)",
+    }
+}
 
 /// The values known after a line.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -148,14 +155,14 @@ pub fn run(rgb: [f64; 3]) -> TraceStepper<YiqState> {
             terms.push_str(&num(component));
         }
         rec.line(
-            k as u16,
+            [Line::Luminance, Line::InPhase, Line::Quadrature][k],
             format!("{name} = {terms} = {}: {}.", num(yiq[k]), meanings[k]),
             &st,
         );
     }
     st.returned = true;
     rec.write(
-        3,
+        Line::Return,
         Milestone::Phase,
         format!("yiq = {}.", triple(yiq)),
         &st,
@@ -186,7 +193,7 @@ impl AlgorithmSpec for RgbToYiq {
     }
 
     fn listing(_input: &RgbInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &RgbInput) -> Result<Self::Stepper, InputError> {

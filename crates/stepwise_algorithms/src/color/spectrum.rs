@@ -321,14 +321,24 @@ fn bands(first: u32, last: u32) -> Vec<(u32, u32)> {
     bands
 }
 
-const LISTING: Listing = Listing::new(&[
-    "Φe(λ) = the source's spectral power          -- a black body: Planck (2.5) at T",
-    "for each 10 nm band:  S += Σ Φe(λ) V(λ) Δλ;  Φ = K S   -- Δλ = 1 nm; K = 683 lm/W (2.1)",
-    "for each 10 nm band:  X += Σ Φe xbar Δλ;  Y += Σ Φe ybar Δλ;  Z += Σ Φe zbar Δλ   -- (2.7)",
-    "x = X / (X + Y + Z);  y = Y / (X + Y + Z)      -- the chromaticity (2.8)",
-    "done",
-]);
+stepwise_core::listing! {
+    /// The lines of the photopic listing (`Line::LISTING`); the scotopic one numbers its lines
+    /// alike.
+    enum Line {
+        /// The source's spectral power.
+        Source => "Φe(λ) = the source's spectral power          -- a black body: Planck (2.5) at T",
+        /// A band's share of the luminous flux.
+        Flux => "for each 10 nm band:  S += Σ Φe(λ) V(λ) Δλ;  Φ = K S   -- Δλ = 1 nm; K = 683 lm/W (2.1)",
+        /// A band's share of X, Y, Z.
+        Xyz => "for each 10 nm band:  X += Σ Φe xbar Δλ;  Y += Σ Φe ybar Δλ;  Z += Σ Φe zbar Δλ   -- (2.7)",
+        /// The chromaticity.
+        Chromaticity => "x = X / (X + Y + Z);  y = Y / (X + Y + Z)      -- the chromaticity (2.8)",
+        /// The run is done.
+        Done => "done",
+    }
+}
 
+/// The scotopic listing, numbered as `Line`.
 const LISTING_SCOTOPIC: Listing = Listing::new(&[
     "Φe(λ) = the source's spectral power          -- a black body: Planck (2.5) at T",
     "for each 10 nm band:  S += Σ Φe(λ) V'(λ) Δλ;  Φ = K' S   -- Δλ = 1 nm; K' = 1700 lm/W",
@@ -667,7 +677,7 @@ impl Snapshot for SpectrumState {
     }
 }
 
-/// The flux's steps, one per band (line 1).
+/// The flux's steps, one per band (`Line::Flux`).
 fn flux_steps(rec: &mut Recorder<SpectrumState>, st: &mut SpectrumState) {
     let (source, vision) = (st.source, st.vision);
     let k = vision.k();
@@ -697,19 +707,19 @@ fn flux_steps(rec: &mut Recorder<SpectrumState>, st: &mut SpectrumState) {
         );
         if index + 1 == flux_bands.len() {
             rec.write(
-                1,
+                Line::Flux,
                 Milestone::Write,
                 format!("{narration} That is the luminous flux."),
                 &*st,
                 vec![SpectrumItem::Flux(k * sum)],
             );
         } else {
-            rec.line(1, narration, &*st);
+            rec.line(Line::Flux, narration, &*st);
         }
     }
 }
 
-/// The steps of X, Y, Z, one per band (line 2); returns X, Y, Z.
+/// The steps of X, Y, Z, one per band (`Line::Xyz`); returns X, Y, Z.
 fn xyz_steps(rec: &mut Recorder<SpectrumState>, st: &mut SpectrumState) -> [f64; 3] {
     let (source, vision) = (st.source, st.vision);
     let xyz_bands = bands(CMF_FIRST_NM, CMF_LAST_NM);
@@ -754,14 +764,14 @@ fn xyz_steps(rec: &mut Recorder<SpectrumState>, st: &mut SpectrumState) -> [f64;
                 String::new()
             };
             rec.write(
-                2,
+                Line::Xyz,
                 Milestone::Write,
                 format!("{narration}{check}"),
                 &*st,
                 vec![SpectrumItem::Xyz(xyz)],
             );
         } else {
-            rec.line(2, narration, &*st);
+            rec.line(Line::Xyz, narration, &*st);
         }
     }
 
@@ -790,7 +800,11 @@ pub fn run(input: &SpectrumInput) -> Result<TraceStepper<SpectrumState>, InputEr
         &st,
     );
     st.phase = Phase::Source;
-    rec.line(0, format!("Φe(λ) is {}.", source.describe()), &st);
+    rec.line(
+        Line::Source,
+        format!("Φe(λ) is {}.", source.describe()),
+        &st,
+    );
     flux_steps(&mut rec, &mut st);
     let xyz = xyz_steps(&mut rec, &mut st);
     let xy = data::chromaticity(xyz).unwrap_or([f64::NAN; 2]);
@@ -805,14 +819,14 @@ pub fn run(input: &SpectrumInput) -> Result<TraceStepper<SpectrumState>, InputEr
         String::new()
     };
     rec.write(
-        3,
+        Line::Chromaticity,
         Milestone::Write,
         format!("(x, y) = {}{where_}.", pair(xy)),
         &st,
         vec![SpectrumItem::Xy(xy)],
     );
     rec.write(
-        4,
+        Line::Done,
         Milestone::Phase,
         "The flux and the colour are computed.",
         &st,
@@ -846,7 +860,7 @@ impl AlgorithmSpec for Spectrum {
 
     fn listing(input: &SpectrumInput) -> Listing {
         match input.vision {
-            Vision::Photopic => LISTING,
+            Vision::Photopic => Line::LISTING,
             Vision::Scotopic => LISTING_SCOTOPIC,
         }
     }

@@ -107,21 +107,21 @@ impl<S: Snapshot> Recorder<S> {
         }
     }
 
-    /// Records that `line` ran, leaving `state`.
-    pub(crate) fn line(&mut self, line: u16, narration: impl Into<String>, state: &S) {
-        self.push(line, Milestone::Line, narration, state, Vec::new());
+    /// Records that `line` (a line named by `stepwise_core::listing!`) ran, leaving `state`.
+    pub(crate) fn line(&mut self, line: impl Into<u16>, narration: impl Into<String>, state: &S) {
+        self.push(line.into(), Milestone::Line, narration, state, Vec::new());
     }
 
     /// Records that `line` ran and wrote `items` for good.
     pub(crate) fn write(
         &mut self,
-        line: u16,
+        line: impl Into<u16>,
         milestone: Milestone,
         narration: impl Into<String>,
         state: &S,
         items: Vec<S::Item>,
     ) {
-        self.push(line, milestone, narration, state, items);
+        self.push(line.into(), milestone, narration, state, items);
     }
 
     fn push(

@@ -93,25 +93,50 @@ pub fn spectral_colours() -> Vec<SpectralColour> {
         .collect()
 }
 
-const LISTING: Listing = Listing::new(&[
-    "for λ = 380, 390, ..., 780 nm:  f(λ) = (xbar(λ), ybar(λ), zbar(λ))   -- spectral colours as vectors",
-    "the plane X + Y + Z = 1 through (1, 0, 0), (0, 1, 0), (0, 0, 1)",
-    "for each λ:  (x, y, z) = f / (X + Y + Z)        -- where the ray meets the plane (2.8)",
-    "for each λ:  (x, y, 0)                          -- drop z: the chart (parallel to Z)",
-    "join 380 nm to 780 nm                           -- the purple line",
-    "done",
-]);
+stepwise_core::listing! {
+    /// The lines of the construction's listing.
+    enum Line {
+        /// The spectral colours as vectors.
+        Vectors => "for λ = 380, 390, ..., 780 nm:  f(λ) = (xbar(λ), ybar(λ), zbar(λ))   -- spectral colours as vectors",
+        /// The plane X + Y + Z = 1.
+        Plane => "the plane X + Y + Z = 1 through (1, 0, 0), (0, 1, 0), (0, 0, 1)",
+        /// Where the rays meet the plane.
+        OnPlane => "for each λ:  (x, y, z) = f / (X + Y + Z)        -- where the ray meets the plane (2.8)",
+        /// Their points of the chart.
+        OnChart => "for each λ:  (x, y, 0)                          -- drop z: the chart (parallel to Z)",
+        /// The purple line.
+        Purple => "join 380 nm to 780 nm                           -- the purple line",
+        /// The construction is done.
+        Done => "done",
+    }
+}
 
-const LISTING_POINT: Listing = Listing::new(&[
-    "for λ = 380, 390, ..., 780 nm:  f(λ) = (xbar(λ), ybar(λ), zbar(λ))   -- spectral colours as vectors",
-    "the plane X + Y + Z = 1 through (1, 0, 0), (0, 1, 0), (0, 0, 1)",
-    "for each λ:  (x, y, z) = f / (X + Y + Z)        -- where the ray meets the plane (2.8)",
-    "for each λ:  (x, y, 0)                          -- drop z: the chart (parallel to Z)",
-    "join 380 nm to 780 nm                           -- the purple line",
-    "P = (x, y, 1 - x - y);  the ray t P, t > 0      -- every colour of this chromaticity",
-    "(x, y, 0)                                       -- P's place in the chart",
-    "done",
-]);
+stepwise_core::listing! {
+    /// The listing with a point: the construction (its lines numbered as `Line`), then the point's.
+    enum PointLine {
+        /// The spectral colours as vectors, as `Line::Vectors`.
+        #[allow(dead_code, reason = "recorded as the construction's `Line`, numbered alike")]
+        Vectors => "for λ = 380, 390, ..., 780 nm:  f(λ) = (xbar(λ), ybar(λ), zbar(λ))   -- spectral colours as vectors",
+        /// The plane, as `Line::Plane`.
+        #[allow(dead_code, reason = "recorded as the construction's `Line`, numbered alike")]
+        Plane => "the plane X + Y + Z = 1 through (1, 0, 0), (0, 1, 0), (0, 0, 1)",
+        /// Where the rays meet the plane, as `Line::OnPlane`.
+        #[allow(dead_code, reason = "recorded as the construction's `Line`, numbered alike")]
+        OnPlane => "for each λ:  (x, y, z) = f / (X + Y + Z)        -- where the ray meets the plane (2.8)",
+        /// Their points of the chart, as `Line::OnChart`.
+        #[allow(dead_code, reason = "recorded as the construction's `Line`, numbered alike")]
+        OnChart => "for each λ:  (x, y, 0)                          -- drop z: the chart (parallel to Z)",
+        /// The purple line, as `Line::Purple`.
+        #[allow(dead_code, reason = "recorded as the construction's `Line`, numbered alike")]
+        Purple => "join 380 nm to 780 nm                           -- the purple line",
+        /// The point's ray.
+        Point => "P = (x, y, 1 - x - y);  the ray t P, t > 0      -- every colour of this chromaticity",
+        /// The point's place in the chart.
+        Drop => "(x, y, 0)                                       -- P's place in the chart",
+        /// The construction is done.
+        Done => "done",
+    }
+}
 
 /// What the construction writes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -358,7 +383,7 @@ pub fn run(input: &XyzSpaceInput) -> Result<TraceStepper<PointedState>, InputErr
         st.vectors = k + 1;
         st.current = Some(k);
         rec.write(
-            0,
+            Line::Vectors,
             Milestone::Write,
             format!(
                 "{} nm: f = {}, the colour of light of this one wavelength; its multiples form a \
@@ -373,7 +398,7 @@ pub fn run(input: &XyzSpaceInput) -> Result<TraceStepper<PointedState>, InputErr
     st.plane = true;
     st.current = None;
     rec.write(
-        1,
+        Line::Plane,
         Milestone::Phase,
         "The plane X + Y + Z = 1: it cuts every ray once, and only the direction of a colour \
          (its chromaticity) decides where.",
@@ -385,7 +410,7 @@ pub fn run(input: &XyzSpaceInput) -> Result<TraceStepper<PointedState>, InputErr
         st.current = Some(k);
         let sum = c.xyz[0] + c.xyz[1] + c.xyz[2];
         rec.write(
-            2,
+            Line::OnPlane,
             Milestone::Write,
             format!(
                 "{} nm: X + Y + Z = {}, so the ray meets the plane at {}; x + y + z = 1.",
@@ -401,7 +426,7 @@ pub fn run(input: &XyzSpaceInput) -> Result<TraceStepper<PointedState>, InputErr
         st.on_chart = k + 1;
         st.current = Some(k);
         rec.write(
-            3,
+            Line::OnChart,
             Milestone::Write,
             format!(
                 "{} nm: drop z = {} and keep (x, y) = ({}, {}): a point of the chart's horseshoe.",
@@ -417,7 +442,7 @@ pub fn run(input: &XyzSpaceInput) -> Result<TraceStepper<PointedState>, InputErr
     st.purple = true;
     st.current = None;
     rec.write(
-        4,
+        Line::Purple,
         Milestone::Phase,
         "The purple line joins 380 nm to 780 nm, on the plane and in the chart: mixtures of the \
          spectrum's ends.",
@@ -428,7 +453,7 @@ pub fn run(input: &XyzSpaceInput) -> Result<TraceStepper<PointedState>, InputErr
         let z = 1.0 - x - y;
         st.point_stage = 1;
         rec.write(
-            5,
+            PointLine::Point,
             Milestone::Write,
             format!(
                 "P = ({}, {}, {}) on the plane; every colour t P with t > 0 has this chromaticity, \
@@ -442,7 +467,7 @@ pub fn run(input: &XyzSpaceInput) -> Result<TraceStepper<PointedState>, InputErr
         );
         st.point_stage = 2;
         rec.line(
-            6,
+            PointLine::Drop,
             format!(
                 "Dropping z = {} puts P at ({}, {}) in the chart.",
                 num(z),
@@ -451,9 +476,9 @@ pub fn run(input: &XyzSpaceInput) -> Result<TraceStepper<PointedState>, InputErr
             ),
             &st.with_point(point),
         );
-        7
+        u16::from(PointLine::Done)
     } else {
-        5
+        u16::from(Line::Done)
     };
     rec.write(
         done_line,
@@ -484,9 +509,9 @@ impl AlgorithmSpec for XyzSpace {
 
     fn listing(input: &XyzSpaceInput) -> Listing {
         if input.point.is_some() {
-            LISTING_POINT
+            PointLine::LISTING
         } else {
-            LISTING
+            Line::LISTING
         }
     }
 

@@ -23,16 +23,27 @@ use super::{CIE_EPSILON, Formula, XyzInput, cie_f, lightness, maybe, num, triple
 /// The registry entry.
 pub struct XyzToLab;
 
-const LECTURE: Listing = Listing::new(&[
-    "fx = (X / Xw)^(1/3)",
-    "fy = (Y / Yw)^(1/3)",
-    "fz = (Z / Zw)^(1/3)",
-    "L* = 25 * (100 * Y / Yw)^(1/3) - 16   -- the script's lightness",
-    "a* = 500 * (fx - fy)                  -- green (-) to red (+)",
-    "b* = 200 * (fy - fz)                  -- blue (-) to yellow (+)",
-    "return (L*, a*, b*)",
-]);
+stepwise_core::listing! {
+    /// The lines of the lecture's listing (`Line::LISTING`); CIE 1976's numbers its lines alike.
+    enum Line {
+        /// The function of X.
+        Fx => "fx = (X / Xw)^(1/3)",
+        /// The function of Y.
+        Fy => "fy = (Y / Yw)^(1/3)",
+        /// The function of Z.
+        Fz => "fz = (Z / Zw)^(1/3)",
+        /// The lightness L*.
+        Lightness => "L* = 25 * (100 * Y / Yw)^(1/3) - 16   -- the script's lightness",
+        /// a*, green to red.
+        A => "a* = 500 * (fx - fy)                  -- green (-) to red (+)",
+        /// b*, blue to yellow.
+        B => "b* = 200 * (fy - fz)                  -- blue (-) to yellow (+)",
+        /// Return the colour.
+        Return => "return (L*, a*, b*)",
+    }
+}
 
+/// The CIE 1976 listing, numbered as `Line`.
 const CIE1976: Listing = Listing::new(&[
     "fx = f(X / Xw)    -- f(t) = t^(1/3) if t > (6/29)^3, else t / (3 (6/29)^2) + 4/29",
     "fy = f(Y / Yw)",
@@ -134,7 +145,7 @@ pub fn run(xyz: [f64; 3], white: [f64; 3], formula: Formula) -> TraceStepper<Lab
         };
         st.f[k] = Some(value);
         rec.line(
-            k as u16,
+            [Line::Fx, Line::Fy, Line::Fz][k],
             format!(
                 "{name} / {name}w = {}, {how}: {f_name} = {}.",
                 num(t),
@@ -152,12 +163,12 @@ pub fn run(xyz: [f64; 3], white: [f64; 3], formula: Formula) -> TraceStepper<Lab
         }
         _ => "",
     };
-    rec.line(3, format!("L* = {}{note}.", num(l)), &st);
+    rec.line(Line::Lightness, format!("L* = {}{note}.", num(l)), &st);
     let [fx, fy, fz] = st.f.map(|f| f.unwrap_or(0.0));
     let a = 500.0 * (fx - fy);
     st.lab[1] = Some(a);
     rec.line(
-        4,
+        Line::A,
         format!(
             "a* = 500 ({} - {}) = {}: {}.",
             num(fx),
@@ -174,7 +185,7 @@ pub fn run(xyz: [f64; 3], white: [f64; 3], formula: Formula) -> TraceStepper<Lab
     let b = 200.0 * (fy - fz);
     st.lab[2] = Some(b);
     rec.line(
-        5,
+        Line::B,
         format!(
             "b* = 200 ({} - {}) = {}: {}.",
             num(fy),
@@ -191,7 +202,7 @@ pub fn run(xyz: [f64; 3], white: [f64; 3], formula: Formula) -> TraceStepper<Lab
     st.returned = true;
     let lab = [l, a, b];
     rec.write(
-        6,
+        Line::Return,
         Milestone::Phase,
         format!("L*a*b* = {}.", triple(lab)),
         &st,
@@ -217,7 +228,7 @@ impl AlgorithmSpec for XyzToLab {
 
     fn listing(input: &XyzInput) -> Listing {
         match input.formula {
-            Formula::Lecture => LECTURE,
+            Formula::Lecture => Line::LISTING,
             Formula::Cie1976 => CIE1976,
         }
     }

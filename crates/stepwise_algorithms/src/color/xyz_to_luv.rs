@@ -21,18 +21,31 @@ use super::{CIE_EPSILON, Formula, XyzInput, lightness, maybe, num, triple};
 /// The registry entry.
 pub struct XyzToLuv;
 
-const LECTURE: Listing = Listing::new(&[
-    "d = X + 15 Y + 3 Z",
-    "u' = 4 X / d",
-    "v' = 9 Y / d                          -- the script prints 9 X: a misprint",
-    "dw = Xw + 15 Yw + 3 Zw",
-    "u'w = 4 Xw / dw;  v'w = 9 Yw / dw     -- the white point's chromaticity",
-    "L* = 25 * (100 * Y / Yw)^(1/3) - 16   -- the script's lightness",
-    "u* = 13 L* (u' - u'w)",
-    "v* = 13 L* (v' - v'w)",
-    "return (L*, u*, v*)",
-]);
+stepwise_core::listing! {
+    /// The lines of the lecture's listing (`Line::LISTING`); CIE 1976's numbers its lines alike.
+    enum Line {
+        /// The colour's denominator.
+        D => "d = X + 15 Y + 3 Z",
+        /// u'.
+        U => "u' = 4 X / d",
+        /// v'.
+        V => "v' = 9 Y / d                          -- the script prints 9 X: a misprint",
+        /// The white's denominator.
+        Dw => "dw = Xw + 15 Yw + 3 Zw",
+        /// The white point's chromaticity.
+        WhiteUv => "u'w = 4 Xw / dw;  v'w = 9 Yw / dw     -- the white point's chromaticity",
+        /// The lightness L*.
+        Lightness => "L* = 25 * (100 * Y / Yw)^(1/3) - 16   -- the script's lightness",
+        /// u*.
+        UStar => "u* = 13 L* (u' - u'w)",
+        /// v*.
+        VStar => "v* = 13 L* (v' - v'w)",
+        /// Return the colour.
+        Return => "return (L*, u*, v*)",
+    }
+}
 
+/// The CIE 1976 listing, numbered as `Line`.
 const CIE1976: Listing = Listing::new(&[
     "d = X + 15 Y + 3 Z",
     "u' = 4 X / d",
@@ -142,34 +155,38 @@ pub fn run(xyz: [f64; 3], white: [f64; 3], formula: Formula) -> TraceStepper<Luv
     );
     let d = xyz[0] + 15.0 * xyz[1] + 3.0 * xyz[2];
     st.d = Some(d);
-    rec.line(0, format!("d = X + 15 Y + 3 Z = {}.", num(d)), &st);
+    rec.line(Line::D, format!("d = X + 15 Y + 3 Z = {}.", num(d)), &st);
     let dw = white[0] + 15.0 * white[1] + 3.0 * white[2];
     let uv_white = [4.0 * white[0] / dw, 9.0 * white[1] / dw];
     let uv = uv_prime(xyz);
     if let Some([u, v]) = uv {
         st.uv[0] = Some(u);
-        rec.line(1, format!("u' = 4 X / d = {}.", num(u)), &st);
+        rec.line(Line::U, format!("u' = 4 X / d = {}.", num(u)), &st);
         st.uv[1] = Some(v);
         rec.line(
-            2,
+            Line::V,
             format!("v' = 9 Y / d = {} (9 Y, not the script's 9 X).", num(v)),
             &st,
         );
     } else {
         st.uv[0] = Some(uv_white[0]);
         rec.line(
-            1,
+            Line::U,
             "d = 0: black has no chromaticity; take the white's, so that u* = v* = 0.",
             &st,
         );
         st.uv[1] = Some(uv_white[1]);
-        rec.line(2, "Likewise v' = v'w.", &st);
+        rec.line(Line::V, "Likewise v' = v'w.", &st);
     }
     st.dw = Some(dw);
-    rec.line(3, format!("dw = Xw + 15 Yw + 3 Zw = {}.", num(dw)), &st);
+    rec.line(
+        Line::Dw,
+        format!("dw = Xw + 15 Yw + 3 Zw = {}.", num(dw)),
+        &st,
+    );
     st.uv_white = Some(uv_white);
     rec.line(
-        4,
+        Line::WhiteUv,
         format!(
             "The white point's chromaticity: u'w = {}, v'w = {}.",
             num(uv_white[0]),
@@ -187,12 +204,12 @@ pub fn run(xyz: [f64; 3], white: [f64; 3], formula: Formula) -> TraceStepper<Luv
         Formula::Cie1976 if t <= CIE_EPSILON => " (on the straight toe near black)",
         _ => "",
     };
-    rec.line(5, format!("L* = {}{note}.", num(l)), &st);
+    rec.line(Line::Lightness, format!("L* = {}{note}.", num(l)), &st);
     let [u, v] = st.uv.map(|c| c.unwrap_or(0.0));
     let u_star = 13.0 * l * (u - uv_white[0]);
     st.luv[1] = Some(u_star);
     rec.line(
-        6,
+        Line::UStar,
         format!(
             "u* = 13 * {} * ({} - {}) = {}.",
             num(l),
@@ -205,7 +222,7 @@ pub fn run(xyz: [f64; 3], white: [f64; 3], formula: Formula) -> TraceStepper<Luv
     let v_star = 13.0 * l * (v - uv_white[1]);
     st.luv[2] = Some(v_star);
     rec.line(
-        7,
+        Line::VStar,
         format!(
             "v* = 13 * {} * ({} - {}) = {}.",
             num(l),
@@ -218,7 +235,7 @@ pub fn run(xyz: [f64; 3], white: [f64; 3], formula: Formula) -> TraceStepper<Luv
     st.returned = true;
     let luv = [l, u_star, v_star];
     rec.write(
-        8,
+        Line::Return,
         Milestone::Phase,
         format!("L*u*v* = {}.", triple(luv)),
         &st,
@@ -244,7 +261,7 @@ impl AlgorithmSpec for XyzToLuv {
 
     fn listing(input: &XyzInput) -> Listing {
         match input.formula {
-            Formula::Lecture => LECTURE,
+            Formula::Lecture => Line::LISTING,
             Formula::Cie1976 => CIE1976,
         }
     }

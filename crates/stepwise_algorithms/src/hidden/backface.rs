@@ -100,13 +100,22 @@ pub struct Culled {
 /// The largest absolute component of the direction.
 const DIRECTION_BOUND: f64 = 1e6;
 
-const LISTING: Listing = Listing::new(&[
-    "R = projection direction, from the viewer into the scene",
-    "for each face F:  N = outward normal of F (Newell's normal of its vertex order)",
-    "  if N . R < 0:  F is front-facing (its outside turns to the viewer): keep it",
-    "  else:  F is back-facing (N . R > 0) or edge-on (N . R = 0): cull it",
-    "draw only the front faces",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// The projection direction.
+        Direction => "R = projection direction, from the viewer into the scene",
+        /// The face loop: the face's normal.
+        #[allow(dead_code, reason = "each face is the step of its verdict")]
+        Normal => "for each face F:  N = outward normal of F (Newell's normal of its vertex order)",
+        /// Keep a front face.
+        Keep => "  if N . R < 0:  F is front-facing (its outside turns to the viewer): keep it",
+        /// Cull a back or edge-on face.
+        Cull => "  else:  F is back-facing (N . R > 0) or edge-on (N . R = 0): cull it",
+        /// Draw the front faces.
+        Draw => "draw only the front faces",
+    }
+}
 
 /// The face's unit normal and `N . R`, with its verdict.
 fn classify(mesh: &Mesh, face: usize, r: DVec3) -> (DVec3, f64, Facing) {
@@ -187,7 +196,7 @@ impl Stepper for BackfaceStepper {
             Last::Done => return None,
             Last::Nothing => {
                 self.last = Last::Direction;
-                (0, Milestone::Line)
+                (Line::Direction, Milestone::Line)
             }
             _ if self.done < count => {
                 let face = self.done;
@@ -206,13 +215,17 @@ impl Stepper for BackfaceStepper {
                     facing,
                 };
                 (
-                    if facing == Facing::Front { 2 } else { 3 },
+                    if facing == Facing::Front {
+                        Line::Keep
+                    } else {
+                        Line::Cull
+                    },
                     Milestone::Write,
                 )
             }
             _ => {
                 self.last = Last::Done;
-                (4, Milestone::Phase)
+                (Line::Draw, Milestone::Phase)
             }
         };
         Some(StepEvent::new(line, milestone))
@@ -490,7 +503,7 @@ impl AlgorithmSpec for Backface {
     }
 
     fn listing(_input: &BackfaceInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &BackfaceInput) -> Result<BackfaceStepper, InputError> {

@@ -34,15 +34,26 @@ use crate::clip::{draw_outline, num};
 /// The registry entry.
 pub struct ZBuffer;
 
-const LISTING: Listing = Listing::new(&[
-    "zbuffer[x, y] = R = +infinity and frame[x, y] = background, at every pixel",
-    "for each polygon P in input order, with plane A x + B y + C z + D = 0:",
-    "  first covered scanline y, first covered x:  z = (-D - A x - B y) / C      (7.1)",
-    "  next covered scanline, first covered x:  z = zrow - (B/C) dy - (A/C) dx",
-    "    for each covered x of the scanline, z -= A/C from one to the next   (7.2):",
-    "      if z < zbuffer[x, y]:  zbuffer[x, y] = z;  frame[x, y] = P",
-    "every polygon is scan-converted: the frame buffer shows the nearest one per pixel",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// Clear both buffers.
+        Clear => "zbuffer[x, y] = R = +infinity and frame[x, y] = background, at every pixel",
+        /// The next polygon and its plane.
+        Polygon => "for each polygon P in input order, with plane A x + B y + C z + D = 0:",
+        /// The first covered pixel's depth (7.1).
+        FirstRow => "  first covered scanline y, first covered x:  z = (-D - A x - B y) / C      (7.1)",
+        /// The next scanline's first depth.
+        NextRow => "  next covered scanline, first covered x:  z = zrow - (B/C) dy - (A/C) dx",
+        /// The loop along the scanline (7.2).
+        #[allow(dead_code, reason = "each pixel is the step of its depth test")]
+        Span => "    for each covered x of the scanline, z -= A/C from one to the next   (7.2):",
+        /// The depth test and the write.
+        Pixel => "      if z < zbuffer[x, y]:  zbuffer[x, y] = z;  frame[x, y] = P",
+        /// Every polygon is scan-converted.
+        Done => "every polygon is scan-converted: the frame buffer shows the nearest one per pixel",
+    }
+}
 
 /// What the z-buffer writes.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -259,7 +270,7 @@ impl ZBufferStepper {
 impl ZBufferStepper {
     /// Starts the next run of the current polygon; returns the listing line (7.1 or the step
     /// between scanlines).
-    fn row_start(&mut self) -> u16 {
+    fn row_start(&mut self) -> Line {
         let count = self.fixed.polygons.len();
         let first = self.last == Last::Polygon;
         if !first {
@@ -267,7 +278,7 @@ impl ZBufferStepper {
         }
         let Some(run) = self.current_run() else {
             self.next = Self::polygon_or_finish(self.polygon + 1, count);
-            return 3;
+            return Line::NextRow;
         };
         let (a_c, b_c) = self.slopes();
         let line = if first {
@@ -276,7 +287,7 @@ impl ZBufferStepper {
                 .and_then(|plane| plane.depth_at(run.x0 as f64, run.y as f64))
                 .unwrap_or(f64::INFINITY);
             self.last = Last::RowStart { from: None };
-            2
+            Line::FirstRow
         } else {
             let previous = self.current().and_then(|p| p.runs.get(self.run - 1));
             let (dy, dx) = previous.map_or((0, 0), |prev| {
@@ -287,7 +298,7 @@ impl ZBufferStepper {
             self.last = Last::RowStart {
                 from: Some((dy, dx, before)),
             };
-            3
+            Line::NextRow
         };
         self.x = run.x0;
         self.z = self.zrow;
@@ -360,7 +371,7 @@ impl Stepper for ZBufferStepper {
             Next::Init => {
                 self.last = Last::Init;
                 self.next = Self::polygon_or_finish(0, count);
-                (0, Milestone::Phase)
+                (Line::Clear, Milestone::Phase)
             }
             Next::Polygon(index) => {
                 self.polygon = index;
@@ -372,15 +383,15 @@ impl Stepper for ZBufferStepper {
                 } else {
                     Self::polygon_or_finish(index + 1, count)
                 };
-                (1, Milestone::Phase)
+                (Line::Polygon, Milestone::Phase)
             }
             Next::RowStart => (self.row_start(), Milestone::Line),
-            Next::Pixel => (5, self.pixel(out)),
+            Next::Pixel => (Line::Pixel, self.pixel(out)),
             Next::Finish => {
                 out.push(ZBufferItem::Finished);
                 self.last = Last::Finished;
                 self.next = Next::Done;
-                (6, Milestone::Phase)
+                (Line::Done, Milestone::Phase)
             }
         };
         Some(StepEvent::new(line, milestone))
@@ -447,7 +458,7 @@ impl Stepper for ZBufferStepper {
         vec![Table {
             title: "Polygons in input order".to_owned(),
             columns: vec!["polygon", "plane", "A/C", "B/C", "pixels", "status"],
-            rows: cap_rows(rows, fixed.polygons.len()),
+            rows: Table::capped(rows, fixed.polygons.len()),
             highlight: (converting && self.polygon < MAX_ROWS).then_some(self.polygon),
         }]
     }
@@ -683,16 +694,6 @@ fn dash() -> String {
 /// Tables longer than this show their first rows and a count of the rest.
 const MAX_ROWS: usize = 64;
 
-fn cap_rows(mut rows: Vec<Vec<String>>, total: usize) -> Vec<Vec<String>> {
-    if total > rows.len() {
-        let columns = rows.first().map_or(1, Vec::len);
-        let mut last = vec![format!("... {} more", total - rows.len())];
-        last.resize(columns, String::new());
-        rows.push(last);
-    }
-    rows
-}
-
 /// The id buffer the writes leave (the last write to a pixel wins).
 pub fn ids_of(items: &[ZBufferItem], width: usize, height: usize) -> IdBuffer {
     let mut buffer = IdBuffer::new(width, height);
@@ -727,7 +728,7 @@ impl AlgorithmSpec for ZBuffer {
     }
 
     fn listing(_input: &SceneInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &SceneInput) -> Result<ZBufferStepper, InputError> {

@@ -19,13 +19,21 @@ use super::{PolygonInput, SCALE, polygon_scene, presets, vertex_name, world};
 /// The registry entry.
 pub struct Convexity;
 
-const LISTING: Listing = Listing::new(&[
-    "for each vertex P[i]:  cross[i] = (P[i] - P[i-1]) x (P[i+1] - P[i])   -- z of the 3D cross product",
-    "if every cross[i] = 0:  collinear",
-    "else if some cross[i] > 0 and some cross[i] < 0:  concave",
-    "else if the edges turn around more than once:  self-intersecting, concave",
-    "else:  convex",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// A vertex's cross product.
+        Cross => "for each vertex P[i]:  cross[i] = (P[i] - P[i-1]) x (P[i+1] - P[i])   -- z of the 3D cross product",
+        /// The collinear test.
+        Collinear => "if every cross[i] = 0:  collinear",
+        /// The test for turns both ways.
+        Concave => "else if some cross[i] > 0 and some cross[i] < 0:  concave",
+        /// The test for turning around more than once.
+        SelfIntersecting => "else if the edges turn around more than once:  self-intersecting, concave",
+        /// Otherwise convex.
+        Convex => "else:  convex",
+    }
+}
 
 /// The verdict.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -72,10 +80,10 @@ pub struct ConvexityStepper {
     fixed: Rc<Fixed>,
     /// Vertices whose cross product is computed.
     done: usize,
-    /// The test line about to run (1..=4) once every cross product is known.
-    test: u16,
+    /// The test line about to run (`Collinear` to `Convex`) once every cross product is known.
+    test: Line,
     verdict: Option<Kind>,
-    last_line: Option<u16>,
+    last_line: Option<Line>,
 }
 
 impl ConvexityStepper {
@@ -107,7 +115,7 @@ impl ConvexityStepper {
                 turn,
             }),
             done: 0,
-            test: 1,
+            test: Line::Collinear,
             verdict: None,
             last_line: None,
         }
@@ -138,20 +146,24 @@ impl Stepper for ConvexityStepper {
         if self.done < self.n() {
             out.push(Finding::Cross(square_pixels(self.fixed.cross[self.done])));
             self.done += 1;
-            self.last_line = Some(0);
-            return Some(StepEvent::new(0, Milestone::Write));
+            self.last_line = Some(Line::Cross);
+            return Some(StepEvent::new(Line::Cross, Milestone::Write));
         }
         let cross = &self.fixed.cross;
         let line = self.test;
         let decided = match line {
-            1 => cross.iter().all(|z| *z == 0).then_some(Kind::Collinear),
-            2 => (cross.iter().any(|z| *z > 0) && cross.iter().any(|z| *z < 0))
+            Line::Collinear => cross.iter().all(|z| *z == 0).then_some(Kind::Collinear),
+            Line::Concave => (cross.iter().any(|z| *z > 0) && cross.iter().any(|z| *z < 0))
                 .then_some(Kind::Concave),
-            3 => (self.windings() > 1.5).then_some(Kind::Concave),
+            Line::SelfIntersecting => (self.windings() > 1.5).then_some(Kind::Concave),
             _ => Some(Kind::Convex),
         };
         self.last_line = Some(line);
-        self.test += 1;
+        self.test = match line {
+            Line::Cross | Line::Collinear => Line::Concave,
+            Line::Concave => Line::SelfIntersecting,
+            Line::SelfIntersecting | Line::Convex => Line::Convex,
+        };
         if let Some(kind) = decided {
             self.verdict = Some(kind);
             out.push(Finding::Verdict(kind));
@@ -163,7 +175,7 @@ impl Stepper for ConvexityStepper {
     fn info(&self) -> StepInfo {
         let narration = match (self.last_line, self.verdict) {
             (None, _) => format!("Ready: {} vertices.", self.n()),
-            (Some(0), _) => {
+            (Some(Line::Cross), _) => {
                 let i = self.done - 1;
                 let z = square_pixels(self.fixed.cross[i]);
                 let turn = if z > 0.0 {
@@ -180,16 +192,16 @@ impl Stepper for ConvexityStepper {
                 )
             }
             (Some(line), Some(kind)) => match line {
-                3 => format!(
+                Line::SelfIntersecting => format!(
                     "The edges turn around {:.0} times: self-intersecting, so {}.",
                     self.windings(),
                     kind.name()
                 ),
-                2 => "Cross products of both signs: concave.".to_owned(),
+                Line::Concave => "Cross products of both signs: concave.".to_owned(),
                 _ => format!("The polygon is {}.", kind.name()),
             },
-            (Some(1), None) => "Not every cross product is zero.".to_owned(),
-            (Some(2), None) => "All non-zero cross products have one sign.".to_owned(),
+            (Some(Line::Collinear), None) => "Not every cross product is zero.".to_owned(),
+            (Some(Line::Concave), None) => "All non-zero cross products have one sign.".to_owned(),
             (Some(_), None) => "The edges turn around once.".to_owned(),
         };
         let positive = self.fixed.cross[..self.done]
@@ -220,7 +232,7 @@ impl Stepper for ConvexityStepper {
             let at = world(*vertex) + stepwise_core::DVec2::new(0.0, -0.6);
             scene.text(at, text, Anchor::Center, role);
         }
-        if self.last_line == Some(0) && self.done > 0 {
+        if self.last_line == Some(Line::Cross) && self.done > 0 {
             let count = polygon.len();
             let index = self.done - 1;
             let before = world(polygon[(index + count - 1) % count]);
@@ -258,7 +270,7 @@ impl AlgorithmSpec for Convexity {
     }
 
     fn listing(_input: &PolygonInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &PolygonInput) -> Result<ConvexityStepper, InputError> {

@@ -16,14 +16,23 @@ use crate::raster::{LineInput, Pixel, at, grid_scene, pixel, pixels_output};
 /// The registry entry.
 pub struct LeftEdgeScan;
 
-const LISTING: Listing = Listing::new(&[
-    "x = xmin;  num = xmax - xmin;  denom = ymax - ymin;  inc = denom",
-    "for y = ymin to ymax:",
-    "  write pixel (x, y)",
-    "  inc += num",
-    "  while inc > denom:  x += 1;  inc -= denom     -- overflow: round up",
-    "  while inc <= 0:  x -= 1;  inc += denom        -- an edge leaning left",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// Start at the lower end with the counter.
+        Init => "x = xmin;  num = xmax - xmin;  denom = ymax - ymin;  inc = denom",
+        /// The scanline loop.
+        Loop => "for y = ymin to ymax:",
+        /// Write the pixel.
+        Write => "  write pixel (x, y)",
+        /// Add the run to the counter.
+        Add => "  inc += num",
+        /// Overflow: step x right.
+        Carry => "  while inc > denom:  x += 1;  inc -= denom     -- overflow: round up",
+        /// Underflow: step x left.
+        Borrow => "  while inc <= 0:  x -= 1;  inc += denom        -- an edge leaning left",
+    }
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Next {
@@ -46,7 +55,8 @@ pub struct LeftEdgeStepper {
     denom: i64,
     inc: i64,
     next: Next,
-    last: Option<(u16, i64)>,
+    /// The line last executed and how far x moved (for the loop test: whether it went on).
+    last: Option<(Line, i64)>,
 }
 
 impl LeftEdgeStepper {
@@ -78,15 +88,15 @@ impl Stepper for LeftEdgeStepper {
                 self.denom = self.to[1] - self.from[1];
                 self.inc = self.denom;
                 self.next = Next::Test;
-                self.last = Some((0, 0));
-                StepEvent::new(0, Milestone::Line)
+                self.last = Some((Line::Init, 0));
+                StepEvent::new(Line::Init, Milestone::Line)
             }
             Next::Test => {
                 let more = self.y <= self.to[1];
                 self.next = if more { Next::Write } else { Next::Done };
-                self.last = Some((1, i64::from(more)));
+                self.last = Some((Line::Loop, i64::from(more)));
                 StepEvent::new(
-                    1,
+                    Line::Loop,
                     if more {
                         Milestone::Line
                     } else {
@@ -97,14 +107,14 @@ impl Stepper for LeftEdgeStepper {
             Next::Write => {
                 out.push(pixel(self.x, self.y));
                 self.next = Next::Add;
-                self.last = Some((2, 0));
-                StepEvent::new(2, Milestone::Write)
+                self.last = Some((Line::Write, 0));
+                StepEvent::new(Line::Write, Milestone::Write)
             }
             Next::Add => {
                 self.inc += self.num;
                 self.next = Next::Carry;
-                self.last = Some((3, 0));
-                StepEvent::new(3, Milestone::Line)
+                self.last = Some((Line::Add, 0));
+                StepEvent::new(Line::Add, Milestone::Line)
             }
             Next::Carry => {
                 // Both loops as one step each: the whole carry of this scanline at once.
@@ -112,14 +122,14 @@ impl Stepper for LeftEdgeStepper {
                     let carry = (self.inc - 1) / self.denom;
                     self.x += carry;
                     self.inc -= carry * self.denom;
-                    (4, carry)
+                    (Line::Carry, carry)
                 } else if self.inc <= 0 {
                     let borrow = (-self.inc) / self.denom + 1;
                     self.x -= borrow;
                     self.inc += borrow * self.denom;
-                    (5, -borrow)
+                    (Line::Borrow, -borrow)
                 } else {
-                    (4, 0)
+                    (Line::Carry, 0)
                 };
                 self.y += 1;
                 self.next = Next::Test;
@@ -137,16 +147,16 @@ impl Stepper for LeftEdgeStepper {
                 "Ready to scan the left edge from ({}, {}) up to ({}, {}).",
                 self.from[0], self.from[1], self.to[0], self.to[1]
             ),
-            Some((0, _)) => format!(
+            Some((Line::Init, _)) => format!(
                 "num = {}, denom = {}, inc starts at denom = {}.",
                 self.num, self.denom, self.inc
             ),
-            Some((1, 1)) => format!("Scanline y = {}.", self.y),
-            Some((1, _)) => "Past ymax: the edge is scanned.".to_owned(),
-            Some((2, _)) => format!("Write pixel ({}, {}).", self.x, self.y),
-            Some((3, _)) => format!("inc = {} after adding num.", self.inc),
+            Some((Line::Loop, 1)) => format!("Scanline y = {}.", self.y),
+            Some((Line::Loop, _)) => "Past ymax: the edge is scanned.".to_owned(),
+            Some((Line::Write, _)) => format!("Write pixel ({}, {}).", self.x, self.y),
+            Some((Line::Add, _)) => format!("inc = {} after adding num.", self.inc),
             Some((_, 0)) => format!("inc = {} <= denom: x stays; next scanline.", self.inc),
-            Some((4, moved)) => format!(
+            Some((Line::Carry, moved)) => format!(
                 "inc overflowed: x += {moved} to {}, inc = {}.",
                 self.x, self.inc
             ),
@@ -198,7 +208,7 @@ impl AlgorithmSpec for LeftEdgeScan {
     }
 
     fn listing(_input: &LineInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &LineInput) -> Result<LeftEdgeStepper, InputError> {

@@ -15,12 +15,19 @@ use super::{Edge, Fraction, PolygonInput, Span, edges, fill_output, polygon_scen
 /// The registry entry.
 pub struct ParityFill;
 
-const LISTING: Listing = Listing::new(&[
-    "for y = lowest to highest scanline:",
-    "  I.   for each edge with ymin <= y < ymax:  x = intersection with scanline y",
-    "  II.  sort the intersections by x (per polygon)",
-    "  III. fill between intersections 0-1, 2-3, ...:  ceil(xl) <= x < ceil(xr)",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// The scanline loop.
+        Loop => "for y = lowest to highest scanline:",
+        /// Step I: intersect an edge with the scanline.
+        Intersect => "  I.   for each edge with ymin <= y < ymax:  x = intersection with scanline y",
+        /// Step II: sort the intersections.
+        Sort => "  II.  sort the intersections by x (per polygon)",
+        /// Step III: fill between pairs.
+        Fill => "  III. fill between intersections 0-1, 2-3, ...:  ceil(xl) <= x < ceil(xr)",
+    }
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Next {
@@ -114,7 +121,7 @@ impl Stepper for ParityStepper {
                 self.crossings.clear();
                 self.last = Last::Test { more };
                 (
-                    0,
+                    Line::Loop,
                     if more {
                         Milestone::Line
                     } else {
@@ -135,7 +142,7 @@ impl Stepper for ParityStepper {
                     self.next = Next::Sort;
                 }
                 self.last = Last::Intersected { edge: index, x };
-                (1, Milestone::Line)
+                (Line::Intersect, Milestone::Line)
             }
             Next::Sort => {
                 self.crossings
@@ -143,7 +150,7 @@ impl Stepper for ParityStepper {
                 self.pair = 0;
                 self.next = Next::Fill;
                 self.last = Last::Sorted;
-                (2, Milestone::Line)
+                (Line::Sort, Milestone::Line)
             }
             Next::Fill => {
                 let pairs = self.pairs();
@@ -156,7 +163,7 @@ impl Stepper for ParityStepper {
                         xl: zero,
                         xr: zero,
                     };
-                    return Some(StepEvent::new(3, Milestone::Line));
+                    return Some(StepEvent::new(Line::Fill, Milestone::Line));
                 };
                 let (start, end) = (xl.ceil(), xr.ceil() - 1);
                 let span = (start <= end).then_some(Span {
@@ -174,7 +181,7 @@ impl Stepper for ParityStepper {
                 }
                 self.last = Last::Filled { span, xl, xr };
                 (
-                    3,
+                    Line::Fill,
                     if span.is_some() {
                         Milestone::Write
                     } else {
@@ -300,7 +307,7 @@ impl AlgorithmSpec for ParityFill {
     }
 
     fn listing(_input: &PolygonInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &PolygonInput) -> Result<ParityStepper, InputError> {

@@ -22,17 +22,29 @@ use super::{Edge, Fraction, PolygonInput, Span, edges, fill_output, polygon_scen
 /// The registry entry.
 pub struct PolygonScanline;
 
-const LISTING: Listing = Listing::new(&[
-    "for each edge meeting a scanline: insert it into bucket ET[ceil(ymin)], in x order",
-    "y = first non-empty bucket;  AET = empty",
-    "while AET or ET is not empty:",
-    "  move the entries of ET[y] into the AET, keeping x order",
-    "  remove the AET entries with ymax = y",
-    "  fill each pair (xl, xr) of the AET:  ceil(xl) <= x < ceil(xr)",
-    "  y += 1",
-    "  for each AET entry:  x += 1/m",
-    "  re-sort the AET by x (insertion sort, one swap at a time)",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// Build the edge table.
+        Build => "for each edge meeting a scanline: insert it into bucket ET[ceil(ymin)], in x order",
+        /// Start at the first bucket.
+        Start => "y = first non-empty bucket;  AET = empty",
+        /// The scanline loop.
+        Loop => "while AET or ET is not empty:",
+        /// Move the bucket's entries into the AET.
+        Move => "  move the entries of ET[y] into the AET, keeping x order",
+        /// Remove the finished entries.
+        Remove => "  remove the AET entries with ymax = y",
+        /// Fill between pairs.
+        Fill => "  fill each pair (xl, xr) of the AET:  ceil(xl) <= x < ceil(xr)",
+        /// The next scanline.
+        NextY => "  y += 1",
+        /// Step each entry's x.
+        Increment => "  for each AET entry:  x += 1/m",
+        /// Re-sort the AET.
+        Sort => "  re-sort the AET by x (insertion sort, one swap at a time)",
+    }
+}
 
 /// An ET entry: an edge with its first scanline, `ymax` and exact `x` and `1/m`.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -250,20 +262,20 @@ impl Stepper for ScanlineStepper {
                     self.next = Next::Start;
                 }
                 self.last = Last::Built { input };
-                (0, Milestone::Line)
+                (Line::Build, Milestone::Line)
             }
             Next::Start => {
                 self.y = self.et().first().map_or(0, |e| e.edge.first_y);
                 self.next = Next::Test;
                 self.last = Last::Start;
-                (1, Milestone::Line)
+                (Line::Start, Milestone::Line)
             }
             Next::Test => {
                 let more = !self.aet.is_empty() || self.et_next < self.et().len();
                 self.next = if more { Next::Move } else { Next::Done };
                 self.last = Last::Test { more };
                 (
-                    2,
+                    Line::Loop,
                     if more {
                         Milestone::Line
                     } else {
@@ -301,7 +313,7 @@ impl Stepper for ScanlineStepper {
                     self.next = Next::Remove;
                     self.cursor = 0;
                 }
-                (3, Milestone::Line)
+                (Line::Move, Milestone::Line)
             }
             Next::Remove => {
                 let y = self.y;
@@ -321,7 +333,7 @@ impl Stepper for ScanlineStepper {
                     self.cursor = 0;
                     self.pairs = self.fill_pairs();
                 }
-                (4, Milestone::Line)
+                (Line::Remove, Milestone::Line)
             }
             Next::Fill => {
                 let pair = self.cursor;
@@ -335,7 +347,7 @@ impl Stepper for ScanlineStepper {
                         xl: zero,
                         xr: zero,
                     };
-                    return Some(StepEvent::new(5, Milestone::Line));
+                    return Some(StepEvent::new(Line::Fill, Milestone::Line));
                 };
                 let (xl, xr) = (self.aet[left].x, self.aet[right].x);
                 let (start, end) = (xl.ceil(), xr.ceil() - 1);
@@ -353,7 +365,7 @@ impl Stepper for ScanlineStepper {
                 }
                 self.last = Last::Filled { pair, span, xl, xr };
                 (
-                    5,
+                    Line::Fill,
                     if span.is_some() {
                         Milestone::Write
                     } else {
@@ -366,7 +378,7 @@ impl Stepper for ScanlineStepper {
                 self.next = Next::Increment;
                 self.cursor = 0;
                 self.last = Last::NextY;
-                (6, Milestone::Phase)
+                (Line::NextY, Milestone::Phase)
             }
             Next::Increment => {
                 let at = self.cursor;
@@ -386,7 +398,7 @@ impl Stepper for ScanlineStepper {
                     self.sort_i = 1;
                     self.sort_j = 1;
                 }
-                (7, Milestone::Line)
+                (Line::Increment, Milestone::Line)
             }
             Next::Sort => {
                 // Advance the insertion sort to its next swap: one swap per step, then one step
@@ -406,7 +418,7 @@ impl Stepper for ScanlineStepper {
                     self.next = Next::Test;
                 }
                 self.last = Last::Swapped { at: swapped };
-                (8, Milestone::Line)
+                (Line::Sort, Milestone::Line)
             }
             Next::Done => return None,
         };
@@ -571,7 +583,7 @@ impl ScanlineStepper {
         Table {
             title: "ET (bucket = first scanline)".to_owned(),
             columns: vec!["bucket", "edge", "ymax", "x at ymin", "1/m"],
-            rows: cap_rows(rows, waiting.len()),
+            rows: Table::capped(rows, waiting.len()),
             highlight: highlight.filter(|h| *h < MAX_ROWS),
         }
     }
@@ -604,7 +616,7 @@ impl ScanlineStepper {
         Table {
             title: format!("AET (y = {})", self.y),
             columns: vec!["edge", "ymax", "x", "1/m"],
-            rows: cap_rows(rows, self.aet.len()),
+            rows: Table::capped(rows, self.aet.len()),
             highlight: highlight.filter(|h| *h < MAX_ROWS),
         }
     }
@@ -634,17 +646,6 @@ impl ScanlineStepper {
 /// Tables longer than this show their first rows and a count of the rest: a projector shows no more.
 const MAX_ROWS: usize = 64;
 
-/// Ends `rows` (the first [`MAX_ROWS`] of `total`) with a row that says how many were left out.
-fn cap_rows(mut rows: Vec<Vec<String>>, total: usize) -> Vec<Vec<String>> {
-    if total > rows.len() {
-        let columns = rows.first().map_or(1, Vec::len);
-        let mut last = vec![format!("... {} more", total - rows.len())];
-        last.resize(columns, String::new());
-        rows.push(last);
-    }
-    rows
-}
-
 impl AlgorithmSpec for PolygonScanline {
     type Input = PolygonInput;
     type Stepper = ScanlineStepper;
@@ -665,7 +666,7 @@ impl AlgorithmSpec for PolygonScanline {
     }
 
     fn listing(_input: &PolygonInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &PolygonInput) -> Result<ScanlineStepper, InputError> {

@@ -22,16 +22,27 @@ use super::{LineInput, Octant, Pixel, at, grid_scene, pixel, pixels_output, sign
 /// The registry entry.
 pub struct Bresenham;
 
-const LISTING: Listing = Listing::new(&[
-    "dx = x1 - x0;  dy = y1 - y0",
-    "reflect into octant 1 (0 <= dy <= dx)",
-    "d = 2*dy - dx;  incE = 2*dy;  incNE = 2*(dy - dx)",
-    "x = x0;  y = y0;  write pixel (x, y)",
-    "while x < x1:",
-    "  if d <= 0:  d += incE   -- M above the line: E",
-    "  else:  d += incNE;  y += 1   -- M below the line: NE",
-    "  x += 1;  write pixel (x, y)",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// The deltas.
+        Deltas => "dx = x1 - x0;  dy = y1 - y0",
+        /// Reflect into the first octant.
+        Reflect => "reflect into octant 1 (0 <= dy <= dx)",
+        /// The decision variable and its increments.
+        Init => "d = 2*dy - dx;  incE = 2*dy;  incNE = 2*(dy - dx)",
+        /// The first pixel.
+        Start => "x = x0;  y = y0;  write pixel (x, y)",
+        /// The loop test.
+        Loop => "while x < x1:",
+        /// Choose E.
+        ChooseE => "  if d <= 0:  d += incE   -- M above the line: E",
+        /// Choose NE.
+        ChooseNe => "  else:  d += incNE;  y += 1   -- M below the line: NE",
+        /// Step x and write the pixel.
+        Advance => "  x += 1;  write pixel (x, y)",
+    }
+}
 
 /// Where the stepper is in the listing.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -127,7 +138,7 @@ impl Stepper for BresenhamStepper {
             Next::Deltas => {
                 self.next = Next::Reflect;
                 self.last = Last::Deltas;
-                (0, Milestone::Line)
+                (Line::Deltas, Milestone::Line)
             }
             Next::Reflect => {
                 let raw = [self.to[0] - self.from[0], self.to[1] - self.from[1]];
@@ -140,7 +151,7 @@ impl Stepper for BresenhamStepper {
                 self.dy = minor.abs();
                 self.next = Next::Init;
                 self.last = Last::Reflect;
-                (1, Milestone::Line)
+                (Line::Reflect, Milestone::Line)
             }
             Next::Init => {
                 self.d = 2 * self.dy - self.dx;
@@ -148,20 +159,20 @@ impl Stepper for BresenhamStepper {
                 self.inc_ne = 2 * (self.dy - self.dx);
                 self.next = Next::Start;
                 self.last = Last::Init;
-                (2, Milestone::Line)
+                (Line::Init, Milestone::Line)
             }
             Next::Start => {
                 self.write(out);
                 self.next = Next::Test;
                 self.last = Last::Start;
-                (3, Milestone::Write)
+                (Line::Start, Milestone::Write)
             }
             Next::Test => {
                 let more = self.u < self.dx;
                 self.next = if more { Next::Decide } else { Next::Done };
                 self.last = Last::Test { more };
                 (
-                    4,
+                    Line::Loop,
                     if more {
                         Milestone::Line
                     } else {
@@ -175,12 +186,12 @@ impl Stepper for BresenhamStepper {
                 if self.d <= 0 {
                     self.d += self.inc_e;
                     self.last = Last::ChoseE { d_before };
-                    (5, Milestone::Line)
+                    (Line::ChooseE, Milestone::Line)
                 } else {
                     self.d += self.inc_ne;
                     self.v += 1;
                     self.last = Last::ChoseNe { d_before };
-                    (6, Milestone::Line)
+                    (Line::ChooseNe, Milestone::Line)
                 }
             }
             Next::Advance => {
@@ -188,7 +199,7 @@ impl Stepper for BresenhamStepper {
                 self.write(out);
                 self.next = Next::Test;
                 self.last = Last::Advance;
-                (7, Milestone::Write)
+                (Line::Advance, Milestone::Write)
             }
             Next::Done => return None,
         };
@@ -415,7 +426,7 @@ impl AlgorithmSpec for Bresenham {
     }
 
     fn listing(_input: &LineInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &LineInput) -> Result<BresenhamStepper, InputError> {

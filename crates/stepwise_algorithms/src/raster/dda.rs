@@ -16,15 +16,25 @@ use super::{LineInput, Pixel, at, grid_scene, pixel, pixels_output};
 /// The registry entry.
 pub struct Dda;
 
-const LISTING: Listing = Listing::new(&[
-    "dx = x1 - x0;  dy = y1 - y0",
-    "if |dy| <= |dx|:  x drives, m = dy / |dx|",
-    "else:  y drives, m = dx / |dy|   -- roles of x and y swap",
-    "n = max(|dx|, |dy|);  x = x0;  y = y0",
-    "repeat n + 1 times:",
-    "  write pixel (x, round(y))   -- or (round(x), y) when y drives",
-    "  step the driving coordinate by 1 towards the end;  add m to the other",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// The deltas.
+        Deltas => "dx = x1 - x0;  dy = y1 - y0",
+        /// x drives: the slope per column.
+        XDrives => "if |dy| <= |dx|:  x drives, m = dy / |dx|",
+        /// y drives: the inverse slope per row.
+        YDrives => "else:  y drives, m = dx / |dy|   -- roles of x and y swap",
+        /// The pixel count and the start.
+        Init => "n = max(|dx|, |dy|);  x = x0;  y = y0",
+        /// The loop test.
+        Loop => "repeat n + 1 times:",
+        /// Write the rounded pixel.
+        Write => "  write pixel (x, round(y))   -- or (round(x), y) when y drives",
+        /// Step both coordinates.
+        Advance => "  step the driving coordinate by 1 towards the end;  add m to the other",
+    }
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Next {
@@ -126,7 +136,7 @@ impl Stepper for DdaStepper {
             Next::Deltas => {
                 self.next = Next::Slope;
                 self.last = Last::Deltas;
-                (0, Milestone::Line)
+                (Line::Deltas, Milestone::Line)
             }
             Next::Slope => {
                 let (dx, dy) = (self.dx(), self.dy());
@@ -141,7 +151,14 @@ impl Stepper for DdaStepper {
                 };
                 self.next = Next::Init;
                 self.last = Last::Slope;
-                (if self.x_major { 1 } else { 2 }, Milestone::Line)
+                (
+                    if self.x_major {
+                        Line::XDrives
+                    } else {
+                        Line::YDrives
+                    },
+                    Milestone::Line,
+                )
             }
             Next::Init => {
                 self.n = self.dx().abs().max(self.dy().abs());
@@ -154,14 +171,14 @@ impl Stepper for DdaStepper {
                 self.minor = minor as f64;
                 self.next = Next::Test;
                 self.last = Last::Init;
-                (3, Milestone::Line)
+                (Line::Init, Milestone::Line)
             }
             Next::Test => {
                 let more = self.k <= self.n;
                 self.next = if more { Next::Write } else { Next::Done };
                 self.last = Last::Test { more };
                 (
-                    4,
+                    Line::Loop,
                     if more {
                         Milestone::Line
                     } else {
@@ -176,7 +193,7 @@ impl Stepper for DdaStepper {
                 self.last = Last::Write {
                     rounded: self.minor.round() as i64,
                 };
-                (5, Milestone::Write)
+                (Line::Write, Milestone::Write)
             }
             Next::Advance => {
                 self.k += 1;
@@ -184,7 +201,7 @@ impl Stepper for DdaStepper {
                 self.minor += self.m;
                 self.next = Next::Test;
                 self.last = Last::Advance;
-                (6, Milestone::Line)
+                (Line::Advance, Milestone::Line)
             }
             Next::Done => return None,
         };
@@ -318,7 +335,7 @@ impl AlgorithmSpec for Dda {
     }
 
     fn listing(_input: &LineInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &LineInput) -> Result<DdaStepper, InputError> {

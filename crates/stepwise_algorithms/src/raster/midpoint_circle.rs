@@ -82,16 +82,28 @@ impl Edit for CircleInput {
     }
 }
 
-const FLOAT_LISTING: Listing = Listing::new(&[
-    "x = 0;  y = R;  d = 5/4 - R",
-    "CirclePoints(x, y)   -- the 8 mirrored pixels",
-    "while y > x:",
-    "  if d < 0:  d += 2*x + 3   -- M inside: E",
-    "  else:  d += 2*(x - y) + 5;  y -= 1   -- M on or outside: SE",
-    "  x += 1",
-    "  CirclePoints(x, y)",
-]);
+stepwise_core::listing! {
+    /// The lines of the float form's listing (`Line::LISTING`); the integer and second-order forms
+    /// below number their lines alike.
+    enum Line {
+        /// Start at the top with the decision variable.
+        Init => "x = 0;  y = R;  d = 5/4 - R",
+        /// The first point's eight pixels.
+        FirstPoints => "CirclePoints(x, y)   -- the 8 mirrored pixels",
+        /// The loop test.
+        Loop => "while y > x:",
+        /// Choose E.
+        ChooseE => "  if d < 0:  d += 2*x + 3   -- M inside: E",
+        /// Choose SE.
+        ChooseSe => "  else:  d += 2*(x - y) + 5;  y -= 1   -- M on or outside: SE",
+        /// Step x.
+        Advance => "  x += 1",
+        /// The next point's eight pixels.
+        Points => "  CirclePoints(x, y)",
+    }
+}
 
+/// The integer form's listing, numbered as [`Line`].
 const INTEGER_LISTING: Listing = Listing::new(&[
     "x = 0;  y = R;  h = 1 - R   -- h = d - 1/4",
     "CirclePoints(x, y)   -- the 8 mirrored pixels",
@@ -102,6 +114,7 @@ const INTEGER_LISTING: Listing = Listing::new(&[
     "  CirclePoints(x, y)",
 ]);
 
+/// The second-order form's listing, numbered as [`Line`].
 const SECOND_ORDER_LISTING: Listing = Listing::new(&[
     "x = 0;  y = R;  h = 1 - R;  deltaE = 3;  deltaSE = 5 - 2*R",
     "CirclePoints(x, y)   -- the 8 mirrored pixels",
@@ -228,21 +241,28 @@ impl Stepper for CircleStepper {
                 }
                 self.next = Next::Points;
                 self.last = Last::Init;
-                (0, Milestone::Line)
+                (Line::Init, Milestone::Line)
             }
             Next::Points => {
                 out.extend(self.circle_points().map(|[x, y]| pixel(x, y)));
                 let first = self.last == Last::Init;
                 self.next = Next::Test;
                 self.last = Last::Points;
-                (if first { 1 } else { 6 }, Milestone::Write)
+                (
+                    if first {
+                        Line::FirstPoints
+                    } else {
+                        Line::Points
+                    },
+                    Milestone::Write,
+                )
             }
             Next::Test => {
                 let more = self.y > self.x;
                 self.next = if more { Next::Decide } else { Next::Done };
                 self.last = Last::Test { more };
                 (
-                    2,
+                    Line::Loop,
                     if more {
                         Milestone::Line
                     } else {
@@ -272,18 +292,18 @@ impl Stepper for CircleStepper {
                 self.next = Next::Advance;
                 if choose_e {
                     self.last = Last::ChoseE { before };
-                    (3, Milestone::Line)
+                    (Line::ChooseE, Milestone::Line)
                 } else {
                     self.y -= 1;
                     self.last = Last::ChoseSe { before };
-                    (4, Milestone::Line)
+                    (Line::ChooseSe, Milestone::Line)
                 }
             }
             Next::Advance => {
                 self.x += 1;
                 self.next = Next::Points;
                 self.last = Last::Advance;
-                (5, Milestone::Line)
+                (Line::Advance, Milestone::Line)
             }
             Next::Done => return None,
         };
@@ -461,7 +481,7 @@ impl AlgorithmSpec for MidpointCircle {
 
     fn listing(input: &CircleInput) -> Listing {
         match input.variant {
-            CircleVariant::Float => FLOAT_LISTING,
+            CircleVariant::Float => Line::LISTING,
             CircleVariant::Integer => INTEGER_LISTING,
             CircleVariant::SecondOrder => SECOND_ORDER_LISTING,
         }

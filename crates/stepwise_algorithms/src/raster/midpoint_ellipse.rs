@@ -62,23 +62,41 @@ impl Edit for EllipseInput {
     }
 }
 
-const LISTING: Listing = Listing::new(&[
-    "x = 0;  y = b;  d1 = b^2 - a^2*b + a^2/4   -- the script prints b*b*a*a*b+a*a/4",
-    "EllipsePoints(x, y)   -- the 4 mirrored pixels",
-    "while a^2*(y - 1/2) > b^2*(x + 1):   -- region 1",
-    "  if d1 < 0:  d1 += b^2*(2x + 3)   -- E",
-    "  else:  d1 += b^2*(2x + 3) + a^2*(2 - 2y);  y -= 1   -- SE",
-    "  x += 1",
-    "  EllipsePoints(x, y)",
-    "d2 = b^2*(x + 1/2)^2 + a^2*(y - 1)^2 - a^2*b^2   -- region 2",
-    "while y > 0:",
-    "  if d2 < 0:  d2 += b^2*(2x + 2) + a^2*(3 - 2y);  x += 1   -- SE",
-    "  else:  d2 += a^2*(3 - 2y)   -- S",
-    "  y -= 1",
-    "  EllipsePoints(x, y)",
-    "while x < a:   -- flat ellipse: finish along the x axis",
-    "  x += 1;  EllipsePoints(x, 0)",
-]);
+stepwise_core::listing! {
+    /// The lines of the listing.
+    enum Line {
+        /// Start at the top with region 1's decision variable.
+        Init => "x = 0;  y = b;  d1 = b^2 - a^2*b + a^2/4   -- the script prints b*b*a*a*b+a*a/4",
+        /// The first point's four pixels.
+        FirstPoints => "EllipsePoints(x, y)   -- the 4 mirrored pixels",
+        /// Region 1's loop test.
+        Region1Loop => "while a^2*(y - 1/2) > b^2*(x + 1):   -- region 1",
+        /// Region 1: choose E.
+        Region1E => "  if d1 < 0:  d1 += b^2*(2x + 3)   -- E",
+        /// Region 1: choose SE.
+        Region1Se => "  else:  d1 += b^2*(2x + 3) + a^2*(2 - 2y);  y -= 1   -- SE",
+        /// Region 1: step x.
+        Region1Advance => "  x += 1",
+        /// Region 1: the next point's four pixels.
+        Region1Points => "  EllipsePoints(x, y)",
+        /// Region 2's decision variable.
+        Region2Init => "d2 = b^2*(x + 1/2)^2 + a^2*(y - 1)^2 - a^2*b^2   -- region 2",
+        /// Region 2's loop test.
+        Region2Loop => "while y > 0:",
+        /// Region 2: choose SE.
+        Region2Se => "  if d2 < 0:  d2 += b^2*(2x + 2) + a^2*(3 - 2y);  x += 1   -- SE",
+        /// Region 2: choose S.
+        Region2S => "  else:  d2 += a^2*(3 - 2y)   -- S",
+        /// Region 2: step y.
+        Region2Advance => "  y -= 1",
+        /// Region 2: the next point's four pixels.
+        Region2Points => "  EllipsePoints(x, y)",
+        /// The flat tail's loop test.
+        TailLoop => "while x < a:   -- flat ellipse: finish along the x axis",
+        /// The flat tail: step x and write the four pixels.
+        TailPoints => "  x += 1;  EllipsePoints(x, 0)",
+    }
+}
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Next {
@@ -100,7 +118,7 @@ enum Next {
 enum Last {
     Nothing,
     Init,
-    Points { line: u16 },
+    Points { line: Line },
     Region1Test { more: bool },
     ChoseE { before: i128 },
     ChoseSe1 { before: i128 },
@@ -168,7 +186,7 @@ impl EllipseStepper {
 
     /// Writes the four mirrored pixels and returns the event for listing line `line`.
     #[inline]
-    fn points_then(&mut self, line: u16, next: Next, out: &mut Vec<Pixel>) -> (u16, Milestone) {
+    fn points_then(&mut self, line: Line, next: Next, out: &mut Vec<Pixel>) -> (Line, Milestone) {
         out.extend(self.ellipse_points().map(|[x, y]| pixel(x, y)));
         self.next = next;
         self.last = Last::Points { line };
@@ -184,13 +202,19 @@ impl EllipseStepper {
 
     fn region(&self) -> u8 {
         match self.last {
-            Last::TailTest { .. } | Last::TailAdvance | Last::Points { line: 14 } => 3,
+            Last::TailTest { .. }
+            | Last::TailAdvance
+            | Last::Points {
+                line: Line::TailPoints,
+            } => 3,
             Last::Region2Init
             | Last::Region2Test { .. }
             | Last::ChoseSe2 { .. }
             | Last::ChoseS { .. }
             | Last::Region2Advance
-            | Last::Points { line: 7..=12 } => 2,
+            | Last::Points {
+                line: Line::Region2Points,
+            } => 2,
             _ => 1,
         }
     }
@@ -219,14 +243,14 @@ impl Stepper for EllipseStepper {
                 self.d1_x4 = 4 * b2 - 4 * a2 * i128::from(self.b) + a2;
                 self.next = Next::Points;
                 self.last = Last::Init;
-                (0, Milestone::Line)
+                (Line::Init, Milestone::Line)
             }
             Next::Points => {
                 let (line, next) = match self.last {
-                    Last::Init => (1, Next::Region1Test),
-                    Last::Region1Advance => (6, Next::Region1Test),
-                    Last::Region2Advance => (12, Next::Region2Test),
-                    _ => (14, Next::TailTest),
+                    Last::Init => (Line::FirstPoints, Next::Region1Test),
+                    Last::Region1Advance => (Line::Region1Points, Next::Region1Test),
+                    Last::Region2Advance => (Line::Region2Points, Next::Region2Test),
+                    _ => (Line::TailPoints, Next::TailTest),
                 };
                 self.points_then(line, next, out)
             }
@@ -239,7 +263,7 @@ impl Stepper for EllipseStepper {
                 };
                 self.last = Last::Region1Test { more };
                 (
-                    2,
+                    Line::Region1Loop,
                     if more {
                         Milestone::Line
                     } else {
@@ -253,19 +277,19 @@ impl Stepper for EllipseStepper {
                 if before < 0 {
                     self.d1_x4 += 4 * b2 * (2 * x + 3);
                     self.last = Last::ChoseE { before };
-                    (3, Milestone::Line)
+                    (Line::Region1E, Milestone::Line)
                 } else {
                     self.d1_x4 += 4 * (b2 * (2 * x + 3) + a2 * (2 - 2 * y));
                     self.y -= 1;
                     self.last = Last::ChoseSe1 { before };
-                    (4, Milestone::Line)
+                    (Line::Region1Se, Milestone::Line)
                 }
             }
             Next::Region1Advance => {
                 self.x += 1;
                 self.next = Next::Points;
                 self.last = Last::Region1Advance;
-                (5, Milestone::Line)
+                (Line::Region1Advance, Milestone::Line)
             }
             Next::Region2Init => {
                 // 4 * (b^2 (x + 1/2)^2 + a^2 (y - 1)^2 - a^2 b^2)
@@ -273,7 +297,7 @@ impl Stepper for EllipseStepper {
                     b2 * (2 * x + 1) * (2 * x + 1) + 4 * a2 * (y - 1) * (y - 1) - 4 * a2 * b2;
                 self.next = Next::Region2Test;
                 self.last = Last::Region2Init;
-                (7, Milestone::Line)
+                (Line::Region2Init, Milestone::Line)
             }
             Next::Region2Test => {
                 let more = self.y > 0;
@@ -284,7 +308,7 @@ impl Stepper for EllipseStepper {
                 };
                 self.last = Last::Region2Test { more };
                 (
-                    8,
+                    Line::Region2Loop,
                     if more {
                         Milestone::Line
                     } else {
@@ -299,25 +323,25 @@ impl Stepper for EllipseStepper {
                     self.d2_x4 += 4 * (b2 * (2 * x + 2) + a2 * (3 - 2 * y));
                     self.x += 1;
                     self.last = Last::ChoseSe2 { before };
-                    (9, Milestone::Line)
+                    (Line::Region2Se, Milestone::Line)
                 } else {
                     self.d2_x4 += 4 * a2 * (3 - 2 * y);
                     self.last = Last::ChoseS { before };
-                    (10, Milestone::Line)
+                    (Line::Region2S, Milestone::Line)
                 }
             }
             Next::Region2Advance => {
                 self.y -= 1;
                 self.next = Next::Points;
                 self.last = Last::Region2Advance;
-                (11, Milestone::Line)
+                (Line::Region2Advance, Milestone::Line)
             }
             Next::TailTest => {
                 let more = self.x < self.a;
                 self.next = if more { Next::TailAdvance } else { Next::Done };
                 self.last = Last::TailTest { more };
                 (
-                    13,
+                    Line::TailLoop,
                     if more {
                         Milestone::Line
                     } else {
@@ -328,7 +352,7 @@ impl Stepper for EllipseStepper {
             Next::TailAdvance => {
                 self.x += 1;
                 self.last = Last::TailAdvance;
-                self.points_then(14, Next::TailTest, out)
+                self.points_then(Line::TailPoints, Next::TailTest, out)
             }
             Next::Done => return None,
         };
@@ -560,7 +584,7 @@ impl AlgorithmSpec for MidpointEllipse {
     }
 
     fn listing(_input: &EllipseInput) -> Listing {
-        LISTING
+        Line::LISTING
     }
 
     fn stepper(input: &EllipseInput) -> Result<EllipseStepper, InputError> {
