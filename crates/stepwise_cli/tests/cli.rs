@@ -21,43 +21,13 @@ fn json(output: &Output) -> Value {
     serde_json::from_slice(&output.stdout).expect("stdout is JSON")
 }
 
-const IDS: [&str; 35] = [
-    "color.spectrum",
-    "color.cie_chart",
-    "color.xyz_space",
-    "color.calibration",
-    "color.chart_colors",
-    "color.rgb_to_cmy",
-    "color.rgb_to_hsv",
-    "color.hsv_to_rgb",
-    "color.hexcone_colors",
-    "color.rgb_to_yiq",
-    "color.xyz_to_lab",
-    "color.xyz_to_luv",
-    "clip.cohen_sutherland",
-    "clip.cyrus_beck",
-    "clip.liang_barsky",
-    "polygon.convexity",
-    "clip.sutherland_hodgman",
-    "clip.liang_barsky_polygon",
-    "clip.cohen_sutherland_3d",
-    "clip.liang_barsky_3d",
-    "clip.homogeneous",
-    "line.dda",
-    "line.bresenham",
-    "circle.midpoint",
-    "ellipse.midpoint",
-    "polygon.parity_fill",
-    "edge.left_scan",
-    "polygon.scanline",
-    "hidden.backface",
-    "hidden.appel",
-    "hidden.zbuffer",
-    "hidden.depth_sort",
-    "hidden.bsp",
-    "hidden.warnock",
-    "hidden.weiler_atherton",
-];
+/// Every registered algorithm's id, in the registry's order: the one list of algorithms.
+fn ids() -> Vec<&'static str> {
+    stepwise_algorithms::registry()
+        .iter()
+        .map(|algorithm| algorithm.meta().id)
+        .collect()
+}
 
 #[test]
 fn list_shows_every_algorithm_with_its_title() {
@@ -68,7 +38,8 @@ fn list_shows_every_algorithm_with_its_title() {
         .lines()
         .map(|line| line.split('\t').next().unwrap_or(""))
         .collect();
-    assert_eq!(ids, IDS);
+    assert_eq!(ids, self::ids());
+    assert_eq!(ids.len(), 35, "the algorithms of chapters 2, 5, 6 and 7");
     assert!(
         text.lines()
             .all(|line| line.split('\t').nth(1).is_some_and(|t| !t.is_empty()))
@@ -77,16 +48,27 @@ fn list_shows_every_algorithm_with_its_title() {
 
 #[test]
 fn describe_gives_section_example_and_listing() {
-    let sections = [
-        "2.3", "2.4.2", "2.4.2", "2.4.4", "2.4.4", "2.5.2", "2.5.3", "2.5.3", "2.5.3", "2.5.4",
-        "2.5.5", "2.5.5", "5.2.2", "5.2.3", "5.2.3", "5.3.1", "5.3.2", "5.3.3", "5.4.1", "5.4.2",
-        "5.5", "6.1.1", "6.1.2", "6.2", "6.3", "6.4.1", "6.4.4", "6.4.5", "7.1.1", "7.1.2",
-        "7.2.1", "7.2.2", "7.2.3", "7.2.4", "7.2.5",
-    ];
-    for (id, section) in IDS.iter().zip(sections) {
+    for algorithm in stepwise_algorithms::registry() {
+        let meta = algorithm.meta();
+        let id = &meta.id;
         let description = json(&stepwise(&["describe", id]));
         assert_eq!(description["id"], *id);
-        assert_eq!(description["section"], section);
+        assert_eq!(description["section"], meta.section);
+        // The section lies in the chapter it is grouped under.
+        assert!(
+            meta.section
+                .starts_with(&format!("{}.", meta.chapter.number)),
+            "{id}"
+        );
+        assert_eq!(description["chapter"], meta.chapter.to_string());
+        let fields = description["fields"].as_array().expect("fields");
+        assert!(!fields.is_empty(), "{id}");
+        assert!(
+            fields
+                .iter()
+                .all(|f| f["name"].is_string() && f["kind"].is_string()),
+            "{id}"
+        );
         assert!(description["title"].as_str().is_some_and(|t| !t.is_empty()));
         assert!(
             description["listing"]
@@ -98,6 +80,32 @@ fn describe_gives_section_example_and_listing() {
         let report = json(&stepwise(&["run", id, "--input", &input]));
         assert_eq!(report["finished"], true);
     }
+}
+
+#[test]
+fn every_preset_runs_and_travels_through_its_link() {
+    let mut count = 0;
+    for algorithm in stepwise_algorithms::registry() {
+        let id = algorithm.meta().id;
+        let description = json(&stepwise(&["describe", id]));
+        let presets = description["presets"].as_array().expect("presets");
+        assert_eq!(presets.len(), algorithm.presets().len(), "{id}");
+        for preset in presets {
+            let input = preset["input"].to_string();
+            let direct = json(&stepwise(&["run", id, "--input", &input, "--step", "1"]));
+            // The link opens the same input at the same step.
+            let link = stepwise(&["link", id, "--input", &input, "--step", "1"]);
+            assert!(link.status.success(), "{id}");
+            let hash = String::from_utf8(link.stdout).expect("utf-8");
+            assert_eq!(hash.lines().count(), 1, "{hash}");
+            let via_link = json(&stepwise(&["run", "--link", hash.trim()]));
+            assert_eq!(via_link["input"], direct["input"], "{id}: {hash}");
+            assert_eq!(via_link["step"], 1, "{hash}");
+            assert_eq!(via_link["output"], direct["output"], "{hash}");
+            count += 1;
+        }
+    }
+    assert!(count > 80, "{count}");
 }
 
 #[test]

@@ -153,6 +153,7 @@ pub trait Algorithm: Send + Sync {
     fn presets(&self) -> Vec<(&'static str, Box<dyn AnyInput>)>;
     /// Reads an input from JSON, which must be an object of the algorithm's input fields (the
     /// fields are checked; the values are validated when the input starts).
+    #[cfg(feature = "json-input")]
     fn input(&self, json: &serde_json::Value) -> Result<Box<dyn AnyInput>, InputError>;
     /// Reads an input from a share link's parameters: the example input with the link's fields.
     fn input_from_link(&self, link: &Link) -> Result<Box<dyn AnyInput>, InputError> {
@@ -165,12 +166,14 @@ pub trait Algorithm: Send + Sync {
         Schema::of(&mut *self.example())
     }
     /// Parses JSON text and starts a run.
+    #[cfg(feature = "json-input")]
     fn start_text(&self, text: &str) -> Result<Box<dyn Run>, InputError> {
         let value: serde_json::Value =
             serde_json::from_str(text).map_err(|error| InputError::Syntax(error.to_string()))?;
         self.start(&value)
     }
     /// Starts a run from a JSON value, which must be an object of the algorithm's input fields.
+    #[cfg(feature = "json-input")]
     fn start(&self, input: &serde_json::Value) -> Result<Box<dyn Run>, InputError> {
         self.input(input)?.start()
     }
@@ -257,6 +260,7 @@ impl<T: AlgorithmSpec> Algorithm for Registered<T> {
             .collect()
     }
 
+    #[cfg(feature = "json-input")]
     fn input(&self, input: &serde_json::Value) -> Result<Box<dyn AnyInput>, InputError> {
         if !input.is_object() {
             return Err(InputError::field(
@@ -270,6 +274,7 @@ impl<T: AlgorithmSpec> Algorithm for Registered<T> {
 }
 
 /// Maps a serde error with its path to an [`InputError`] that names the field.
+#[cfg(feature = "json-input")]
 fn input_error(error: serde_path_to_error::Error<serde_json::Error>) -> InputError {
     let path = error.path().to_string();
     let inner = error.into_inner();
