@@ -79,6 +79,22 @@ impl Panels {
                 )
             }
         };
+        // The gaps between panels show the scene's background with a thin rule, not the window's.
+        let [r, g, b, _] = palette.background;
+        ui.painter()
+            .rect_filled(rect, 0.0, Color32::from_rgb(r, g, b));
+        for slot in 1..count {
+            let edge = cell(slot);
+            let [r, g, b, _] = palette.grid;
+            let stroke = egui::Stroke::new(1.0, Color32::from_rgb(r, g, b));
+            if side_by_side {
+                let x = edge.left() - gap / 2.0;
+                ui.painter().vline(x, rect.y_range(), stroke);
+            } else {
+                let y = edge.top() - gap / 2.0;
+                ui.painter().hline(rect.x_range(), y, stroke);
+            }
+        }
         let mut main = CanvasResponse::default();
         let panel_handles = |panel: usize| -> Vec<(usize, &Handle)> {
             handles
