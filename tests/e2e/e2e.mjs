@@ -5,12 +5,22 @@
 
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
-import { mkdirSync, readFileSync } from "node:fs";
-import { join } from "node:path";
+import { execFileSync } from "node:child_process";
+import { existsSync, mkdirSync, readFileSync } from "node:fs";
+import { dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
 
 const base = process.argv[2] ?? "http://127.0.0.1:8080/";
 const shots = process.env.STEPWISE_SHOTS ?? "shots";
 mkdirSync(shots, { recursive: true });
+
+// The `stepwise` CLI, built by the cargo tests before these run: it lists the registry, the one
+// list of algorithms, which the page must show whole.
+const cli = join(dirname(fileURLToPath(import.meta.url)), "../../target/debug/stepwise");
+function stepwise(...args) {
+  if (!existsSync(cli)) throw new Error(`${cli} is missing: run \`cargo build -p stepwise_cli\` first`);
+  return execFileSync(cli, args, { encoding: "utf8" });
+}
 
 const FLAGS = [
   "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
@@ -55,6 +65,42 @@ async function waitForStep(page, step) {
   await page.waitForFunction((s) => new RegExp(`[?&]step=${s}$`).test(location.hash), step, { timeout: 10000 });
 }
 
+/// Colours that cover at least `min` pixels of the picture's rectangle (x0, y0)-(x1, y1): solid
+/// fills and lines, not the many shades of anti-aliased text.
+function solidColours(png, [x0, y0, x1, y1], min) {
+  const image = PNG.sync.read(png);
+  const counts = new Map();
+  for (let y = y0; y < Math.min(y1, image.height); y += 1) {
+    for (let x = x0; x < Math.min(x1, image.width); x += 1) {
+      const i = (y * image.width + x) * 4;
+      const c = (image.data[i] << 16) | (image.data[i + 1] << 8) | image.data[i + 2];
+      counts.set(c, (counts.get(c) ?? 0) + 1);
+    }
+  }
+  return [...counts.values()].filter((n) => n >= min).length;
+}
+
+/// Frames of a GIF: image descriptors, found by walking its blocks.
+function gifFrames(bytes) {
+  let i = 13;
+  if (bytes[10] & 0x80) i += 3 * (1 << ((bytes[10] & 7) + 1));
+  let frames = 0;
+  const skipSubBlocks = () => { while (bytes[i] !== 0) i += bytes[i] + 1; i += 1; };
+  while (i < bytes.length) {
+    const block = bytes[i];
+    if (block === 0x3b) break;
+    if (block === 0x21) { i += 2; skipSubBlocks(); continue; }
+    if (block !== 0x2c) throw new Error(`GIF: unexpected block 0x${block.toString(16)} at ${i}`);
+    frames += 1;
+    const packed = bytes[i + 9];
+    i += 10;
+    if (packed & 0x80) i += 3 * (1 << ((packed & 7) + 1));
+    i += 1; // LZW minimum code size
+    skipSubBlocks();
+  }
+  return frames;
+}
+
 function distinctColours(png) {
   const image = PNG.sync.read(png);
   const seen = new Set();
@@ -89,7 +135,10 @@ await check("the canvas is drawn", async () => {
   const png = await page.screenshot({ path: join(shots, "web.png") });
   const colours = distinctColours(png);
   assert(colours >= 16, `only ${colours} colours: blank?`);
-  return `${colours} colours, ${join(shots, "web.png")}`;
+  // The canvas area itself, not the panels' text: background, grid and the line's pixels.
+  const solid = solidColours(png, [230, 60, 790, 720], 40);
+  assert(solid >= 3, `only ${solid} solid colours on the canvas: blank?`);
+  return `${colours} colours, ${solid} solid on the canvas, ${join(shots, "web.png")}`;
 });
 
 await check("Right, Right, PageDown advance step= by 3 and Left takes it back by 1", async () => {
@@ -151,14 +200,25 @@ await check("exports download a PNG, an SVG and an animated GIF", async () => {
     const bytes = readFileSync(path);
     assert(bytes.subarray(0, magic.length).toString("latin1") === magic, `${format}: not a ${format} file`);
     assert(message.startsWith("Downloaded"), message);
-    sizes.push(`${file.suggestedFilename()} ${bytes.length} B`);
+    let note = "";
+    if (format === "gif") {
+      // One frame per milestone of the run (the export's default range covers them all).
+      const hash = decodeURIComponent(new URL(page.url()).hash);
+      const events = JSON.parse(stepwise("run", "--link", hash.replace(/&step=\d+$/, ""), "--events")).events;
+      const milestones = events.filter((e) => e.milestone >= 1).length;
+      const frames = gifFrames(bytes);
+      assert(frames === milestones && frames > 1, `gif: ${frames} frames for ${milestones} milestones`);
+      note = `, ${frames} frames`;
+    }
+    sizes.push(`${file.suggestedFilename()} ${bytes.length} B${note}`);
   }
   return sizes.join(", ");
 });
 
 await check("every registered algorithm opens by link, steps, and logs no error", async () => {
   const ids = await page.evaluate(() => window.stepwise.algorithm_ids());
-  assert(ids.length >= 8, `only ${ids.length} algorithms`);
+  const registry = stepwise("list").trim().split("\n").map((line) => line.split("\t")[0]);
+  assert(JSON.stringify(ids) === JSON.stringify(registry), `the page lists ${ids.length} of ${registry.length}: ${ids}`);
   for (const id of ids) {
     const view = await open(context, `${base}?nosw#${id}`);
     await view.locator("canvas").focus();
@@ -166,9 +226,14 @@ await check("every registered algorithm opens by link, steps, and logs no error"
     await view.waitForFunction(() => window.stepwise.step_index() === 1, null, { timeout: 10000 });
     assert(new URL(view.url()).hash.startsWith(`#${id}?`), `${id}: address ${view.url()}`);
     assert(view.errors.length === 0, `${id}: ${view.errors.join("; ")}`);
+    // The picture is drawn: between the algorithm list and the right panel, the background and
+    // at least two more colours covering 40 pixels each (grid, shapes), not panel text alone.
+    const png = await view.screenshot();
+    const solid = solidColours(png, [230, 60, 790, 720], 40);
+    assert(solid >= 3, `${id}: only ${solid} solid colours on the canvas`);
     await view.close();
   }
-  return ids.join(", ");
+  return `${ids.length} algorithms: ${ids.join(", ")}`;
 });
 
 await check("a corrupt hash leaves a working page", async () => {
@@ -180,6 +245,7 @@ await check("a corrupt hash leaves a working page", async () => {
   await broken.waitForFunction(() => window.stepwise.step_index() === 1, null, { timeout: 10000 });
   const png = await broken.screenshot({ path: join(shots, "web-corrupt.png") });
   assert(distinctColours(png) >= 16, "blank page");
+  assert(solidColours(png, [230, 60, 790, 720], 40) >= 3, "blank canvas");
   await broken.close();
 });
 

@@ -184,4 +184,8 @@ fn main() {
     );
     let ok = ratio <= 3.0 && max.as_secs_f64() <= 1e-3;
     println!("budgets: {}", if ok { "met" } else { "NOT met" });
+    if !ok {
+        // A script relies on the exit status (`cargo xtask bench` stops here).
+        std::process::exit(1);
+    }
 }

@@ -194,4 +194,8 @@ fn main() {
     black_box(timeline);
     let ok = ratio <= 3.0 && max.as_secs_f64() <= 1e-3 && peak <= 64_000_000;
     println!("budgets: {}", if ok { "met" } else { "NOT met" });
+    if !ok {
+        // A script relies on the exit status (`cargo xtask bench` stops here).
+        std::process::exit(1);
+    }
 }

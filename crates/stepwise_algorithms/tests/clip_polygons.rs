@@ -976,25 +976,31 @@ fn bad_inputs_are_refused_with_the_field_named() {
 
 #[test]
 fn degenerate_subjects_are_clipped_without_fuss() {
-    for polygon in [
-        vec![[0.0, 0.0]; 3],
-        vec![[5.0, 5.0]; 4],
-        vec![[-3.0, 0.0], [3.0, 0.0], [0.0, 0.0]],
-        vec![[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]],
-        vec![
-            [-1.0, -1.0],
-            [-1.0, -1.0],
-            [1.0, -1.0],
-            [1.0, 1.0],
-            [1.0, 1.0],
-        ],
+    // Each subject with the area its clipped polygon must have: points and segments none, the
+    // window itself its 4, a half of it with repeated vertices 2.
+    for (polygon, area) in [
+        (vec![[0.0, 0.0]; 3], 0.0),
+        (vec![[5.0, 5.0]; 4], 0.0),
+        (vec![[-3.0, 0.0], [3.0, 0.0], [0.0, 0.0]], 0.0),
+        (
+            vec![[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]],
+            4.0,
+        ),
+        (
+            vec![
+                [-1.0, -1.0],
+                [-1.0, -1.0],
+                [1.0, -1.0],
+                [1.0, 1.0],
+                [1.0, 1.0],
+            ],
+            2.0,
+        ),
     ] {
         let input = window_input([-1.0, -1.0, 1.0, 1.0], polygon);
         let (sh, lb) = (sh_result(&input), lb_result(&input));
-        assert!(
-            close(shoelace(&sh), shoelace(&lb)),
-            "{input:?}: {sh:?} {lb:?}"
-        );
+        assert!(close(shoelace(&sh), area), "{input:?}: {sh:?}");
+        assert!(close(shoelace(&lb), area), "{input:?}: {lb:?}");
     }
     // The window itself comes back as it is from both.
     let window = window_input(

@@ -9,11 +9,12 @@
 
 mod common;
 
+use common::visible;
 use common::{Rng, cyclic_triple, random_scene};
 use stepwise_algorithms::hidden::bsp::{
     Bsp, BspInput, BspItem, BspStepper, BspTree, Class, Piece, RootChoice, Side, presets,
 };
-use stepwise_algorithms::hidden::{PolygonSpec, Viewer, nearest_at};
+use stepwise_algorithms::hidden::{PolygonSpec, Viewer};
 use stepwise_core::{AlgorithmSpec, DVec3, Registered, Stepper};
 
 const W: u32 = 32;
@@ -150,7 +151,9 @@ fn the_order_is_a_painters_order_for_random_viewers() {
     let mut rng = Rng(0x5eed_b5b0);
     let mut informative = 0;
     let mut splits = 0;
-    let mut cases = 0;
+    // Cases whose order was checked on rays meeting two or more pieces: a case that checked
+    // nothing proves nothing.
+    let mut cases_checked = 0;
     for case in 0..60 {
         let polygons = if case % 4 == 3 {
             cyclic_triple(&mut rng, f64::from(W), f64::from(H))
@@ -184,16 +187,21 @@ fn the_order_is_a_painters_order_for_random_viewers() {
             names,
             order.iter().map(|p| p.name.as_str()).collect::<Vec<_>>()
         );
-        informative += check_painter_order(
+        let met = check_painter_order(
             &mut rng,
             &order,
             DVec3::from_array(viewer),
             200,
             &format!("case {case}"),
         );
-        cases += 1;
+        informative += met;
+        cases_checked += usize::from(met > 0);
     }
-    assert_eq!(cases, 60);
+    // 40 of the 60 do with this seed.
+    assert!(
+        cases_checked >= 35,
+        "only {cases_checked} of 60 cases met overlapping pieces"
+    );
     // The test means something only if rays often meet several pieces and pieces get split.
     assert!(informative > 800, "only {informative} rays met two pieces");
     assert!(splits > 20, "only {splits} splits");
@@ -216,13 +224,13 @@ fn the_default_viewer_paints_the_nearest_face() {
             RootChoice::FewestSplits
         };
         let input = input(polygons, None, root);
-        let faces = input.scene().faces().expect("valid");
+        let polygons = visible::vertices(&input.polygons);
         let (items, _) = run(&input);
         let output = Bsp::output(&input, &items);
         let ids = &output["ids"];
         for y in 0..H as usize {
             for x in 0..W as usize {
-                if let Some(expected) = nearest_at(&faces, x as f64, y as f64, 1e-6) {
+                if let Some(expected) = visible::nearest(&polygons, x as f64, y as f64, 1e-6) {
                     let expected = expected.map_or(-1, |id| id as i64);
                     assert_eq!(
                         ids[y][x].as_i64(),
@@ -443,7 +451,11 @@ fn large_scenes_stay_fast_and_bounded() {
         input.width = 128;
         input.height = 128;
         let (items, stepper) = run(&input);
-        assert_eq!(drawn(&items).len(), stepper.tree().nodes.len());
+        let tree = stepper.tree();
+        assert_eq!(drawn(&items).len(), tree.nodes.len());
+        // Every split adds exactly one piece, and the tree stays within the pieces allowed.
+        assert_eq!(tree.nodes.len(), 60 + tree.splits(), "{root:?}");
+        assert!(tree.nodes.len() <= stepwise_algorithms::hidden::bsp::MAX_PIECES);
     }
 }
 

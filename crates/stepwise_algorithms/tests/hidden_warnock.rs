@@ -5,11 +5,12 @@
 
 mod common;
 
+use common::visible;
 use common::{Rng, cyclic_triple, random_scene};
 use stepwise_algorithms::hidden::warnock::{
     Case, Decision, Fill, SplitRule, Warnock, WarnockInput, WarnockStepper, presets,
 };
-use stepwise_algorithms::hidden::{Face, PolygonSpec, covered_pixels, nearest_at};
+use stepwise_algorithms::hidden::{PolygonSpec, covered_pixels};
 use stepwise_core::{AlgorithmSpec, Registered, Stepper};
 
 fn input(polygons: Vec<Vec<[f64; 3]>>, width: u32, height: u32, split: SplitRule) -> WarnockInput {
@@ -51,26 +52,50 @@ fn ids(input: &WarnockInput, items: &[Decision]) -> Vec<Vec<i64>> {
         .collect()
 }
 
-/// A z-buffer with the shared rule: ids, and per pixel the gap between the two nearest depths.
-fn z_buffer(faces: &[Face], width: usize, height: usize) -> (Vec<Vec<i64>>, Vec<Vec<f64>>) {
+/// Whether the span rule covers the integer point (x, y) of a polygon's projection, computed here
+/// in floating point from the raw vertices: an odd number of edges with ymin <= y < ymax cross
+/// scanline y at or left of x.
+fn span_covers(polygon: &[[f64; 3]], x: f64, y: f64) -> bool {
+    let mut crossings = 0;
+    for (i, a) in polygon.iter().enumerate() {
+        let b = polygon[(i + 1) % polygon.len()];
+        let (low, high) = if a[1] <= b[1] { (*a, b) } else { (b, *a) };
+        if low[1] <= y && y < high[1] {
+            let at = low[0] + (y - low[1]) * (high[0] - low[0]) / (high[1] - low[1]);
+            if at <= x {
+                crossings += 1;
+            }
+        }
+    }
+    crossings % 2 == 1
+}
+
+/// A z-buffer written here from the raw vertices with the span rule: ids, and per pixel the gap
+/// between the two nearest depths.
+fn z_buffer(
+    polygons: &[Vec<[f64; 3]>],
+    width: usize,
+    height: usize,
+) -> (Vec<Vec<i64>>, Vec<Vec<f64>>) {
     let mut ids = vec![vec![-1; width]; height];
     let mut best = vec![vec![f64::INFINITY; width]; height];
     let mut second = vec![vec![f64::INFINITY; width]; height];
-    for face in faces {
-        if face.plane.depth_at(0.0, 0.0).is_none() {
-            continue;
-        }
-        for [x, y] in covered_pixels(&face.projected(), width, height) {
-            let z = face
-                .plane
-                .depth_at(x as f64, y as f64)
-                .expect("not edge-on");
-            if z < best[y][x] {
-                second[y][x] = best[y][x];
-                best[y][x] = z;
-                ids[y][x] = face.id as i64;
-            } else if z < second[y][x] {
-                second[y][x] = z;
+    for (id, polygon) in polygons.iter().enumerate() {
+        for y in 0..height {
+            for x in 0..width {
+                if !span_covers(polygon, x as f64, y as f64) {
+                    continue;
+                }
+                let Some(z) = visible::depth(polygon, x as f64, y as f64) else {
+                    continue;
+                };
+                if z < best[y][x] {
+                    second[y][x] = best[y][x];
+                    best[y][x] = z;
+                    ids[y][x] = id as i64;
+                } else if z < second[y][x] {
+                    second[y][x] = z;
+                }
             }
         }
     }
@@ -152,7 +177,7 @@ fn random_scenes_show_the_nearest_face() {
             SplitRule::Vertices
         };
         let input = input(polygons, w, h, split);
-        let faces = input.scene().faces().expect("valid");
+        let polygons = visible::vertices(&input.polygons);
         let (items, stepper, steps) = run(&input);
         let image = ids(&input, &items);
         let name = format!("case {case}");
@@ -161,10 +186,10 @@ fn random_scenes_show_the_nearest_face() {
         for (total, count) in counts.iter_mut().zip(stepper.case_counts()) {
             *total += count;
         }
-        let (reference, gaps) = z_buffer(&faces, w as usize, h as usize);
+        let (reference, gaps) = z_buffer(&polygons, w as usize, h as usize);
         for y in 0..h as usize {
             for x in 0..w as usize {
-                if let Some(expected) = nearest_at(&faces, x as f64, y as f64, 1e-6) {
+                if let Some(expected) = visible::nearest(&polygons, x as f64, y as f64, 1e-6) {
                     let expected = expected.map_or(-1, |id| id as i64);
                     assert_eq!(image[y][x], expected, "{name}: pixel ({x}, {y})");
                     compared += 1;
@@ -210,7 +235,7 @@ fn pixels_on_edges_are_decided_by_depth() {
         10,
         SplitRule::Quadrants,
     );
-    let faces = scene.scene().faces().expect("valid");
+    let polygons = visible::vertices(&scene.polygons);
     let (items, stepper, _) = run(&scene);
     let image = ids(&scene, &items);
     assert!(stepper.case_counts()[4] > 0, "{:?}", stepper.case_counts());
@@ -222,7 +247,7 @@ fn pixels_on_edges_are_decided_by_depth() {
             assert!(on_edge, "pixel rule at ({x}, {y})");
         }
     }
-    let (reference, _) = z_buffer(&faces, 10, 10);
+    let (reference, _) = z_buffer(&polygons, 10, 10);
     assert_eq!(image, reference);
     assert_eq!(image[2][2], 1);
     assert_eq!(image[5][2], 1);
@@ -335,11 +360,11 @@ fn the_corner_test_of_case_four() {
     for v in &mut flipped.polygons[1].vertices {
         v[2] = 2.0;
     }
-    let faces = flipped.scene().faces().expect("valid");
+    let polygons = visible::vertices(&flipped.polygons);
     let (items, _, _) = run(&flipped);
     let image = ids(&flipped, &items);
     assert_eq!(image[5][2], 1, "the near polygon shows");
-    assert_eq!(image, z_buffer(&faces, 16, 16).0);
+    assert_eq!(image, z_buffer(&polygons, 16, 16).0);
     for item in &items {
         if item.case == Case::NearestSurrounding {
             assert_eq!(
@@ -427,4 +452,52 @@ fn a_full_buffer_stays_within_bounds() {
     assert!(steps <= 4 * 256 * 256 + 1);
     let decided: usize = items.iter().map(|d| d.cell.area()).sum();
     assert_eq!(decided, 256 * 256);
+}
+
+/// `covered_pixels`, which every visible-surface image is painted with, against the span rule
+/// decided exactly pixel by pixel, on random convex and concave polygons with vertices on a
+/// quarter grid (so crossings often land exactly on pixels and edges on scanlines).
+#[test]
+fn covered_pixels_follow_the_span_rule_exactly() {
+    let mut rng = Rng(0xc0_7e2e);
+    let (mut covered, mut on_edges) = (0, 0);
+    for case in 0..400 {
+        let count = rng.int(3, 9) as usize;
+        let quarter: Vec<[i64; 2]> = (0..count)
+            .map(|_| [rng.int(-8, 88), rng.int(-8, 88)])
+            .collect();
+        let points: Vec<stepwise_core::DVec2> = quarter
+            .iter()
+            .map(|[x, y]| stepwise_core::DVec2::new(*x as f64 / 4.0, *y as f64 / 4.0))
+            .collect();
+        let got: std::collections::BTreeSet<[usize; 2]> =
+            covered_pixels(&points, 20, 20).into_iter().collect();
+        for y in 0..20_i64 {
+            for x in 0..20_i64 {
+                let expected = visible::span_rule_covers(&quarter, 4, x, y);
+                let pixel = [x as usize, y as usize];
+                assert_eq!(
+                    got.contains(&pixel),
+                    expected,
+                    "case {case}: pixel ({x}, {y}) of {quarter:?} / 4"
+                );
+                covered += usize::from(expected);
+                // A crossing exactly on the pixel: where the rule alone decides.
+                let on_edge = quarter
+                    .iter()
+                    .zip(quarter.iter().cycle().skip(1))
+                    .any(|(a, b)| {
+                        let (px, py) = (x * 4, y * 4);
+                        let (low, high) = if a[1] <= b[1] { (a, b) } else { (b, a) };
+                        low[1] <= py
+                            && py < high[1]
+                            && low[0] * (high[1] - low[1]) + (py - low[1]) * (high[0] - low[0])
+                                == px * (high[1] - low[1])
+                    });
+                on_edges += usize::from(on_edge);
+            }
+        }
+    }
+    assert!(covered > 20_000, "only {covered} pixels covered");
+    assert!(on_edges > 300, "only {on_edges} pixels on an edge");
 }

@@ -7,13 +7,14 @@
 mod common;
 mod overlap_reference;
 
+use common::visible;
 use common::{Rng, cyclic_triple, random_polygon, random_scene};
 use overlap_reference::{area, shared_area};
 use serde_json::{Value, json};
 use stepwise_algorithms::hidden::weiler_atherton::{
     Piece, WaItem, WeilerAtherton, WeilerAthertonStepper, presets,
 };
-use stepwise_algorithms::hidden::{Face, PolygonSpec, SceneInput, nearest_at};
+use stepwise_algorithms::hidden::{Face, PolygonSpec, SceneInput};
 use stepwise_core::{AlgorithmSpec, Registered, Run, Stepper, VarValue};
 
 fn scene(polygons: Vec<Vec<[f64; 3]>>, width: u32, height: u32) -> SceneInput {
@@ -76,6 +77,7 @@ fn drawn(items: &[WaItem]) -> Vec<&Piece> {
 /// decided.
 fn check(input: &SceneInput, what: &str) -> usize {
     let faces: Vec<Face> = input.faces().expect("valid scene");
+    let polygons = visible::vertices(&input.polygons);
     let trace = run(input);
     assert_eq!(trace.items.last(), Some(&WaItem::Finished), "{what}");
     let output = WeilerAtherton::output(input, &trace.items);
@@ -85,7 +87,7 @@ fn check(input: &SceneInput, what: &str) -> usize {
     for (y, row) in ids.iter().enumerate() {
         assert_eq!(row.len(), input.width as usize);
         for (x, &id) in row.iter().enumerate() {
-            let Some(expected) = nearest_at(&faces, x as f64, y as f64, 1e-6) else {
+            let Some(expected) = visible::nearest(&polygons, x as f64, y as f64, 1e-6) else {
                 continue;
             };
             decided += 1;
@@ -180,6 +182,7 @@ fn random_scenes_show_the_nearest_polygon() {
 #[test]
 fn cyclic_triples_show_the_nearest_polygon() {
     let mut rng = Rng(0xc7c_11c);
+    let mut compared = 0;
     for case in 0..50 {
         let mut polygons = cyclic_triple(&mut rng, 32.0, 32.0);
         if case % 3 == 0 {
@@ -187,8 +190,10 @@ fn cyclic_triples_show_the_nearest_polygon() {
             polygons.extend(random_scene(&mut rng, 1, 32.0, 32.0));
         }
         let input = scene(polygons, 32, 32);
-        check(&input, &format!("cyclic triple {case}"));
+        compared += check(&input, &format!("cyclic triple {case}"));
     }
+    // Pixels whose nearest polygon was decided and compared (about half of 50 x 32 x 32).
+    assert!(compared > 20_000, "only {compared} pixels compared");
     check(&presets::cyclic_overlap(), "cyclic preset");
     assert!(run(&presets::cyclic_overlap()).deepest >= 1);
 }

@@ -1,5 +1,6 @@
 //! The z-buffer and depth sort (script 7.2.1, 7.2.2) against the nearest face at every pixel
-//! centre (`hidden::nearest_at`, which skips centres near an edge or a tie) on random scenes of
+//! centre (`common::visible::nearest`, written from the raw vertices, which skips centres near an
+//! edge or a tie) on random scenes of
 //! non-interpenetrating polygons and on cyclic triples; depth sort's splitting of cycles and
 //! crossings; the z-buffer's incremental depth against the plane equation; the script's worked
 //! example of tests 4 and 5 (Fig. 7.9); outputs, milestones and bad input.
@@ -11,6 +12,7 @@
 
 mod common;
 
+use common::visible;
 use common::{Rng, cyclic_triple, random_scene};
 use serde_json::{Value, json};
 use stepwise_algorithms::hidden::depth_sort::{
@@ -19,7 +21,7 @@ use stepwise_algorithms::hidden::depth_sort::{
 use stepwise_algorithms::hidden::zbuffer::{
     ZBuffer, ZBufferItem, ZBufferStepper, presets as zpresets,
 };
-use stepwise_algorithms::hidden::{Face, Plane, PolygonSpec, SceneInput, nearest_at};
+use stepwise_algorithms::hidden::{Face, Plane, PolygonSpec, SceneInput};
 use stepwise_core::{AlgorithmSpec, DVec2, DVec3, Milestone, Registered, Run, Stepper};
 
 const WIDTH: u32 = 32;
@@ -66,11 +68,11 @@ fn depth_sort_run(input: &SceneInput) -> (Value, Vec<DepthSortItem>) {
 /// Checks `ids` (H rows of W) at every pixel centre where the nearest face is certain; returns
 /// how many pixels were checked and how many of them show a polygon.
 fn check_ids(input: &SceneInput, ids: &Value, what: &str) -> (usize, usize) {
-    let faces = input.faces().expect("valid scene");
+    let polygons = visible::vertices(&input.polygons);
     let (mut checked, mut covered) = (0, 0);
     for y in 0..input.height as usize {
         for x in 0..input.width as usize {
-            let Some(expected) = nearest_at(&faces, x as f64, y as f64, 1e-6) else {
+            let Some(expected) = visible::nearest(&polygons, x as f64, y as f64, 1e-6) else {
                 continue;
             };
             let expected = expected.map_or(-1, |id| id as i64);

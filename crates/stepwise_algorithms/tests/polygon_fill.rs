@@ -51,6 +51,13 @@ fn parity_fill(polygons: &[Vec<[f64; 2]>]) -> Vec<Span> {
     spans
 }
 
+/// Spans as `(y, x_start, x_end)`, in order: the two fills write them in different orders.
+fn sorted(spans: &[Span]) -> Vec<(i64, i64, i64)> {
+    let mut spans: Vec<(i64, i64, i64)> = spans.iter().map(|s| (s.y, s.x_start, s.x_end)).collect();
+    spans.sort_unstable();
+    spans
+}
+
 fn pixels(spans: &[Span]) -> BTreeSet<[i64; 2]> {
     spans
         .iter()
@@ -218,14 +225,16 @@ proptest! {
     fn integer_polygons_match_the_classifier(p in polygon(false)) {
         let expected = classify(std::slice::from_ref(&p));
         prop_assert_eq!(pixels(&scanline_fill(std::slice::from_ref(&p))), expected.clone());
-        prop_assert_eq!(pixels(&parity_fill(&[p])), expected);
+        prop_assert_eq!(pixels(&parity_fill(std::slice::from_ref(&p))), expected);
+        prop_assert_eq!(sorted(&parity_fill(std::slice::from_ref(&p))), sorted(&scanline_fill(&[p])));
     }
 
     #[test]
     fn quarter_integer_polygons_match_the_classifier(p in polygon(true)) {
         let expected = classify(std::slice::from_ref(&p));
         prop_assert_eq!(pixels(&scanline_fill(std::slice::from_ref(&p))), expected.clone());
-        prop_assert_eq!(pixels(&parity_fill(&[p])), expected);
+        prop_assert_eq!(pixels(&parity_fill(std::slice::from_ref(&p))), expected);
+        prop_assert_eq!(sorted(&parity_fill(std::slice::from_ref(&p))), sorted(&scanline_fill(&[p])));
     }
 
     #[test]
@@ -234,5 +243,6 @@ proptest! {
         let expected = classify(&both);
         prop_assert_eq!(pixels(&scanline_fill(&both)), expected.clone());
         prop_assert_eq!(pixels(&parity_fill(&both)), expected);
+        prop_assert_eq!(sorted(&parity_fill(&both)), sorted(&scanline_fill(&both)));
     }
 }

@@ -1,4 +1,5 @@
-//! The circle variants against each other and the ellipse against the corrected script algorithm.
+//! The circle variants against each other and against the script's algorithm written out here,
+//! with completeness per octant; the ellipse against the corrected script algorithm.
 
 mod common;
 
@@ -58,6 +59,94 @@ fn circle_pixels_lie_near_the_circle_and_are_symmetric() {
         let r = i32::try_from(radius).expect("small");
         for extreme in [[r, 0], [0, r], [-r, 0], [0, -r]] {
             assert!(pixels.contains(&extreme), "R = {radius}: {extreme:?}");
+        }
+    }
+}
+
+/// The script's midpoint circle (6.2, integer form: h = 1 - R, h < 0 chooses E, otherwise SE),
+/// written independently of the crate: the second octant from (0, R) while x < y, each point
+/// mirrored eightfold about the centre.
+fn script_circle(center: [i64; 2], radius: i64) -> BTreeSet<[i64; 2]> {
+    let mut pixels = BTreeSet::new();
+    let mut put = |x: i64, y: i64| {
+        for (px, py) in [
+            (x, y),
+            (y, x),
+            (y, -x),
+            (x, -y),
+            (-x, -y),
+            (-y, -x),
+            (-y, x),
+            (-x, y),
+        ] {
+            pixels.insert([center[0] + px, center[1] + py]);
+        }
+    };
+    let (mut x, mut y, mut h) = (0, radius, 1 - radius);
+    put(x, y);
+    while y > x {
+        if h < 0 {
+            h += 2 * x + 3;
+        } else {
+            h += 2 * (x - y) + 5;
+            y -= 1;
+        }
+        x += 1;
+        put(x, y);
+    }
+    pixels
+}
+
+#[test]
+fn every_variant_equals_the_script_algorithm_and_is_complete() {
+    for radius in 0..=200_i64 {
+        let expected = script_circle([3, -4], radius);
+        for variant in [
+            CircleVariant::Float,
+            CircleVariant::Integer,
+            CircleVariant::SecondOrder,
+        ] {
+            let pixels: BTreeSet<[i64; 2]> = circle([3, -4], radius, variant)
+                .into_iter()
+                .map(|[x, y]| [i64::from(x), i64::from(y)])
+                .collect();
+            assert_eq!(pixels, expected, "R = {radius}, {variant:?}");
+        }
+        // Complete: in the second octant (0 <= x <= y) one pixel per column from x = 0 to the
+        // diagonal, and every pixel 8-connected to the next.
+        let octant: Vec<[i64; 2]> = expected
+            .iter()
+            .map(|[x, y]| [x - 3, y + 4])
+            .filter(|[x, y]| 0 <= *x && x <= y)
+            .collect();
+        let columns: BTreeSet<i64> = octant.iter().map(|[x, _]| *x).collect();
+        assert_eq!(
+            columns.len(),
+            octant.len(),
+            "R = {radius}: one pixel per column"
+        );
+        let last = columns.iter().max().copied().unwrap_or(0);
+        assert_eq!(
+            columns,
+            (0..=last).collect(),
+            "R = {radius}: no column skipped"
+        );
+        // The octant ends at the diagonal: its last pixel is within one step of x = y.
+        let end = octant.iter().find(|[x, _]| *x == last).expect("a pixel");
+        assert!(end[1] - end[0] <= 1, "R = {radius}: stops at {end:?}");
+        let mut sorted = octant.clone();
+        sorted.sort_unstable();
+        for pair in sorted.windows(2) {
+            let (a, b) = (pair[0], pair[1]);
+            assert!(
+                (a[0] - b[0]).abs() <= 1 && (a[1] - b[1]).abs() <= 1,
+                "R = {radius}: {a:?} and {b:?} are not neighbours"
+            );
+        }
+        if radius > 0 {
+            // Eight octants of that many pixels, less the ones they share on the axes and
+            // diagonals: a circle of four pixels cannot pass.
+            assert!(expected.len() >= 4 * octant.len(), "R = {radius}");
         }
     }
 }

@@ -184,44 +184,146 @@ pub fn registry() -> Vec<View> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use stepwise_core::edit::{Along, FieldSchema, Place};
+
+    /// The link of the view's input reads back to the same input and is written the same way.
+    fn assert_link_round_trips(view: &mut View, what: &str) {
+        let link = view.link(Some(2));
+        let parsed = Link::parse(&link.to_hash())
+            .expect("parses")
+            .expect("a link");
+        let before = view.input_json.clone();
+        view.reset_input();
+        view.apply_link(&parsed)
+            .unwrap_or_else(|e| panic!("{} {what}: {e}", view.meta().id));
+        assert_eq!(view.input_json, before, "{} {what}", view.meta().id);
+        assert_eq!(view.link(Some(2)), link, "{} {what}", view.meta().id);
+    }
 
     #[test]
-    fn link_round_trips_for_every_view_and_preset() {
+    fn link_round_trips_for_every_preset_and_random_inputs() {
+        // A small linear congruential generator: the same "random" inputs every run.
+        let mut seed: u64 = 0x5eed;
+        let mut random = move || {
+            seed = seed
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (seed >> 33) as f64 / f64::from(1u32 << 31)
+        };
+        let (mut presets, mut dragged) = (0, 0);
         for mut view in registry() {
-            let presets = view.algorithm.presets();
-            for (name, preset) in presets {
-                assert!(view.set_input(preset) || view.input_json == view.input.to_json());
-                let link = view.link(Some(2));
-                let parsed = Link::parse(&link.to_hash())
-                    .expect("parses")
-                    .expect("a link");
-                let before = view.input_json.clone();
-                view.reset_input();
-                view.apply_link(&parsed).expect("applies");
-                assert_eq!(view.input_json, before, "{} {name}", view.meta().id);
-                assert_eq!(view.link(Some(2)), link);
+            for (name, preset) in view.algorithm.presets() {
+                view.set_input(preset);
+                assert_link_round_trips(&mut view, name);
+                presets += 1;
+                // Inputs no preset has: its handles dragged to random places nearby.
+                for round in 0..4 {
+                    let handles = view.handles();
+                    if handles.is_empty() {
+                        break;
+                    }
+                    let index = (random() * handles.len() as f64) as usize % handles.len();
+                    let offset = DVec2::new(random() - 0.5, random() - 0.5) * 8.0;
+                    view.drag_handle(index, handles[index].at + offset);
+                    if view.run().is_some() {
+                        assert_link_round_trips(&mut view, &format!("{name}, drag {round}"));
+                        dragged += 1;
+                    }
+                }
             }
         }
+        assert!(
+            presets > 80 && dragged > 150,
+            "{presets} presets, {dragged} dragged inputs"
+        );
+    }
+
+    /// Where a drag by `delta` must put a handle: the pointer snapped to its field's grid in the
+    /// field's own units, or, for a length, the pointer's distance along its axis.
+    fn expected_position(field: &FieldSchema, at: DVec2, delta: DVec2) -> DVec2 {
+        let snap = |v: f64| {
+            let [min, max] = field.range.expect("a number field");
+            let v = field.snap.map_or(v, |s| (v / s).round() * s);
+            v.clamp(min, max)
+        };
+        let world = at + delta;
+        match field.handle.expect("a handle") {
+            Place::Point { scale, .. } => {
+                DVec2::new(snap(world.x / scale) * scale, snap(world.y / scale) * scale)
+            }
+            Place::Length { along, .. } => match along {
+                Along::X => DVec2::new(at.x + snap(delta.x), at.y),
+                Along::Y => DVec2::new(at.x, at.y + snap(delta.y)),
+            },
+            Place::Rect | Place::Vertices { .. } => DVec2::new(snap(world.x), snap(world.y)),
+        }
+    }
+
+    /// The field a handle belongs to, by its name.
+    fn field_of<'a>(schema: &'a [FieldSchema], name: &str) -> &'a FieldSchema {
+        let rect = name
+            .strip_suffix(" min")
+            .or_else(|| name.strip_suffix(" max"));
+        schema
+            .iter()
+            .find(|field| match field.handle {
+                Some(Place::Rect) => rect == Some(field.label),
+                Some(Place::Vertices { prefix }) => {
+                    let suffix = name.strip_prefix(prefix).unwrap_or("");
+                    if prefix.is_empty() {
+                        suffix.len() == 1 && suffix.chars().all(|c| c.is_ascii_uppercase())
+                    } else {
+                        !suffix.is_empty() && suffix.chars().all(|c| c.is_ascii_digit())
+                    }
+                }
+                Some(_) => field.label == name,
+                None => false,
+            })
+            .unwrap_or_else(|| panic!("no field for handle {name}"))
     }
 
     #[test]
     fn dragging_a_handle_moves_it_to_the_snapped_pointer() {
+        let mut moved_handles = 0;
         for mut view in registry() {
-            let handles = view.handles();
-            // Views in space are edited through their fields.
-            let Some(last) = handles.len().checked_sub(1) else {
-                continue;
-            };
-            let target = handles[last].at + DVec2::new(2.4, 3.6);
-            assert!(view.drag_handle(last, target), "{}", view.meta().id);
-            let moved = &view.handles()[last];
-            assert!(
-                moved.at.distance(target) < 5.0,
-                "{}: {:?}",
-                view.meta().id,
-                moved.at
-            );
-            assert!(view.run().is_some());
+            let id = view.meta().id;
+            let schema = view.algorithm.schema();
+            let count = view.handles().len();
+            for index in 0..count {
+                view.reset_input();
+                let handle = view.handles()[index].clone();
+                // Away from the window's other corner, so that the rectangle stays whole; a step
+                // off every snap grid, so snapping shows.
+                let delta = if handle.name.ends_with(" min") {
+                    DVec2::new(-3.1, -5.9)
+                } else {
+                    DVec2::new(3.1, 5.9)
+                };
+                let field = field_of(&schema, &handle.name);
+                let expected = expected_position(field, handle.at, delta);
+                assert!(
+                    view.drag_handle(index, handle.at + delta),
+                    "{id} {}",
+                    handle.name
+                );
+                let moved = &view.handles()[index];
+                assert!(
+                    moved.at.distance(expected) < 1e-9,
+                    "{id} {}: at {:?}, expected {expected:?}",
+                    handle.name,
+                    moved.at
+                );
+                assert!(moved.at != handle.at, "{id} {} did not move", handle.name);
+                moved_handles += 1;
+            }
+            // The example's handles moved one at a time leave a valid input for the last one.
+            view.reset_input();
+            if let Some(last) = count.checked_sub(1) {
+                let at = view.handles()[last].at;
+                view.drag_handle(last, at + DVec2::new(2.0, 3.0));
+                assert!(view.run().is_some(), "{id}: {:?}", view.error());
+            }
         }
+        assert!(moved_handles > 40, "{moved_handles}");
     }
 }

@@ -213,12 +213,23 @@ fn playing_runs_to_the_end_and_stops() {
     for _ in 0..400 {
         harness.step();
     }
-    let app = harness.state();
-    assert!(app.step_index() > 0);
+    let total = harness.state().total_steps();
+    assert!(total > 5, "{total}");
+    assert_eq!(
+        harness.state().step_index(),
+        total,
+        "playback reached the last step"
+    );
     assert!(
         harness.query_by_label("Play").is_some(),
         "playback stopped at the end"
     );
+    // Stopped means stopped: more frames leave it at the last step.
+    for _ in 0..120 {
+        harness.step();
+    }
+    assert_eq!(harness.state().step_index(), total);
+    assert!(harness.query_by_label("Pause").is_none());
 }
 
 #[test]

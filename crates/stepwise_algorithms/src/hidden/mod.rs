@@ -557,81 +557,11 @@ pub fn id_image(buffer: &IdBuffer, origin: DVec2) -> Image {
     Image::new(origin, buffer.width, buffer.height, Pixels::Roles(roles))
 }
 
-/// Cells of an id buffer grouped by id, for drawing one `Cells` shape per polygon.
-pub fn cells_by_id(buffer: &IdBuffer, origin: [i64; 2]) -> Vec<(usize, Vec<[i64; 2]>)> {
-    let mut groups: Vec<Vec<[i64; 2]>> = Vec::new();
-    for y in 0..buffer.height {
-        for x in 0..buffer.width {
-            let id = buffer.get(x, y);
-            if id >= 0 {
-                let id = id as usize;
-                if groups.len() <= id {
-                    groups.resize(id + 1, Vec::new());
-                }
-                groups[id].push([origin[0] + x as i64, origin[1] + y as i64]);
-            }
-        }
-    }
-    groups
-        .into_iter()
-        .enumerate()
-        .filter(|(_, cells)| !cells.is_empty())
-        .collect()
-}
-
-/// The nearest face at each pixel centre strictly inside some projection (a reference for tests and
-/// a check for the algorithms' panels): `None` where the centre lies within `margin` of an edge of a
-/// face that covers it, or where two faces are equally near.
-pub fn nearest_at(faces: &[Face], x: f64, y: f64, margin: f64) -> Option<Option<usize>> {
-    let point = DVec2::new(x, y);
-    let mut best: Option<(f64, usize)> = None;
-    let mut tie = false;
-    for face in faces {
-        let projected = face.projected();
-        let near_edge = (0..projected.len()).any(|i| {
-            let (a, b) = (projected[i], projected[(i + 1) % projected.len()]);
-            segment_distance(point, a, b) <= margin
-        });
-        if near_edge {
-            return None;
-        }
-        if !face.contains_strictly(point, margin) {
-            continue;
-        }
-        let Some(z) = face.plane.depth_at(x, y) else {
-            continue;
-        };
-        match best {
-            Some((best_z, _)) if (z - best_z).abs() <= 1e-9 => tie = true,
-            Some((best_z, _)) if z > best_z => {}
-            _ => {
-                best = Some((z, face.id));
-                tie = false;
-            }
-        }
-    }
-    if tie {
-        None
-    } else {
-        Some(best.map(|(_, id)| id))
-    }
-}
-
 fn gcd(mut a: i64, mut b: i64) -> i64 {
     while b != 0 {
         (a, b) = (b, a % b);
     }
     a
-}
-
-fn segment_distance(p: DVec2, a: DVec2, b: DVec2) -> f64 {
-    let ab = b - a;
-    let t = if ab.length_squared() == 0.0 {
-        0.0
-    } else {
-        ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
-    };
-    (a + ab * t).distance(p)
 }
 
 #[cfg(test)]

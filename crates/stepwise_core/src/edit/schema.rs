@@ -57,6 +57,9 @@ pub struct FieldSchema {
     /// The range of its numbers.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub range: Option<[f64; 2]>,
+    /// Dragged values (fields and handles) round to multiples of this; absent: not rounded.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub snap: Option<f64>,
     /// Whether the input may leave it out.
     pub optional: bool,
     /// Where its drag handles sit.
@@ -93,6 +96,7 @@ impl Schema {
                 Vec::new()
             },
             range: number.map(|n| [n.min, n.max]),
+            snap: number.map(|n| n.snap).filter(|snap| *snap > 0.0),
             optional,
             handle: field.handle,
         });

@@ -666,27 +666,24 @@ mod tests {
 
     #[test]
     fn a_perspective_camera_shrinks_what_is_farther() {
-        let edge = |z: f64| {
+        // Two unit segments across x, one near the viewer (+z) and one far (-z): their drawn
+        // lengths with and without a perspective camera.
+        let lengths = |field_of_view: Option<f64>| {
             let mut scene = Scene::new_space(Orbit {
                 yaw: 0.0,
                 pitch: 0.0,
             });
             if let Some(space) = scene.space.as_mut() {
-                space.field_of_view = Some(60.0);
+                space.field_of_view = field_of_view;
             }
-            // Two unit segments across x, one near the viewer (+z) and one far (-z).
-            scene.segment3(
-                DVec3::new(-1.0, 0.0, z),
-                DVec3::new(1.0, 0.0, z),
-                Role::Ideal,
-                false,
-            );
-            scene.segment3(
-                DVec3::new(-1.0, 0.0, -z),
-                DVec3::new(1.0, 0.0, -z),
-                Role::Ideal,
-                false,
-            );
+            for z in [2.0, -2.0] {
+                scene.segment3(
+                    DVec3::new(-1.0, 0.0, z),
+                    DVec3::new(1.0, 0.0, z),
+                    Role::Ideal,
+                    false,
+                );
+            }
             let flat = scene.flattened(None);
             let lengths: Vec<f64> = flat
                 .shapes
@@ -698,35 +695,10 @@ mod tests {
                 .collect();
             (lengths[0], lengths[1])
         };
-        let (near, far) = edge(2.0);
+        let (near, far) = lengths(Some(60.0));
         assert!(near > far * 1.5, "{near} {far}");
-        // Orthographic: the same length.
-        let mut scene = Scene::new_space(Orbit {
-            yaw: 0.0,
-            pitch: 0.0,
-        });
-        scene.segment3(
-            DVec3::new(-1.0, 0.0, 2.0),
-            DVec3::new(1.0, 0.0, 2.0),
-            Role::Ideal,
-            false,
-        );
-        scene.segment3(
-            DVec3::new(-1.0, 0.0, -2.0),
-            DVec3::new(1.0, 0.0, -2.0),
-            Role::Ideal,
-            false,
-        );
-        let flat = scene.flattened(None);
-        let lengths: Vec<f64> = flat
-            .shapes
-            .iter()
-            .filter_map(|shape| match shape {
-                Shape::Segment { from, to, .. } => Some(from.distance(*to)),
-                _ => None,
-            })
-            .collect();
-        assert!((lengths[0] - lengths[1]).abs() < 1e-9);
+        let (near, far) = lengths(None);
+        assert!((near - far).abs() < 1e-9, "orthographic: {near} {far}");
     }
 
     #[test]
