@@ -212,7 +212,10 @@ mod tests {
         };
         let (mut presets, mut dragged) = (0, 0);
         for mut view in registry() {
-            for (name, preset) in view.algorithm.presets() {
+            // The presets, and the example (algorithms without presets have only that).
+            let mut starts = view.algorithm.presets();
+            starts.push(("example", view.algorithm.example()));
+            for (name, preset) in starts {
                 view.set_input(preset);
                 assert_link_round_trips(&mut view, name);
                 presets += 1;
