@@ -166,21 +166,34 @@ impl StepwiseApp {
         &mut self.views[self.selected]
     }
 
+    /// Where each drag handle was drawn in the last frame (screen points), by its index: for tests
+    /// and automation.
+    pub fn handle_screens(&self) -> Vec<(usize, egui::Pos2)> {
+        self.panels.handle_screens()
+    }
+
     /// The share link of the current state, as a hash.
     pub fn hash(&self) -> String {
         self.view().link(Some(self.step_index())).to_hash()
     }
 
-    /// Opens a share link. A bad link leaves a short message and the default view.
+    /// Opens a share link. A bad link leaves a short message and the algorithm it names with its
+    /// example input, or the default view when it names none.
     pub fn open_link(&mut self, hash: &str) {
         match self.try_open_link(hash) {
             Ok(None) => {}
             Ok(Some(notice)) => self.notice = Some(notice),
             Err(message) => {
-                self.notice = Some(format!(
-                    "Could not open the link: {message}. Showing the default view."
-                ));
-                self.selected = default_view(&self.views);
+                let named = Link::parse(hash).ok().flatten().and_then(|link| {
+                    self.views.iter().position(|view| view.meta().id == link.id)
+                });
+                let shown = if named.is_some() {
+                    "Showing its example input"
+                } else {
+                    "Showing the default view"
+                };
+                self.notice = Some(format!("Could not open the link: {message}. {shown}."));
+                self.selected = named.unwrap_or_else(|| default_view(&self.views));
                 self.view_mut().reset_input();
                 if let Some(run) = self.view_mut().run_mut() {
                     run.seek(0);
@@ -448,6 +461,20 @@ impl StepwiseApp {
                 {
                     self.toggle_presenter();
                 }
+                if self.settings.presenter {
+                    let lock = if self.settings.input_locked {
+                        "Canvas locked"
+                    } else {
+                        "Lock canvas"
+                    };
+                    if ui
+                        .selectable_label(self.settings.input_locked, lock)
+                        .on_hover_text("Nothing on the canvas edits the input; keys still step")
+                        .clicked()
+                    {
+                        self.settings.input_locked = !self.settings.input_locked;
+                    }
+                }
                 let theme = if self.settings.dark {
                     "Light theme"
                 } else {
@@ -583,13 +610,16 @@ impl StepwiseApp {
             });
             return;
         };
-        let response =
-            self.panels
-                .panels_ui(ui, &shown.scene, &shown.handles, palette, stroke_scale);
+        // In presenter mode with the canvas locked, no handle is offered and clicks pick nothing.
+        let locked = self.settings.presenter && self.settings.input_locked;
+        let handles: &[stepwise_core::edit::Handle] = if locked { &[] } else { &shown.handles };
+        let response = self
+            .panels
+            .panels_ui(ui, &shown.scene, handles, palette, stroke_scale);
         if let Some((index, world)) = response.dragged {
             self.view_mut().drag_handle(index, world);
         }
-        if let Some(world) = response.clicked {
+        if let Some(world) = response.clicked.filter(|_| !locked) {
             self.view_mut().click(world);
         }
     }

@@ -18,6 +18,10 @@ const CELL_TEXTURE_MIN: usize = 4096;
 /// culled to the screen.
 const CELL_TEXTURE_SIDE: i64 = 4096;
 
+/// How far (points) the pointer must travel from the press before a handle moves: a click, or a
+/// double-click meant to fit the view, never edits.
+const DRAG_THRESHOLD: f32 = 4.0;
+
 /// Points per cell allowed when zooming.
 const ZOOM_RANGE: std::ops::RangeInclusive<f32> = 0.05..=200.0;
 
@@ -49,6 +53,11 @@ pub struct Canvas {
     /// The textures of the scene's images and large cell sets, in the order they appear: one is
     /// uploaded again only when what it shows changes.
     textures: Vec<HeldTexture>,
+    /// The handle being dragged: its index, where the press was and where the handle was then.
+    drag: Option<(usize, Pos2, DVec2)>,
+    /// Where each handle was drawn in the last frame (its index among all handles), for tests and
+    /// automation.
+    pub handle_screens: Vec<(usize, Pos2)>,
 }
 
 /// A texture with what identifies its content.
@@ -67,6 +76,8 @@ impl Default for Canvas {
             fitted_size: None,
             orbit: None,
             textures: Vec::new(),
+            drag: None,
+            handle_screens: Vec::new(),
         }
     }
 }
@@ -250,8 +261,10 @@ impl Canvas {
         // Handles sit on top of the background, so they take the drag when the pointer is on them.
         let handle_radius = 9.0 * stroke_scale.sqrt();
         let mut handle_hovered = None;
+        self.handle_screens.clear();
         for &(index, handle) in handles {
             let at = self.to_screen(rect, handle.at);
+            self.handle_screens.push((index, at));
             let hit = Rect::from_center_size(at, Vec2::splat(handle_radius * 2.6));
             let response = ui
                 .interact(hit, ui.id().with(("handle", index)), Sense::drag())
@@ -259,10 +272,23 @@ impl Canvas {
             if response.hovered() || response.dragged() {
                 handle_hovered = Some(index);
             }
+            if response.drag_started() {
+                let press = ui.input(|i| i.pointer.press_origin()).unwrap_or(at);
+                self.drag = Some((index, press, handle.at));
+            }
+            // The handle follows the pointer's travel from the press, once it is more than a
+            // click's jitter: pressing off its centre does not make it jump.
             if response.dragged()
-                && let Some(pointer) = response.interact_pointer_pos()
+                && let (Some(pointer), Some((held, press, start))) =
+                    (response.interact_pointer_pos(), self.drag)
+                && held == index
+                && (pointer - press).length() >= DRAG_THRESHOLD
             {
-                out.dragged = Some((index, self.to_world(rect, pointer)));
+                let moved = self.to_world(rect, pointer) - self.to_world(rect, press);
+                out.dragged = Some((index, start + moved));
+            }
+            if response.drag_stopped() {
+                self.drag = None;
             }
         }
 

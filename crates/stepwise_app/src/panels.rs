@@ -30,6 +30,14 @@ impl Panels {
         self.canvases.clear();
     }
 
+    /// Where each handle was drawn in the last frame, by its index among all handles.
+    pub fn handle_screens(&self) -> Vec<(usize, egui::Pos2)> {
+        self.canvases
+            .iter()
+            .flat_map(|canvas| canvas.handle_screens.iter().copied())
+            .collect()
+    }
+
     /// The world point at the centre of each panel's view.
     pub fn centers(&self) -> Vec<stepwise_core::DVec2> {
         self.canvases.iter().map(|canvas| canvas.center).collect()

@@ -21,6 +21,9 @@ pub struct Settings {
     pub show_algorithms: bool,
     /// Whether the listing and variables on the right are shown.
     pub show_details: bool,
+    /// In presenter mode, the canvas edits nothing (handles and clicks are off; stepping keys
+    /// still work), so a stray click in front of the room changes no input.
+    pub input_locked: bool,
 }
 
 impl Default for Settings {
@@ -31,6 +34,7 @@ impl Default for Settings {
             speed: 4.0,
             show_algorithms: true,
             show_details: true,
+            input_locked: false,
         }
     }
 }

@@ -246,7 +246,14 @@ fn a_corrupt_link_shows_a_message_and_the_default_view() {
             notice.starts_with("Could not open the link"),
             "{hash}: {notice}"
         );
-        assert_eq!(harness.state().selected_id(), "line.bresenham");
+        // A link naming an algorithm opens that algorithm with its example input; others the
+        // default view.
+        let expected = if hash.starts_with("#circle.midpoint") {
+            "circle.midpoint"
+        } else {
+            "line.bresenham"
+        };
+        assert_eq!(harness.state().selected_id(), expected, "{hash}");
         assert!(harness.query_by_label("Step").is_some());
     }
 }
@@ -415,3 +422,74 @@ fn dragging_the_bsp_viewer_changes_the_drawing_order() {
     assert!(before.is_array() && after.is_array());
     assert_ne!(before, after, "the order follows the viewer");
 }
+
+/// A press and release at `at` without moving (a click).
+fn click(harness: &mut Harness<'_, StepwiseApp>, at: egui::Pos2) {
+    for pressed in [true, false] {
+        harness
+            .input_mut()
+            .events
+            .push(egui::Event::PointerMoved(at));
+        harness.input_mut().events.push(egui::Event::PointerButton {
+            pos: at,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+        harness.run();
+    }
+}
+
+/// The screen position of handle `index` in the last frame.
+fn handle_screen(harness: &Harness<'_, StepwiseApp>, index: usize) -> egui::Pos2 {
+    harness
+        .state()
+        .handle_screens()
+        .into_iter()
+        .find(|(i, _)| *i == index)
+        .map(|(_, at)| at)
+        .expect("the handle is drawn")
+}
+
+#[test]
+fn a_click_on_a_handle_never_edits_and_a_drag_follows_the_pointer() {
+    let mut harness = harness(Some("#polygon.scanline?step=3"));
+    harness.run();
+    let before = harness.state().hash();
+    let a = handle_screen(&harness, 0);
+    // Off the handle's centre, as a real click is: neither a click nor a double-click moves it.
+    click(&mut harness, a + egui::vec2(3.0, -2.0));
+    assert_eq!(harness.state().hash(), before, "a click edited the input");
+    click(&mut harness, a + egui::vec2(3.0, -2.0));
+    click(&mut harness, a + egui::vec2(3.0, -2.0));
+    assert_eq!(harness.state().hash(), before, "a double-click edited the input");
+    // A real drag moves the vertex by the pointer's travel, not to the pointer.
+    drag(&mut harness, a + egui::vec2(3.0, -2.0), a + egui::vec2(63.0, -2.0));
+    assert_ne!(harness.state().hash(), before);
+    let moved = handle_screen(&harness, 0);
+    assert!(
+        (moved.x - (a.x + 60.0)).abs() < 8.0 && (moved.y - a.y).abs() < 8.0,
+        "the handle went from {a:?} to {moved:?}"
+    );
+    assert_eq!(harness.state().step_index(), 3, "the run restarted at the same step");
+}
+
+#[test]
+fn a_locked_canvas_in_presenter_mode_edits_nothing_but_keys_still_step() {
+    let mut harness = harness(Some("#polygon.scanline?step=3"));
+    harness.run();
+    let a = handle_screen(&harness, 0);
+    harness.key_press(Key::F);
+    harness.run();
+    harness.state_mut().settings.input_locked = true;
+    harness.run();
+    let before = harness.state().hash();
+    assert!(harness.state().handle_screens().is_empty(), "no handles offered");
+    drag(&mut harness, a, a + egui::vec2(80.0, 40.0));
+    click(&mut harness, a + egui::vec2(30.0, 30.0));
+    assert_eq!(harness.state().hash(), before);
+    harness.key_press(Key::ArrowRight);
+    harness.run();
+    assert_eq!(harness.state().step_index(), 4);
+}
+
