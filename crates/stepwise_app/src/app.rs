@@ -184,9 +184,10 @@ impl StepwiseApp {
             Ok(None) => {}
             Ok(Some(notice)) => self.notice = Some(notice),
             Err(message) => {
-                let named = Link::parse(hash).ok().flatten().and_then(|link| {
-                    self.views.iter().position(|view| view.meta().id == link.id)
-                });
+                let named = Link::parse(hash)
+                    .ok()
+                    .flatten()
+                    .and_then(|link| self.views.iter().position(|view| view.meta().id == link.id));
                 let shown = if named.is_some() {
                     "Showing its example input"
                 } else {

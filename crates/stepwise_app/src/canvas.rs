@@ -232,34 +232,16 @@ impl Canvas {
         out
     }
 
-    /// Draws `scene` (one panel) filling the available space, with `handles` to drag, each with
-    /// its index among all of the input's handles.
-    pub fn canvas_ui(
+    /// The handles' interaction: which one the pointer is on, and the drag of one (reported in
+    /// `out` once the pointer has travelled past the threshold).
+    fn handles_ui(
         &mut self,
-        ui: &mut Ui,
-        scene: &Scene,
+        ui: &Ui,
+        rect: Rect,
         handles: &[(usize, &Handle)],
-        palette: Palette,
-        stroke_scale: f32,
-    ) -> CanvasResponse {
-        let scene_orbit = scene.space.as_ref().map(|space| space.orbit);
-        let flat = scene.flattened(self.orbit);
-        let scene: &Scene = &flat;
-        let (rect, background) =
-            ui.allocate_exact_size(ui.available_size(), Sense::click_and_drag());
-        let resized = self
-            .fitted_size
-            .is_some_and(|size| (size - rect.size()).length() > 1.0);
-        if background.double_clicked() {
-            self.orbit = None;
-        }
-        if self.needs_fit || resized || background.double_clicked() {
-            self.fit(scene.view, rect);
-        }
-        let mut out = CanvasResponse::default();
-
-        // Handles sit on top of the background, so they take the drag when the pointer is on them.
-        let handle_radius = 9.0 * stroke_scale.sqrt();
+        handle_radius: f32,
+        out: &mut CanvasResponse,
+    ) -> Option<usize> {
         let mut handle_hovered = None;
         self.handle_screens.clear();
         for &(index, handle) in handles {
@@ -291,6 +273,38 @@ impl Canvas {
                 self.drag = None;
             }
         }
+        handle_hovered
+    }
+
+    /// Draws `scene` (one panel) filling the available space, with `handles` to drag, each with
+    /// its index among all of the input's handles.
+    pub fn canvas_ui(
+        &mut self,
+        ui: &mut Ui,
+        scene: &Scene,
+        handles: &[(usize, &Handle)],
+        palette: Palette,
+        stroke_scale: f32,
+    ) -> CanvasResponse {
+        let scene_orbit = scene.space.as_ref().map(|space| space.orbit);
+        let flat = scene.flattened(self.orbit);
+        let scene: &Scene = &flat;
+        let (rect, background) =
+            ui.allocate_exact_size(ui.available_size(), Sense::click_and_drag());
+        let resized = self
+            .fitted_size
+            .is_some_and(|size| (size - rect.size()).length() > 1.0);
+        if background.double_clicked() {
+            self.orbit = None;
+        }
+        if self.needs_fit || resized || background.double_clicked() {
+            self.fit(scene.view, rect);
+        }
+        let mut out = CanvasResponse::default();
+
+        // Handles sit on top of the background, so they take the drag when the pointer is on them.
+        let handle_radius = 9.0 * stroke_scale.sqrt();
+        let handle_hovered = self.handles_ui(ui, rect, handles, handle_radius, &mut out);
 
         self.navigate(ui, rect, &background, scene_orbit, &mut out);
         if background.clicked()

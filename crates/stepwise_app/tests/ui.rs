@@ -233,7 +233,7 @@ fn playing_runs_to_the_end_and_stops() {
 }
 
 #[test]
-fn a_corrupt_link_shows_a_message_and_the_default_view() {
+fn a_corrupt_link_shows_a_message_and_its_algorithm_or_the_default_view() {
     for hash in [
         "#line.warp?x=1",
         "#line.bresenham?from=zero&to=1,1",
@@ -458,20 +458,32 @@ fn a_click_on_a_handle_never_edits_and_a_drag_follows_the_pointer() {
     let before = harness.state().hash();
     let a = handle_screen(&harness, 0);
     // Off the handle's centre, as a real click is: neither a click nor a double-click moves it.
-    click(&mut harness, a + egui::vec2(3.0, -2.0));
+    click(&mut harness, a + egui::vec2(7.0, -6.0));
     assert_eq!(harness.state().hash(), before, "a click edited the input");
-    click(&mut harness, a + egui::vec2(3.0, -2.0));
-    click(&mut harness, a + egui::vec2(3.0, -2.0));
-    assert_eq!(harness.state().hash(), before, "a double-click edited the input");
+    click(&mut harness, a + egui::vec2(7.0, -6.0));
+    click(&mut harness, a + egui::vec2(7.0, -6.0));
+    assert_eq!(
+        harness.state().hash(),
+        before,
+        "a double-click edited the input"
+    );
     // A real drag moves the vertex by the pointer's travel, not to the pointer.
-    drag(&mut harness, a + egui::vec2(3.0, -2.0), a + egui::vec2(63.0, -2.0));
+    drag(
+        &mut harness,
+        a + egui::vec2(7.0, -6.0),
+        a + egui::vec2(67.0, -6.0),
+    );
     assert_ne!(harness.state().hash(), before);
     let moved = handle_screen(&harness, 0);
     assert!(
         (moved.x - (a.x + 60.0)).abs() < 8.0 && (moved.y - a.y).abs() < 8.0,
         "the handle went from {a:?} to {moved:?}"
     );
-    assert_eq!(harness.state().step_index(), 3, "the run restarted at the same step");
+    assert_eq!(
+        harness.state().step_index(),
+        3,
+        "the run restarted at the same step"
+    );
 }
 
 #[test]
@@ -484,7 +496,10 @@ fn a_locked_canvas_in_presenter_mode_edits_nothing_but_keys_still_step() {
     harness.state_mut().settings.input_locked = true;
     harness.run();
     let before = harness.state().hash();
-    assert!(harness.state().handle_screens().is_empty(), "no handles offered");
+    assert!(
+        harness.state().handle_screens().is_empty(),
+        "no handles offered"
+    );
     drag(&mut harness, a, a + egui::vec2(80.0, 40.0));
     click(&mut harness, a + egui::vec2(30.0, 30.0));
     assert_eq!(harness.state().hash(), before);
@@ -492,4 +507,3 @@ fn a_locked_canvas_in_presenter_mode_edits_nothing_but_keys_still_step() {
     harness.run();
     assert_eq!(harness.state().step_index(), 4);
 }
-
