@@ -29,10 +29,9 @@ use serde_json::{Value, json};
 use stepwise_core::Edit;
 use stepwise_core::edit::{Choice, Editor, Field, Number};
 use stepwise_core::{
-    AlgorithmSpec, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, Shape, StepEvent,
-    StepInfo, Stepper, Table, VarValue,
+    AlgorithmSpec, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, StepEvent, StepInfo,
+    Stepper, Table, VarValue,
 };
-use stepwise_core::{Image, Rgba};
 
 use super::calibration::{Calibrated, CalibrationInput, Matrix3, apply, calibrate, presets};
 use super::chromaticity::inside_spectral_locus;
@@ -678,14 +677,7 @@ impl Stepper for ChartColorsStepper {
     fn scene(&self, items: &[ChartPixel]) -> Scene {
         let chart = ChartPlacement::scaled(self.n as f64);
         let mut scene = chart_frame_at(chart);
-        let cells: Vec<[i64; 2]> = items.iter().map(|p| p.cell).collect();
-        let colors: Vec<Rgba> = items
-            .iter()
-            .map(|p| [p.rgb[0], p.rgb[1], p.rgb[2], 255])
-            .collect();
-        if let Some(image) = Image::from_cells(&cells, &colors) {
-            scene.push(Shape::Image(image));
-        }
+        super::push_colour_cells(&mut scene, items.iter().map(|p| (p.cell, p.rgb)));
         draw_locus_at(&mut scene, chart);
         let primaries = self.primaries.calibration().primaries.all();
         draw_triangle_at(&mut scene, primaries, Role::Guide, true, chart);

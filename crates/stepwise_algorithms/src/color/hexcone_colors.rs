@@ -25,10 +25,9 @@ use serde_json::{Value, json};
 use stepwise_core::Edit;
 use stepwise_core::edit::{Editor, Field, Number};
 use stepwise_core::{
-    AlgorithmSpec, Anchor, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, Shape,
-    StepEvent, StepInfo, Stepper, VarValue, WorldRect,
+    AlgorithmSpec, Anchor, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, StepEvent,
+    StepInfo, Stepper, VarValue, WorldRect,
 };
-use stepwise_core::{Image, Rgba};
 
 use super::hsv_to_rgb::hsv_to_rgb;
 use super::{check_finite, num, to_byte, triple};
@@ -491,14 +490,7 @@ impl Stepper for HexconeColorsStepper {
             DVec2::splat(-r - margin),
             DVec2::splat(r + margin),
         ));
-        let cells: Vec<[i64; 2]> = items.iter().map(|p| p.cell).collect();
-        let colors: Vec<Rgba> = items
-            .iter()
-            .map(|p| [p.rgb[0], p.rgb[1], p.rgb[2], 255])
-            .collect();
-        if let Some(image) = Image::from_cells(&cells, &colors) {
-            scene.push(Shape::Image(image));
-        }
+        super::push_colour_cells(&mut scene, items.iter().map(|p| (p.cell, p.rgb)));
         let names = [
             "R 0°",
             "yellow 60°",

@@ -99,6 +99,19 @@ impl Choice for Formula {
     ];
 }
 
+/// Pixels written so far as one image of true colours: each unit cell with its 8-bit RGB.
+pub(crate) fn push_colour_cells(
+    scene: &mut Scene,
+    pixels: impl Iterator<Item = ([i64; 2], [u8; 3])>,
+) {
+    let (cells, colors): (Vec<[i64; 2]>, Vec<stepwise_core::Rgba>) = pixels
+        .map(|(cell, [r, g, b])| (cell, [r, g, b, 255]))
+        .unzip();
+    if let Some(image) = stepwise_core::Image::from_cells(&cells, &colors) {
+        scene.push(Shape::Image(image));
+    }
+}
+
 /// A chromaticity (x, y) with its handle on the chart.
 pub fn chart_field(name: &'static str, label: &'static str) -> Field {
     Field::new(name, label).placed(stepwise_core::edit::Place::Point {
