@@ -25,7 +25,10 @@ self.addEventListener("activate", (event) => {
 
 self.addEventListener("fetch", (event) => {
   const request = event.request;
-  if (request.method !== "GET" || new URL(request.url).origin !== self.location.origin) return;
+  const url = new URL(request.url);
+  if (request.method !== "GET" || url.origin !== self.location.origin) return;
+  // The page asks the server which build it has, and a crash asks for the symbol map: never cached.
+  if (url.pathname.endsWith("/version.txt") || url.pathname.endsWith(".symbols")) return;
   event.respondWith(
     caches.match(request, { ignoreSearch: true }).then((cached) => cached || fetch(request).then((response) => {
       if (response.ok) {

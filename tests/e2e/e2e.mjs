@@ -6,7 +6,9 @@
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
 import { execFileSync } from "node:child_process";
-import { existsSync, mkdirSync, readFileSync } from "node:fs";
+import { cpSync, existsSync, mkdirSync, mkdtempSync, readFileSync, writeFileSync } from "node:fs";
+import { createServer } from "node:http";
+import { tmpdir } from "node:os";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 
@@ -113,6 +115,33 @@ function distinctColours(png) {
 const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
 const start = `${base}?nosw#line.bresenham?from=0,0&to=11,4&step=0`;
 let page;
+
+await check("five cold loads: median first frame within 1.0 s, and the loading text counts bytes", async () => {
+  const times = [];
+  let statuses = [];
+  for (let i = 0; i < 5; i += 1) {
+    const cold = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+    const coldPage = await cold.newPage();
+    await coldPage.addInitScript(() => {
+      window.__statuses = [];
+      new MutationObserver(() => {
+        const status = document.getElementById("loading_status");
+        if (status) window.__statuses.push(status.textContent);
+      }).observe(document, { subtree: true, childList: true, characterData: true });
+    });
+    await coldPage.goto(`${base}?nosw#line.bresenham?from=0,0&to=11,4&step=0`);
+    await coldPage.waitForFunction(() => window.stepwise && window.stepwise.frame_count() > 0, null, { timeout: 30000 });
+    times.push(await coldPage.evaluate(() => performance.now()));
+    statuses = await coldPage.evaluate(() => window.__statuses);
+    await cold.close();
+  }
+  const sorted = [...times].sort((a, b) => a - b);
+  const median = sorted[2];
+  const progress = statuses.filter((text) => / of \d+\.\d MB/.test(text));
+  assert(progress.length > 0, `the loading text never counted bytes: ${JSON.stringify(statuses.slice(0, 5))}`);
+  assert(median <= 1000, `median first frame ${median.toFixed(0)} ms (${times.map((t) => t.toFixed(0)).join(", ")})`);
+  return `first frame after ${times.map((t) => t.toFixed(0)).join(", ")} ms, median ${median.toFixed(0)} ms; loading text "${progress[progress.length - 1]}"`;
+});
 
 await check("the page loads and draws its first frame within 2 s", async () => {
   page = await context.newPage();
@@ -262,6 +291,73 @@ await check("the page works offline after one visit", async () => {
   assert(step === 20, `offline page at step ${step}`);
   await first.screenshot({ path: join(shots, "web-offline.png") });
   await offline.close();
+});
+
+await check("a forced panic shows the crash page with the panic text and named frames", async () => {
+  const crashing = await open(context, `${base}?nosw#line.bresenham?from=0,0&to=11,4&step=3`);
+  await crashing.evaluate(() => window.stepwise.force_panic("forced test panic 4711"));
+  await crashing.waitForFunction(() => !document.getElementById("crash").classList.contains("hidden"), null, { timeout: 10000 });
+  const message = await crashing.evaluate(() => document.getElementById("crash_message").textContent);
+  assert(message.includes("forced test panic 4711"), `crash message: ${message}`);
+  // The symbol map names the frames of the stripped module.
+  await crashing.waitForFunction(() => /panic_next_frame|StepwiseApp|eframe/.test(document.getElementById("crash_details").textContent), null, { timeout: 10000 })
+    .catch(() => {});
+  const details = await crashing.evaluate(() => document.getElementById("crash_details").textContent);
+  await crashing.screenshot({ path: join(shots, "web-crash.png") });
+  await crashing.close();
+  const named = /stepwise_app|eframe|core::panicking/.test(details);
+  assert(named, `the crash's stack has no named frames: ${details.slice(0, 300)}`);
+  return `message "${message.slice(0, 60)}"`;
+});
+
+await check("a new build on the server is noticed by a page opened from the offline cache", async () => {
+  // Two builds, one after the other: the second differs from the first by its build id.
+  const dist = process.env.STEPWISE_DIST;
+  assert(dist && existsSync(join(dist, "version.txt")), "STEPWISE_DIST must name the built site");
+  const oldId = readFileSync(join(dist, "version.txt"), "utf8").trim();
+  const newId = `${oldId.slice(0, 8)}00000001`;
+  const second = mkdtempSync(join(tmpdir(), "stepwise-build-"));
+  cpSync(dist, second, { recursive: true });
+  for (const file of ["index.html", "sw.js", "version.txt"]) {
+    writeFileSync(join(second, file), readFileSync(join(second, file), "utf8").replaceAll(oldId, newId));
+  }
+  let served = dist;
+  const types = { html: "text/html", js: "text/javascript", wasm: "application/wasm", json: "application/json", png: "image/png", txt: "text/plain" };
+  const server = createServer((request, response) => {
+    const path = new URL(request.url, "http://x").pathname.replace(/^\/$/, "/index.html");
+    const file = join(served, path);
+    if (path.includes("..") || !existsSync(file)) { response.writeHead(404); response.end(); return; }
+    response.writeHead(200, { "Content-Type": types[path.split(".").pop()] ?? "application/octet-stream", "Cache-Control": "no-cache" });
+    response.end(readFileSync(file));
+  });
+  await new Promise((resolve) => server.listen(0, "127.0.0.1", resolve));
+  const url = `http://127.0.0.1:${server.address().port}/#circle.midpoint?center=0,0&r=8&variant=float&step=5`;
+  const versions = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  try {
+    const first = await open(versions, url);
+    await first.evaluate(async () => { await navigator.serviceWorker.ready; });
+    await first.reload();
+    await first.waitForFunction(() => navigator.serviceWorker.controller !== null, null, { timeout: 15000 });
+    assert(!(await first.isVisible("#update")), "the banner shows while the build is current");
+    served = second; // the new build is deployed
+    await first.reload();
+    await first.waitForFunction(() => window.stepwise && window.stepwise.frame_count() > 0, null, { timeout: 30000 });
+    const cachedBuild = await first.evaluate(() => window.stepwiseBuild);
+    assert(cachedBuild === oldId, `the page came from the cache with build ${cachedBuild}`);
+    await first.waitForSelector("#update:not(.hidden)", { timeout: 10000 });
+    const banner = await first.textContent("#update");
+    assert(/new version/i.test(banner), `banner: ${banner}`);
+    await first.screenshot({ path: join(shots, "web-new-version.png") });
+    await Promise.all([first.waitForNavigation({ timeout: 30000 }), first.click("#update_reload")]);
+    await first.waitForFunction(() => window.stepwise && window.stepwise.frame_count() > 0, null, { timeout: 30000 });
+    const reloadedBuild = await first.evaluate(() => window.stepwiseBuild);
+    assert(reloadedBuild === newId, `after reload the page runs build ${reloadedBuild}, not ${newId}`);
+    assert(!(await first.isVisible("#update")), "the banner still shows after the update");
+    return `build ${oldId} from the cache, banner shown, reload runs ${newId}`;
+  } finally {
+    await versions.close();
+    server.close();
+  }
 });
 
 await browser.close();

@@ -82,6 +82,8 @@ pub struct StepwiseApp {
     sender: std::sync::mpsc::Sender<Command>,
     /// The hash last written to the address bar.
     written_hash: String,
+    /// A panic message for the next frame (the browser test's crash hook, [`Self::panic_next_frame`]).
+    pending_panic: Option<String>,
 }
 
 impl StepwiseApp {
@@ -105,6 +107,7 @@ impl StepwiseApp {
             pending,
             sender,
             written_hash: String::new(),
+            pending_panic: None,
         };
         if let Some(hash) = hash {
             app.open_link(hash);
@@ -115,6 +118,12 @@ impl StepwiseApp {
     /// A sender for commands from outside the UI; each send should be followed by a repaint request.
     pub fn command_sender(&self) -> std::sync::mpsc::Sender<Command> {
         self.sender.clone()
+    }
+
+    /// Makes the next frame panic with `message`, as a bug would: the browser test checks that the
+    /// page then shows the crash message instead of a frozen canvas.
+    pub fn panic_next_frame(&mut self, message: String) {
+        self.pending_panic = Some(message);
     }
 
     /// Frames drawn so far: tests check that nothing is drawn while nothing changes.
@@ -778,6 +787,9 @@ fn milestone_ticks_ui(ui: &Ui, rect: egui::Rect, run: &dyn Run, total: usize) {
 
 impl eframe::App for StepwiseApp {
     fn update(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
+        if let Some(message) = self.pending_panic.take() {
+            panic!("{message}");
+        }
         self.ui(ctx);
     }
 
@@ -788,6 +800,8 @@ impl eframe::App for StepwiseApp {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        eframe::set_value(storage, eframe::APP_KEY, &self.settings);
+        if let Ok(json) = serde_json::to_string(&self.settings) {
+            storage.set_string(crate::SETTINGS_KEY, json);
+        }
     }
 }

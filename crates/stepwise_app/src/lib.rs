@@ -21,7 +21,12 @@ pub fn create_app(cc: &eframe::CreationContext<'_>, hash: Option<&str>) -> Stepw
     install_fonts(&cc.egui_ctx);
     let settings: Settings = cc
         .storage
-        .and_then(|storage| eframe::get_value(storage, eframe::APP_KEY))
+        .and_then(|storage| storage.get_string(SETTINGS_KEY))
+        .and_then(|json| serde_json::from_str(&json).ok())
         .unwrap_or_default();
     StepwiseApp::new(settings, hash)
 }
+
+/// Where the settings are stored (a file natively, local storage on the web), as JSON: `serde_json`
+/// is in the module anyway, while eframe's own `get_value` would link `ron`.
+pub const SETTINGS_KEY: &str = "stepwise_settings";

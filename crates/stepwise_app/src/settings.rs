@@ -105,19 +105,18 @@ impl Settings {
 }
 
 /// Installs the two fonts the app uses: Ubuntu Light for text and Hack for code, both shipped with
-/// egui. Leaving out egui's emoji fonts keeps the web download small.
+/// egui and cut down to the characters Stepwise shows (`stepwise_render::fonts`). Leaving out
+/// egui's emoji fonts keeps the web download small.
 pub fn install_fonts(ctx: &egui::Context) {
     let mut fonts = egui::FontDefinitions::empty();
     fonts.font_data.insert(
         "Hack".to_owned(),
-        std::sync::Arc::new(egui::FontData::from_static(
-            epaint_default_fonts::HACK_REGULAR,
-        )),
+        std::sync::Arc::new(egui::FontData::from_static(stepwise_render::fonts::HACK)),
     );
     fonts.font_data.insert(
         "Ubuntu-Light".to_owned(),
         std::sync::Arc::new(egui::FontData::from_static(
-            epaint_default_fonts::UBUNTU_LIGHT,
+            stepwise_render::fonts::UBUNTU_LIGHT,
         )),
     );
     fonts.families.insert(

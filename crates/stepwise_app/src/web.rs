@@ -147,6 +147,15 @@ impl WebHandle {
         self.repaint();
     }
 
+    /// Test hook: the app panics with `message` in its next frame, as a bug would, so that the
+    /// browser test can check the crash page (the message, named stack frames).
+    pub fn force_panic(&self, message: &str) {
+        if let Some(mut app) = self.runner.app_mut::<StepwiseApp>() {
+            app.panic_next_frame(message.to_owned());
+        }
+        self.repaint();
+    }
+
     /// Asks for a frame (the page calls this when the canvas gains or loses focus).
     pub fn repaint(&self) {
         if let Some(context) = self.context.borrow().as_ref() {

@@ -15,6 +15,7 @@
 //! ```
 
 mod compose;
+pub mod fonts;
 mod golden;
 mod layout;
 mod raster;

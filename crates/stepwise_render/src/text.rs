@@ -15,7 +15,7 @@ impl TextPainter {
     pub fn new() -> Self {
         // The font is compiled in; if it ever failed to parse, pictures are drawn without text.
         Self {
-            font: FontRef::try_from_slice(epaint_default_fonts::HACK_REGULAR).ok(),
+            font: FontRef::try_from_slice(crate::fonts::HACK).ok(),
         }
     }
 

@@ -5,10 +5,6 @@
 //! input when it has none) is drawn half way through its run, so a new algorithm gets a golden
 //! from its registry line alone.
 //!
-//! Besides the hand-picked cases below, every registered algorithm's first preset (its example
-//! input when it has none) is drawn half way through its run, so a new algorithm gets a golden
-//! from its registry line alone.
-//!
 //! Run with `STEPWISE_BLESS=1` to (re)write the goldens after an intended change, then look at them.
 
 use std::path::PathBuf;

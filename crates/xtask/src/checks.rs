@@ -70,7 +70,8 @@ pub fn browser_tests(root: &Path, dist: &Path) -> anyhow::Result<()> {
     let mut node = Command::new("node");
     node.arg("e2e.mjs")
         .arg(format!("http://127.0.0.1:{port}/"))
-        .env("STEPWISE_SHOTS", root.join("target/e2e"));
+        .env("STEPWISE_SHOTS", root.join("target/e2e"))
+        .env("STEPWISE_DIST", dist);
     crate::run(&e2e, node)
 }
 

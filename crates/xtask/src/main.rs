@@ -14,6 +14,7 @@
 
 mod checks;
 mod serve;
+mod sizes;
 mod toolchain;
 mod web;
 
@@ -27,7 +28,7 @@ fn main() -> anyhow::Result<()> {
     let root = workspace_root()?;
     match args.first().map(String::as_str) {
         Some("test") => test(&root),
-        Some("web") => web::build(&root).map(|_| ()),
+        Some("web") => web_site(&root, &args[1..]),
         Some("serve") => serve_site(&root, &args[1..]),
         Some("bench") => bench(&root),
         Some(other) => bail!("unknown task `{other}`; tasks: test, web, serve, bench"),
@@ -103,10 +104,11 @@ fn test(root: &Path) -> anyhow::Result<()> {
     run(root, tests)?;
 
     let sizes = web::build(root)?;
-    if sizes.gzip > 2_000_000 {
+    if sizes.gzip > web::GZIP_BUDGET {
         bail!(
-            "the wasm is {} bytes gzip, over the 2.0 MB budget",
-            sizes.gzip
+            "the wasm is {} bytes gzip, over the {} byte budget",
+            sizes.gzip,
+            web::GZIP_BUDGET
         );
     }
     checks::browser_tests(root, &web::dist(root))?;
@@ -114,6 +116,17 @@ fn test(root: &Path) -> anyhow::Result<()> {
 
     eprintln!("xtask: all checks passed");
     Ok(())
+}
+
+fn web_site(root: &Path, args: &[String]) -> anyhow::Result<()> {
+    match args {
+        [] => web::build(root).map(|_| ()),
+        [flag] if flag == "--sizes" => {
+            web::build(root)?;
+            sizes::report(&web::dist(root).join("stepwise_app_bg.wasm"), 40)
+        }
+        _ => bail!("usage: cargo xtask web [--sizes]"),
+    }
 }
 
 fn serve_site(root: &Path, args: &[String]) -> anyhow::Result<()> {

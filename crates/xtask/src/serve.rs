@@ -1,4 +1,5 @@
-//! A small static file server for `web/dist/`, on loopback only.
+//! A small static file server for `web/dist/`, on loopback only. It sends a file's precompressed
+//! copy (`.br`, `.gz`, which the web build writes for the module) to clients that accept it.
 
 use std::io::{BufRead as _, BufReader, Write as _};
 use std::net::{TcpListener, TcpStream};
@@ -38,9 +39,22 @@ fn respond(mut stream: TcpStream, dir: &Path) -> std::io::Result<()> {
     let mut reader = BufReader::new(stream.try_clone()?);
     let mut request_line = String::new();
     reader.read_line(&mut request_line)?;
-    // Drain the headers; nothing in them matters here.
+    // Read the headers; only the accepted encodings matter here.
+    let mut accepts = Vec::new();
     let mut header = String::new();
     while reader.read_line(&mut header)? > 2 {
+        if let Some((name, value)) = header.split_once(':')
+            && name.trim().eq_ignore_ascii_case("accept-encoding")
+        {
+            accepts.extend(value.split(',').map(|coding| {
+                coding
+                    .split(';')
+                    .next()
+                    .unwrap_or("")
+                    .trim()
+                    .to_ascii_lowercase()
+            }));
+        }
         header.clear();
     }
     let mut parts = request_line.split_whitespace();
@@ -48,10 +62,17 @@ fn respond(mut stream: TcpStream, dir: &Path) -> std::io::Result<()> {
     let target = parts.next().unwrap_or("/");
     let path = target.split(['?', '#']).next().unwrap_or("/");
     let file = resolve(dir, path);
-    let found = file.and_then(|f| std::fs::read(&f).ok().map(|bytes| (f, bytes)));
-    if let ("GET" | "HEAD", Some((file, bytes))) = (method, found) {
+    let found = file.and_then(|f| {
+        let (encoding, bytes) = precompressed(&f, &accepts)
+            .or_else(|| std::fs::read(&f).ok().map(|bytes| (None, bytes)))?;
+        Some((f, encoding, bytes))
+    });
+    if let ("GET" | "HEAD", Some((file, encoding, bytes))) = (method, found) {
+        let encoding = encoding.map_or_else(String::new, |coding| {
+            format!("Content-Encoding: {coding}\r\nVary: Accept-Encoding\r\n")
+        });
         let head = format!(
-            "HTTP/1.1 200 OK\r\nContent-Type: {}\r\nContent-Length: {}\r\nCache-Control: no-cache\r\nConnection: close\r\n\r\n",
+            "HTTP/1.1 200 OK\r\nContent-Type: {}\r\nContent-Length: {}\r\n{encoding}Cache-Control: no-cache\r\nConnection: close\r\n\r\n",
             content_type(&file),
             bytes.len()
         );
@@ -69,6 +90,21 @@ fn respond(mut stream: TcpStream, dir: &Path) -> std::io::Result<()> {
         stream.write_all(body)?;
     }
     stream.flush()
+}
+
+/// The precompressed copy of `file` (`.br`, else `.gz`) the client accepts, with its encoding.
+fn precompressed(file: &Path, accepts: &[String]) -> Option<(Option<&'static str>, Vec<u8>)> {
+    [("br", "br"), ("gzip", "gz")]
+        .into_iter()
+        .filter(|(coding, _)| accepts.iter().any(|accepted| accepted == coding))
+        .find_map(|(coding, extension)| {
+            let mut name = file.as_os_str().to_owned();
+            name.push(".");
+            name.push(extension);
+            std::fs::read(PathBuf::from(name))
+                .ok()
+                .map(|bytes| (Some(coding), bytes))
+        })
 }
 
 /// The file for a request path, refusing anything that leaves `dir`.

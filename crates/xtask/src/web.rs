@@ -16,6 +16,8 @@ pub struct Sizes {
     pub raw: u64,
     /// Its gzip -9 size.
     pub gzip: u64,
+    /// Its brotli (quality 11) size.
+    pub brotli: u64,
 }
 
 /// Builds the site into `web/dist/` and returns the wasm sizes.
@@ -65,42 +67,93 @@ pub fn build(root: &Path) -> anyhow::Result<Sizes> {
         .map_err(|e| anyhow::anyhow!("wasm-bindgen: {e}"))?;
 
     let module = dist.join("stepwise_app_bg.wasm");
-    let bytes = std::fs::read(&module).with_context(|| format!("reading {}", module.display()))?;
+    let named = std::fs::read(&module).with_context(|| format!("reading {}", module.display()))?;
+    // The `name` section (a quarter of the module) is for debuggers and crash traces: it goes to a
+    // symbol map beside the module, which the crash page reads to name the frames.
+    let symbol_map = dist.join("stepwise_app_bg.symbols");
+    let named_functions = crate::sizes::write_symbol_map(&named, &symbol_map)?;
+    let bytes = crate::sizes::without_custom_sections(&named, &["name", "producers"])?;
+    std::fs::write(&module, &bytes).with_context(|| format!("writing {}", module.display()))?;
+    eprintln!(
+        "xtask: {} function names moved to {}",
+        named_functions,
+        symbol_map.display()
+    );
+
     let build_id = format!("{:016x}", fnv1a(&bytes));
-    for name in ["index.html", "manifest.json"] {
-        std::fs::copy(root.join("web").join(name), dist.join(name))
-            .with_context(|| format!("copying {name}"))?;
-    }
+    std::fs::copy(root.join("web/manifest.json"), dist.join("manifest.json"))
+        .context("copying manifest.json")?;
+    let page =
+        std::fs::read_to_string(root.join("web/index.html")).context("reading web/index.html")?;
+    std::fs::write(
+        dist.join("index.html"),
+        page.replace("__BUILD_ID__", &build_id)
+            .replace("__MODULE_BYTES__", &bytes.len().to_string()),
+    )?;
     let worker = std::fs::read_to_string(root.join("web/sw.js")).context("reading web/sw.js")?;
     std::fs::write(
         dist.join("sw.js"),
         worker.replace("__BUILD_ID__", &build_id),
     )?;
+    std::fs::write(dist.join("version.txt"), &build_id)?;
     for size in [192, 512] {
         write_icon(&dist.join(format!("icon-{size}.png")), size)?;
     }
 
+    // Precompressed copies, which `cargo xtask serve` sends to browsers that accept them.
+    let gzip = gzip_bytes(&bytes)?;
+    let brotli = brotli_bytes(&bytes)?;
+    std::fs::write(dist.join("stepwise_app_bg.wasm.gz"), &gzip)?;
+    std::fs::write(dist.join("stepwise_app_bg.wasm.br"), &brotli)?;
     let sizes = Sizes {
         raw: bytes.len() as u64,
-        gzip: gzip_len(&bytes)?,
+        gzip: gzip.len() as u64,
+        brotli: brotli.len() as u64,
     };
     println!(
-        "web/dist/stepwise_app_bg.wasm: {:.2} MB raw, {:.2} MB gzip -9 (budget 2.0 MB gzip)",
+        "web/dist/stepwise_app_bg.wasm: {:.3} MB raw, {:.3} MB gzip -9, {:.3} MB brotli \
+         (budget {:.1} MB gzip, target {:.1} MB)",
         sizes.raw as f64 / 1e6,
-        sizes.gzip as f64 / 1e6
+        sizes.gzip as f64 / 1e6,
+        sizes.brotli as f64 / 1e6,
+        GZIP_BUDGET as f64 / 1e6,
+        GZIP_TARGET as f64 / 1e6,
     );
     Ok(sizes)
 }
+
+/// The most gzip bytes the module may have: `cargo xtask test` fails above it.
+pub const GZIP_BUDGET: u64 = 1_400_000;
+
+/// What the module should stay under (the issue's target for today's algorithms).
+pub const GZIP_TARGET: u64 = 1_200_000;
 
 /// The site directory.
 pub fn dist(root: &Path) -> PathBuf {
     root.join("web/dist")
 }
 
-fn gzip_len(bytes: &[u8]) -> anyhow::Result<u64> {
+pub fn gzip_len(bytes: &[u8]) -> anyhow::Result<u64> {
+    Ok(gzip_bytes(bytes)?.len() as u64)
+}
+
+/// `bytes` compressed with gzip -9.
+fn gzip_bytes(bytes: &[u8]) -> anyhow::Result<Vec<u8>> {
     let mut encoder = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::best());
     encoder.write_all(bytes)?;
-    Ok(encoder.finish()?.len() as u64)
+    Ok(encoder.finish()?)
+}
+
+/// `bytes` compressed with brotli at its best quality (11) and a 4 MB window.
+fn brotli_bytes(bytes: &[u8]) -> anyhow::Result<Vec<u8>> {
+    let mut out = Vec::new();
+    let params = brotli::enc::BrotliEncoderParams {
+        quality: 11,
+        lgwin: 22,
+        ..Default::default()
+    };
+    brotli::BrotliCompress(&mut &bytes[..], &mut out, &params).context("brotli")?;
+    Ok(out)
 }
 
 /// A stable 64-bit hash of the module, naming the service worker's cache.
