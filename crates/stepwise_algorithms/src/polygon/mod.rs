@@ -26,6 +26,10 @@ pub const POLYGON_BOUND: f64 = 65_536.0;
 /// Most vertices accepted over all polygons.
 pub const MAX_VERTICES: usize = 100_000;
 
+/// Most pixels the polygons' bounding box may cover (2048 x 2048): every pixel inside may be filled,
+/// drawn and kept in the run, and a fill beyond this would take seconds and hundreds of megabytes.
+pub const MAX_FILL_PIXELS: u64 = 1 << 22;
+
 /// Vertex coordinates as the editor and the handles move them: quarter pixels show the span rules
 /// at work on fractional vertices.
 pub const VERTEX: Number = Number::range(-POLYGON_BOUND, POLYGON_BOUND).snap(0.25);
@@ -161,6 +165,25 @@ impl PolygonInput {
                 ]);
             }
             exact.push(points);
+        }
+        let (mut low, mut high) = ([i64::MAX; 2], [i64::MIN; 2]);
+        for point in exact.iter().flatten() {
+            for axis in 0..2 {
+                low[axis] = low[axis].min(point[axis]);
+                high[axis] = high[axis].max(point[axis]);
+            }
+        }
+        let pixels = (0..2)
+            .map(|axis| u64::try_from((high[axis] - low[axis]) / SCALE + 2).unwrap_or(u64::MAX))
+            .fold(1_u64, u64::saturating_mul);
+        if pixels > MAX_FILL_PIXELS {
+            return Err(InputError::field(
+                field,
+                format!(
+                    "the polygons' bounding box covers about {pixels} pixels; at most \
+                     {MAX_FILL_PIXELS} (2048 x 2048) can be filled"
+                ),
+            ));
         }
         Ok(exact)
     }

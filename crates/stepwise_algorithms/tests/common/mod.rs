@@ -5,6 +5,8 @@
     reason = "each test file uses a different part of the helpers"
 )]
 
+pub mod bounds;
+pub mod heap;
 pub mod visible;
 
 use stepwise_algorithms::raster::Pixel;

@@ -486,11 +486,13 @@ pub trait Edit {
     fn edit(&mut self, editor: &mut dyn Editor);
 }
 
+mod generate;
 mod handles;
 mod link;
 mod schema;
 mod text;
 
+pub use generate::{Blend, Extreme, Random};
 pub use handles::{Click, Drag, Handle, Handles, MAX_VERTEX_HANDLES, vertex_name};
 pub use link::{LinkReader, LinkWriter};
 pub use schema::{FieldKind, FieldSchema, Schema};
