@@ -5,6 +5,9 @@
 //!   end-to-end tests in Chromium, and the desktop app's smoke test under Xvfb;
 //! - `web`: the release site in `web/dist/`, printing the wasm's raw and gzip sizes;
 //! - `serve [--port P]`: builds the site and serves it on `http://127.0.0.1:P/` (default 8080);
+//! - `fuzz [N]`: the fuzz targets (share links, JSON inputs, CLI arguments, app events) with N
+//!   inputs each (default 1,000,000) in a release build, printing the counts; `cargo test` runs the
+//!   same targets with 2,000 inputs each;
 //! - `bench`: the timeline benchmarks (a long Bresenham line, a 10,000-vertex polygon fill) and
 //!   the app's frame benchmark (an image panel, a full grid, each chapter's largest preset), which
 //!   print their figures and the budgets.
@@ -31,8 +34,9 @@ fn main() -> anyhow::Result<()> {
         Some("web") => web_site(&root, &args[1..]),
         Some("serve") => serve_site(&root, &args[1..]),
         Some("bench") => bench(&root),
-        Some(other) => bail!("unknown task `{other}`; tasks: test, web, serve, bench"),
-        None => bail!("usage: cargo xtask <test|web|serve|bench>"),
+        Some("fuzz") => fuzz(&root, &args[1..]),
+        Some(other) => bail!("unknown task `{other}`; tasks: test, web, serve, bench, fuzz"),
+        None => bail!("usage: cargo xtask <test|web|serve|bench|fuzz>"),
     }
 }
 
@@ -155,4 +159,39 @@ fn bench(root: &Path) -> anyhow::Result<()> {
     let mut frame = cargo();
     frame.args(["bench", "-p", "stepwise_app", "--bench", "frame"]);
     run(root, frame)
+}
+
+/// Inputs per fuzz target in `cargo xtask fuzz` unless given.
+const LONG_FUZZ: u64 = 1_000_000;
+
+fn fuzz(root: &Path, args: &[String]) -> anyhow::Result<()> {
+    let count = match args {
+        [] => LONG_FUZZ,
+        [count] => count
+            .replace('_', "")
+            .parse()
+            .with_context(|| format!("{count}: not a number of inputs"))?,
+        _ => bail!("usage: cargo xtask fuzz [INPUTS_PER_TARGET]"),
+    };
+    let seed = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(1, |elapsed| elapsed.as_secs());
+    eprintln!("xtask: fuzzing with {count} inputs per target, seed {seed}");
+    for (package, target) in [("stepwise_cli", "fuzz"), ("stepwise_app", "fuzz_events")] {
+        let mut test = cargo();
+        test.args([
+            "test",
+            "--release",
+            "-p",
+            package,
+            "--test",
+            target,
+            "--",
+            "--nocapture",
+        ])
+        .env("STEPWISE_FUZZ", count.to_string())
+        .env("STEPWISE_FUZZ_SEED", seed.to_string());
+        run(root, test)?;
+    }
+    Ok(())
 }

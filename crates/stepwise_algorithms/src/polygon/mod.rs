@@ -166,6 +166,9 @@ impl PolygonInput {
             }
             exact.push(points);
         }
+        if exact.is_empty() {
+            return Err(InputError::field(field, "holds no polygon"));
+        }
         let (mut low, mut high) = ([i64::MAX; 2], [i64::MIN; 2]);
         for point in exact.iter().flatten() {
             for axis in 0..2 {
