@@ -293,6 +293,52 @@ await check("the page works offline after one visit", async () => {
   await offline.close();
 });
 
+await check("while the slowest algorithm's largest run is built, frames keep coming and the app's work per frame stays within 50 ms", async () => {
+  // The slowest build of `cargo bench -p stepwise_algorithms --bench bounds`: 861,715 steps.
+  const expected = JSON.parse(stepwise("run", "--link", "#color.chart_colors?n=50&primaries=long-persistence&gamut=desaturate", "--step", "0")).total_steps;
+  const long = await open(context, `${base}?nosw#color.chart_colors?n=50&primaries=long-persistence&gamut=desaturate`);
+  const result = await long.evaluate(async () => {
+    const gaps = [];
+    const work = [];
+    let last = performance.now();
+    let lastFrame = window.stepwise.frame_count();
+    window.stepwise.take_slowest_frame_ms();
+    let sawBuilding = window.stepwise.is_building();
+    const start = performance.now();
+    await new Promise((resolve) => {
+      function tick(now) {
+        const frame = window.stepwise.frame_count();
+        const building = window.stepwise.is_building();
+        if (frame !== lastFrame) {
+          work.push(window.stepwise.take_slowest_frame_ms());
+          gaps.push(now - last);
+          last = now;
+          lastFrame = frame;
+        }
+        sawBuilding ||= building;
+        if (!building || now - start > 60000) resolve(); else requestAnimationFrame(tick);
+      }
+      requestAnimationFrame(tick);
+    });
+    return { gaps, work, sawBuilding, ms: performance.now() - start, total: window.stepwise.total_steps(), building: window.stepwise.is_building() };
+  });
+  await long.screenshot({ path: join(shots, "web-long-run.png") });
+  assert(long.errors.length === 0, `console errors: ${long.errors.join("; ")}`);
+  await long.close();
+  // Headless Chromium paints with a software GPU here, about 70-80 ms a frame for any page state;
+  // the app's own work per frame (building included) is what a slow build could stretch, and the
+  // gaps between frames show that the page never froze.
+  const slowestWork = Math.max(...result.work);
+  const slowestGap = Math.max(...result.gaps);
+  const shown = (list) => list.map((g) => g.toFixed(0)).join(" ");
+  assert(result.sawBuilding, "the run was complete before the first frame: nothing was built in slices");
+  assert(!result.building, "the run was still building after 60 s");
+  assert(result.total === expected, `the page built ${result.total} steps, the CLI ${expected}`);
+  assert(slowestWork <= 50, `the app's work took ${slowestWork.toFixed(1)} ms in a frame (${shown(result.work)})`);
+  assert(slowestGap <= 250, `${slowestGap.toFixed(0)} ms between two frames (${shown(result.gaps)})`);
+  return `${result.total} steps built in ${result.ms.toFixed(0)} ms over ${result.gaps.length} frames; app work per frame at most ${slowestWork.toFixed(1)} ms, frames at most ${slowestGap.toFixed(0)} ms apart`;
+});
+
 await check("a forced panic shows the crash page with the panic text and named frames", async () => {
   const crashing = await open(context, `${base}?nosw#line.bresenham?from=0,0&to=11,4&step=3`);
   await crashing.evaluate(() => window.stepwise.force_panic("forced test panic 4711"));

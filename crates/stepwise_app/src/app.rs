@@ -84,6 +84,8 @@ pub struct StepwiseApp {
     written_hash: String,
     /// A panic message for the next frame (the browser test's crash hook, [`Self::panic_next_frame`]).
     pending_panic: Option<String>,
+    /// The longest frame since [`Self::take_slowest_frame`] was last called.
+    slowest_frame: Duration,
 }
 
 impl StepwiseApp {
@@ -108,6 +110,7 @@ impl StepwiseApp {
             sender,
             written_hash: String::new(),
             pending_panic: None,
+            slowest_frame: Duration::ZERO,
         };
         if let Some(hash) = hash {
             app.open_link(hash);
@@ -225,6 +228,11 @@ impl StepwiseApp {
             .ok_or_else(|| format!("there is no algorithm `{}`", link.id))?;
         self.views[index].apply_link(&link)?;
         self.selected = index;
+        if self.view().building().is_some() {
+            // The step is reached (or found past the end) as the run is built.
+            self.view_mut().seek_when_built(link.step.unwrap_or(0));
+            return Ok(None);
+        }
         if let Some(run) = self.view_mut().run_mut() {
             let total = run.total_steps();
             let step = link.step.unwrap_or(0);
@@ -309,6 +317,7 @@ impl StepwiseApp {
         if self.playing
             && let Some(run) = self.view_mut().run_mut()
             && run.step_index() == run.total_steps()
+            && run.is_complete()
         {
             // Playing a finished run starts it over.
             run.seek(0);
@@ -370,7 +379,8 @@ impl StepwiseApp {
         let mut finished = true;
         if let Some(run) = self.view_mut().run_mut() {
             run.seek(run.step_index() + steps as usize);
-            finished = run.step_index() == run.total_steps();
+            // At the end of the part built so far, playback waits for the rest.
+            finished = run.step_index() == run.total_steps() && run.is_complete();
         }
         if finished {
             self.playing = false;
@@ -381,12 +391,20 @@ impl StepwiseApp {
 
     /// Draws one frame.
     pub fn ui(&mut self, ctx: &egui::Context) {
+        let frame_start = web_time::Instant::now();
         self.frames += 1;
         let before = self.fingerprint();
         while let Ok(command) = self.pending.try_recv() {
             self.command(command);
         }
         self.settings.apply(ctx);
+        // A long run is built a slice per frame, so that frames keep coming while it grows.
+        if let Some(notice) = self.view_mut().build_slice(crate::views::BUILD_PER_FRAME) {
+            self.notice = Some(notice);
+        }
+        if self.view().building().is_some() {
+            ctx.request_repaint();
+        }
         self.shortcuts(ctx);
         self.play(ctx);
 
@@ -433,6 +451,13 @@ impl StepwiseApp {
         if self.fingerprint() != before {
             ctx.request_repaint();
         }
+        self.slowest_frame = self.slowest_frame.max(frame_start.elapsed());
+    }
+
+    /// The longest time [`Self::ui`] took since the last call (building a slice of a long run
+    /// included; painting, which eframe does after it, not), and starts measuring again.
+    pub fn take_slowest_frame(&mut self) -> Duration {
+        std::mem::take(&mut self.slowest_frame)
     }
 
     /// Everything whose change must be shown.
@@ -644,6 +669,7 @@ impl StepwiseApp {
             return;
         };
         let mut commands = Vec::new();
+        let mut stop_building = false;
         ui.add_space(4.0);
         ui.horizontal(|ui| {
             let mut button = |ui: &mut Ui, text: &str, hint: &str, command: Command| {
@@ -671,6 +697,18 @@ impl StepwiseApp {
                     .strong(),
             );
             ui.separator();
+            if let Some(built) = self.view().building() {
+                ui.spinner();
+                ui.label(format!("building run: {} steps", thousands(built)));
+                if ui
+                    .button("Cancel")
+                    .on_hover_text("Stop building: the run ends where it is")
+                    .clicked()
+                {
+                    stop_building = true;
+                }
+                ui.separator();
+            }
             ui.add(
                 egui::Slider::new(&mut self.settings.speed, SPEED_RANGE)
                     .logarithmic(true)
@@ -692,11 +730,19 @@ impl StepwiseApp {
         for command in commands {
             self.command(command);
         }
+        if stop_building && let Some(notice) = self.view_mut().stop_building() {
+            self.notice = Some(notice);
+        }
         if scrub != here
             && let Some(run) = self.view_mut().run_mut()
         {
             run.seek(scrub);
         }
+    }
+
+    /// Whether the current run is still being built (the browser test waits on it).
+    pub fn is_building(&self) -> bool {
+        self.view().building().is_some()
     }
 
     fn help_ui(&mut self, ctx: &egui::Context) {
@@ -803,5 +849,29 @@ impl eframe::App for StepwiseApp {
         if let Ok(json) = serde_json::to_string(&self.settings) {
             storage.set_string(crate::SETTINGS_KEY, json);
         }
+    }
+}
+
+/// `1234567` as `1,234,567`.
+fn thousands(n: usize) -> String {
+    let digits = n.to_string();
+    let mut out = String::with_capacity(digits.len() + digits.len() / 3);
+    for (i, c) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(c);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn thousands_are_grouped() {
+        assert_eq!(super::thousands(0), "0");
+        assert_eq!(super::thousands(999), "999");
+        assert_eq!(super::thousands(1000), "1,000");
+        assert_eq!(super::thousands(1_234_567), "1,234,567");
     }
 }

@@ -6,12 +6,21 @@
 //! needs comes from the input's own description ([`stepwise_core::Edit`]).
 
 use std::rc::Rc;
+use std::time::Duration;
 
 use egui::Ui;
 use stepwise_core::edit::{Click, Drag, Handle, Handles};
-use stepwise_core::{Algorithm, AnyInput, DVec2, Link, Meta, Run, Scene, StepInfo};
+use stepwise_core::{Algorithm, AnyInput, DVec2, InputError, Link, Meta, Run, Scene, StepInfo};
+use web_time::Instant;
 
 use crate::editor::{EguiEditor, presets_ui};
+
+/// How long a new run is built before it is shown: most runs are complete by then. A longer run
+/// goes on building [`BUILD_PER_FRAME`] per frame, playable as far as it is built.
+pub const BUILD_AT_ONCE: Duration = Duration::from_millis(30);
+
+/// How long each frame builds a run that is not complete, so that frames keep coming.
+pub const BUILD_PER_FRAME: Duration = Duration::from_millis(8);
 
 /// An algorithm with its input and the run of that input.
 pub struct View {
@@ -23,6 +32,35 @@ pub struct View {
     /// The scene, info and handles of the step last shown: idle frames, panning and zooming
     /// redraw them without asking the stepper again.
     shown: Option<Shown>,
+    /// A step asked for (by a link, or kept across an edit) that the run has not reached yet.
+    pending_step: Option<usize>,
+}
+
+/// Builds `run` for about `budget` (in slices sized to the time they take); returns whether the
+/// run is complete.
+pub fn build_for(run: &mut dyn Run, budget: Duration) -> Result<bool, InputError> {
+    let start = Instant::now();
+    let mut slice: usize = 4096;
+    loop {
+        let slice_start = Instant::now();
+        if run.build(slice)? {
+            return Ok(true);
+        }
+        if start.elapsed() >= budget {
+            return Ok(false);
+        }
+        // Aim for slices of about a quarter of the budget.
+        let took = slice_start.elapsed().as_secs_f64().max(1e-6);
+        let wanted = slice as f64 * budget.as_secs_f64() / 4.0 / took;
+        slice = (wanted as usize).clamp(256, 1 << 22);
+    }
+}
+
+/// Validates `input` and builds its run for up to [`BUILD_AT_ONCE`].
+fn begin(input: &dyn AnyInput) -> Result<Box<dyn Run>, String> {
+    let mut run = input.start_building().map_err(|e| e.to_string())?;
+    build_for(run.as_mut(), BUILD_AT_ONCE).map_err(|e| e.to_string())?;
+    Ok(run)
 }
 
 /// What a step looks like, kept while the step and the input stay.
@@ -44,10 +82,72 @@ impl View {
         let input = algorithm.example();
         Self {
             input_json: input.to_json(),
-            run: input.start().map_err(|e| e.to_string()),
+            run: begin(&*input),
             input,
             algorithm,
             shown: None,
+            pending_step: None,
+        }
+    }
+
+    /// The steps built so far while the run is still being built; `None` when it is complete.
+    pub fn building(&self) -> Option<usize> {
+        self.run()
+            .filter(|run| !run.is_complete())
+            .map(Run::total_steps)
+    }
+
+    /// Builds the run further for about `budget`, and moves to a pending step once it is built.
+    /// Returns a notice for the player (the run hit the step limit; a link's step lies past the
+    /// end).
+    pub fn build_slice(&mut self, budget: Duration) -> Option<String> {
+        let run = self.run.as_deref_mut().ok()?;
+        let mut notice = None;
+        if !run.is_complete()
+            && let Err(error) = build_for(run, budget)
+        {
+            notice = Some(format!(
+                "{error}; the run stops at step {}.",
+                run.total_steps()
+            ));
+        }
+        if let Some(step) = self.pending_step {
+            let total = run.total_steps();
+            if step <= total {
+                run.seek(step);
+                self.pending_step = None;
+            } else if run.is_complete() {
+                run.seek(total);
+                self.pending_step = None;
+                notice.get_or_insert(format!(
+                    "The link's step {step} is past the end of this run ({total}); showing the last step."
+                ));
+            }
+        }
+        notice
+    }
+
+    /// Stops building the run: it ends at the steps built so far. Returns the notice to show.
+    pub fn stop_building(&mut self) -> Option<String> {
+        let run = self.run.as_deref_mut().ok()?;
+        if run.is_complete() {
+            return None;
+        }
+        run.stop_building();
+        self.pending_step = None;
+        Some(format!(
+            "Stopped building: this run ends at step {} (change the input to build it again).",
+            run.total_steps()
+        ))
+    }
+
+    /// Moves to `step` once the run is built that far (now, if it is).
+    pub fn seek_when_built(&mut self, step: usize) {
+        if let Some(run) = self.run_mut() {
+            run.seek(step);
+            if run.step_index() != step && !run.is_complete() {
+                self.pending_step = Some(step);
+            }
         }
     }
 
@@ -105,11 +205,12 @@ impl View {
             .input_from_link(link)
             .map_err(|e| e.to_string())?;
         // Validate before replacing, so a bad link leaves the view as it was.
-        let run = input.start().map_err(|e| e.to_string())?;
+        let run = begin(&*input)?;
         self.input_json = input.to_json();
         self.input = input;
         self.run = Ok(run);
         self.shown = None;
+        self.pending_step = None;
         Ok(())
     }
 
@@ -121,13 +222,12 @@ impl View {
             return false;
         }
         let step = self.run().map_or(0, Run::step_index);
-        self.run = input.start().map_err(|e| e.to_string());
+        self.run = begin(&*input);
         self.input = input;
         self.input_json = json;
         self.shown = None;
-        if let Ok(run) = &mut self.run {
-            run.seek(step);
-        }
+        self.pending_step = None;
+        self.seek_when_built(step);
         true
     }
 
@@ -147,7 +247,7 @@ impl View {
     /// the input then still starts. Returns whether the input changed.
     pub fn click(&mut self, world: DVec2) -> bool {
         let mut input = self.input.clone();
-        if !Click::apply(&mut *input, world) || input.start().is_err() {
+        if !Click::apply(&mut *input, world) || input.start_building().is_err() {
             return false;
         }
         self.set_input(input)

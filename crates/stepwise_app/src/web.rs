@@ -147,6 +147,29 @@ impl WebHandle {
         self.repaint();
     }
 
+    /// Whether the run shown is still being built a slice per frame (the browser test watches the
+    /// frames keep coming meanwhile).
+    pub fn is_building(&self) -> bool {
+        self.runner
+            .app_mut::<StepwiseApp>()
+            .is_some_and(|app| app.is_building())
+    }
+
+    /// The longest time the app's own work took in one frame since the last call, in
+    /// milliseconds (building a slice of a long run included; the browser's painting not).
+    pub fn take_slowest_frame_ms(&self) -> f64 {
+        self.runner
+            .app_mut::<StepwiseApp>()
+            .map_or(0.0, |mut app| app.take_slowest_frame().as_secs_f64() * 1e3)
+    }
+
+    /// Steps in the run shown (built so far).
+    pub fn total_steps(&self) -> f64 {
+        self.runner
+            .app_mut::<StepwiseApp>()
+            .map_or(0.0, |app| app.total_steps() as f64)
+    }
+
     /// Test hook: the app panics with `message` in its next frame, as a bug would, so that the
     /// browser test can check the crash page (the message, named stack frames).
     pub fn force_panic(&self, message: &str) {

@@ -119,6 +119,9 @@ enum Theme {
     Dark,
 }
 
+/// Most step records `run --events` prints (each is a line of narration and the variables).
+const MAX_EVENTS: usize = 100_000;
+
 /// Most frames a GIF export draws.
 const MAX_GIF_FRAMES: usize = 2000;
 
@@ -220,8 +223,13 @@ fn execute(command: Command, out: &mut dyn Write) -> Result<(), Failure> {
                 "output": run.output(),
             });
             if events {
-                let mut records = run.events();
-                records.truncate(step);
+                if step > MAX_EVENTS {
+                    return Err(usage(format!(
+                        "--events: {step} steps to report, over the limit of {MAX_EVENTS}; \
+                         choose an earlier --step"
+                    )));
+                }
+                let records = run.events_through(step);
                 report["events"] = serde_json::to_value(records).context("serializing events")?;
             }
             print_json(&report, out)

@@ -814,7 +814,7 @@ const BAD_INPUTS: &[(&[&str], &str)] = &[
             "run",
             "polygon.convexity",
             "--input",
-            r#"{"polygons": [[[0, 0], [1, 0], [0, 1]]]}"#,
+            r#"{"polygons": [[[0, 0], [1, 0], [0, 1]], [[5, 5], [6, 5], [5, 6]]]}"#,
         ],
         "`polygons`",
     ),

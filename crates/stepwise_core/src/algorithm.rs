@@ -8,7 +8,8 @@ use serde::de::DeserializeOwned;
 use crate::edit::{Edit, Editor, FieldSchema, LinkReader, Schema};
 use crate::link::Link;
 use crate::{
-    InputError, Listing, Milestones, Scene, StepEvent, StepInfo, Stepper, Timeline, VarValue,
+    DEFAULT_KEYFRAME_INTERVAL, DEFAULT_MAX_STEPS, InputError, Listing, Milestones, Scene,
+    StepEvent, StepInfo, Stepper, Timeline, VarValue,
 };
 
 /// A chapter of the lecture script: the sidebar groups algorithms by it.
@@ -104,6 +105,9 @@ pub trait AnyInput: Edit {
     fn to_json(&self) -> serde_json::Value;
     /// Validates the input and runs it.
     fn start(&self) -> Result<Box<dyn Run>, InputError>;
+    /// Validates the input and begins its run at step 0, to be built a slice at a time with
+    /// [`Run::build`] (the app does, so that a long run never freezes it).
+    fn start_building(&self) -> Result<Box<dyn Run>, InputError>;
     /// A copy.
     fn boxed_clone(&self) -> Box<dyn AnyInput>;
 }
@@ -130,6 +134,10 @@ impl<T: AlgorithmSpec> AnyInput for TypedInput<T> {
 
     fn start(&self) -> Result<Box<dyn Run>, InputError> {
         Ok(Box::new(Registered::<T>::run(self.0.clone())?))
+    }
+
+    fn start_building(&self) -> Result<Box<dyn Run>, InputError> {
+        Ok(Box::new(Registered::<T>::start_building(self.0.clone())?))
     }
 
     fn boxed_clone(&self) -> Box<dyn AnyInput> {
@@ -187,8 +195,17 @@ pub trait Run {
     fn listing(&self) -> Listing;
     /// The validated input, as JSON.
     fn input(&self) -> serde_json::Value;
-    /// Steps in the whole run.
+    /// Steps in the whole run (in the part built so far while it is being built).
     fn total_steps(&self) -> usize;
+    /// Builds about `steps` more steps of a run begun with [`AnyInput::start_building`]; returns
+    /// whether the run is complete. Refuses a run over the step limit (keeping what was built).
+    fn build(&mut self, steps: usize) -> Result<bool, InputError>;
+    /// Whether the whole run is built (or building was stopped).
+    fn is_complete(&self) -> bool;
+    /// Stops building: the run ends at the steps built so far.
+    fn stop_building(&mut self);
+    /// Whether the run ends before the algorithm did (stopped, or over the step limit).
+    fn was_cut(&self) -> bool;
     /// The current step.
     fn step_index(&self) -> usize;
     /// Moves to a step (clamped to the run).
@@ -218,7 +235,12 @@ pub trait Run {
     /// The last milestone before the current step, or 0.
     fn previous_milestone(&self) -> usize;
     /// Every step of the run, described (from a fresh replay; the cursor does not move).
-    fn events(&self) -> Vec<EventRecord>;
+    fn events(&self) -> Vec<EventRecord> {
+        self.events_through(usize::MAX)
+    }
+    /// The records of steps `1..=last_step` (of the whole run when it is shorter): the work is
+    /// proportional to the steps asked for.
+    fn events_through(&self, last_step: usize) -> Vec<EventRecord>;
 }
 
 /// Turns an [`AlgorithmSpec`] into a registry entry.
@@ -235,6 +257,15 @@ impl<T: AlgorithmSpec> Registered<T> {
         let stepper = T::stepper(&input)?;
         Ok(TypedRun {
             timeline: Timeline::new(stepper)?,
+            input,
+        })
+    }
+
+    /// Validates the input and begins its run at step 0, to be built with [`Run::build`].
+    pub fn start_building(input: T::Input) -> Result<TypedRun<T>, InputError> {
+        let stepper = T::stepper(&input)?;
+        Ok(TypedRun {
+            timeline: Timeline::start(stepper, DEFAULT_KEYFRAME_INTERVAL, DEFAULT_MAX_STEPS),
             input,
         })
     }
@@ -342,6 +373,22 @@ impl<T: AlgorithmSpec> Run for TypedRun<T> {
         self.timeline.total_steps()
     }
 
+    fn build(&mut self, steps: usize) -> Result<bool, InputError> {
+        self.timeline.build(steps)
+    }
+
+    fn is_complete(&self) -> bool {
+        self.timeline.is_complete()
+    }
+
+    fn stop_building(&mut self) {
+        self.timeline.stop_building();
+    }
+
+    fn was_cut(&self) -> bool {
+        self.timeline.was_cut()
+    }
+
     fn step_index(&self) -> usize {
         self.timeline.step_index()
     }
@@ -385,12 +432,15 @@ impl<T: AlgorithmSpec> Run for TypedRun<T> {
         self.timeline.previous_milestone()
     }
 
-    fn events(&self) -> Vec<EventRecord> {
+    fn events_through(&self, last_step: usize) -> Vec<EventRecord> {
         let mut stepper = self.timeline.initial().clone();
         let mut before = stepper.info();
         let mut scratch = Vec::new();
-        let mut records = Vec::with_capacity(self.timeline.total_steps());
-        while let Some(event) = stepper.step(&mut scratch) {
+        let last = last_step.min(self.timeline.total_steps());
+        let mut records = Vec::with_capacity(last);
+        while records.len() < last
+            && let Some(event) = stepper.step(&mut scratch)
+        {
             scratch.clear();
             let mut info = stepper.info();
             info.mark_changed_since(&before);

@@ -42,6 +42,20 @@ pub struct Timeline<S: Stepper> {
     milestones: Milestones,
     total_steps: usize,
     cursor: Cursor<S>,
+    /// The run still being built ([`Timeline::start`]), or `None` once it is complete.
+    building: Option<Building<S>>,
+    /// Whether building was stopped before the run's end ([`Timeline::stop_building`]).
+    cut: bool,
+}
+
+/// What building the rest of a run needs.
+struct Building<S> {
+    /// The stepper at the last step built.
+    running: S,
+    keyframe_interval: usize,
+    max_steps: usize,
+    /// Steps built since the last keyframe.
+    since_keyframe: usize,
 }
 
 /// The state at the timeline's current step.
@@ -68,46 +82,32 @@ impl<S: Stepper> Timeline<S> {
         keyframe_interval: usize,
         max_steps: usize,
     ) -> Result<Self, InputError> {
-        let keyframe_interval = keyframe_interval.max(1);
-        let mut items = Vec::with_capacity(stepper.items_hint());
-        let mut keyframes = vec![Keyframe {
-            step: 0,
-            stepper: stepper.clone(),
-            items_len: 0,
-        }];
-        let mut milestones = Milestones::default();
-        let mut running = stepper.clone();
-        let mut total_steps = 0;
-        loop {
-            // The state's size sets the distance to the next keyframe (see KEYFRAME_BYTES_PER_STEP).
-            let interval = keyframe_interval
-                .max(running.state_bytes() / KEYFRAME_BYTES_PER_STEP)
-                .min(MAX_KEYFRAME_INTERVAL.max(keyframe_interval));
-            // Never more than one step past the limit.
-            let budget = interval.min(max_steps + 1 - total_steps);
-            milestones.reserve_through(total_steps + budget);
-            let ran = running.run(&mut items, budget, &mut |level| {
-                total_steps += 1;
-                milestones.mark(total_steps, level);
-            });
-            if total_steps > max_steps {
-                return Err(InputError::TooManySteps { limit: max_steps });
-            }
-            if ran < budget {
-                break;
-            }
-            keyframes.push(Keyframe {
-                step: total_steps,
-                stepper: running.clone(),
-                items_len: items.len(),
-            });
-        }
-        milestones.finish(total_steps);
-        Ok(Self {
-            keyframes,
+        let mut timeline = Self::start(stepper, keyframe_interval, max_steps);
+        while !timeline.build(usize::MAX)? {}
+        Ok(timeline)
+    }
+
+    /// A timeline of step 0 only, to be built a slice at a time with [`Timeline::build`] (the
+    /// app builds a few milliseconds per frame, so that a long run never freezes the page). The
+    /// cursor can move over the steps built so far.
+    pub fn start(stepper: S, keyframe_interval: usize, max_steps: usize) -> Self {
+        let items = Vec::with_capacity(stepper.items_hint());
+        Self {
+            keyframes: vec![Keyframe {
+                step: 0,
+                stepper: stepper.clone(),
+                items_len: 0,
+            }],
             items,
-            milestones,
-            total_steps,
+            milestones: Milestones::default(),
+            total_steps: 0,
+            building: Some(Building {
+                running: stepper.clone(),
+                keyframe_interval: keyframe_interval.max(1),
+                max_steps,
+                since_keyframe: 0,
+            }),
+            cut: false,
             cursor: Cursor {
                 stepper,
                 previous: None,
@@ -115,10 +115,89 @@ impl<S: Stepper> Timeline<S> {
                 items_len: 0,
                 event: None,
             },
-        })
+        }
     }
 
-    /// The number of steps in the whole run; valid step indices are `0..=total_steps()`.
+    /// Builds about `steps` more steps of the run (at least one, when any are left); returns
+    /// whether the run is complete. A run longer than the step limit is an error (and the
+    /// timeline keeps the steps built so far, marked as cut).
+    pub fn build(&mut self, steps: usize) -> Result<bool, InputError> {
+        let Self {
+            keyframes,
+            items,
+            milestones,
+            total_steps,
+            building,
+            cut,
+            ..
+        } = self;
+        let Some(state) = building.as_mut() else {
+            return Ok(true);
+        };
+        let mut left = steps.max(1);
+        while left > 0 {
+            // The state's size sets the distance to the next keyframe (see KEYFRAME_BYTES_PER_STEP).
+            let interval = state
+                .keyframe_interval
+                .max(state.running.state_bytes() / KEYFRAME_BYTES_PER_STEP)
+                .min(MAX_KEYFRAME_INTERVAL.max(state.keyframe_interval));
+            let to_keyframe = interval.saturating_sub(state.since_keyframe).max(1);
+            // Never more than one step past the limit.
+            let budget = to_keyframe
+                .min(left)
+                .min(state.max_steps + 1 - *total_steps);
+            milestones.reserve_through(*total_steps + budget);
+            let ran = state.running.run(items, budget, &mut |level| {
+                *total_steps += 1;
+                milestones.mark(*total_steps, level);
+            });
+            if *total_steps > state.max_steps {
+                let limit = state.max_steps;
+                *total_steps = limit;
+                milestones.finish(limit);
+                *building = None;
+                *cut = true;
+                return Err(InputError::TooManySteps { limit });
+            }
+            if ran < budget {
+                milestones.finish(*total_steps);
+                *building = None;
+                return Ok(true);
+            }
+            left = left.saturating_sub(ran);
+            state.since_keyframe += ran;
+            if state.since_keyframe >= interval {
+                keyframes.push(Keyframe {
+                    step: *total_steps,
+                    stepper: state.running.clone(),
+                    items_len: items.len(),
+                });
+                state.since_keyframe = 0;
+            }
+        }
+        Ok(false)
+    }
+
+    /// Whether the whole run is built (or building was stopped).
+    pub fn is_complete(&self) -> bool {
+        self.building.is_none()
+    }
+
+    /// Stops building: the run ends at the steps built so far, marked as cut.
+    pub fn stop_building(&mut self) {
+        if self.building.take().is_some() {
+            self.milestones.finish(self.total_steps);
+            self.cut = true;
+        }
+    }
+
+    /// Whether the run ends before the algorithm did (building was stopped or hit the limit).
+    pub fn was_cut(&self) -> bool {
+        self.cut
+    }
+
+    /// The number of steps in the whole run (of the part built so far while it is being built);
+    /// valid step indices are `0..=total_steps()`.
     pub fn total_steps(&self) -> usize {
         self.total_steps
     }
@@ -345,6 +424,56 @@ mod tests {
         assert!(t.is_finished());
         assert!(!t.step_forward());
         assert_eq!(t.next_milestone(), None);
+    }
+
+    #[test]
+    fn a_run_built_in_slices_equals_the_run_built_at_once() {
+        for (interval, chunk) in [(1, 1), (4, 3), (7, 5), (64, 2), (5, 1000)] {
+            let whole = timeline(100, interval);
+            let mut in_slices = Timeline::start(Counter { at: 0, n: 100 }, interval, 10_000);
+            let mut slices = 0;
+            // While it is built, the cursor moves over the part built so far.
+            while !in_slices.build(chunk).expect("small run") {
+                slices += 1;
+                assert!(!in_slices.is_complete());
+                let built = in_slices.total_steps();
+                assert!(
+                    built >= slices.min(100),
+                    "{built} steps after {slices} slices"
+                );
+                in_slices.seek(usize::MAX);
+                assert_eq!(in_slices.step_index(), built);
+                assert_eq!(in_slices.stepper().at, built);
+            }
+            assert!(in_slices.is_complete() && !in_slices.was_cut());
+            assert_eq!(in_slices.total_steps(), whole.total_steps());
+            assert_eq!(in_slices.all_items(), whole.all_items());
+            for step in 0..=100 {
+                assert_eq!(
+                    in_slices.milestones().contains(step),
+                    whole.milestones().contains(step)
+                );
+            }
+            for target in [0, 100, 37, 36, 99, 1, 50] {
+                in_slices.seek(target);
+                assert_eq!(in_slices.stepper().at, target);
+                assert_eq!(in_slices.items().len(), target / 3);
+            }
+        }
+    }
+
+    #[test]
+    fn stopping_a_build_cuts_the_run_where_it_is() {
+        let mut t = Timeline::start(Counter { at: 0, n: 1000 }, 16, 10_000);
+        assert!(!t.build(100).expect("small run"));
+        t.stop_building();
+        assert!(t.is_complete() && t.was_cut());
+        let built = t.total_steps();
+        assert!((100..1000).contains(&built), "{built}");
+        assert!(t.build(100).expect("nothing left to build"));
+        assert_eq!(t.total_steps(), built);
+        t.seek(usize::MAX);
+        assert!(t.is_finished());
     }
 
     #[test]

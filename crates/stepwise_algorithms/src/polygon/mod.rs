@@ -35,8 +35,11 @@ pub const MAX_FILL_PIXELS: u64 = 1 << 22;
 pub const VERTEX: Number = Number::range(-POLYGON_BOUND, POLYGON_BOUND).snap(0.25);
 
 /// Input of the polygon fills: one polygon, or several that are filled into one picture.
+///
+/// A `polygons` list holding one polygon reads as `vertices`, the form its share link opens as,
+/// so that the CLI and the app hold the same input.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(deny_unknown_fields, from = "PolygonFields")]
 pub struct PolygonInput {
     /// One polygon's vertices in order (closed implicitly).
     #[serde(default, skip_serializing_if = "Option::is_none")]
@@ -44,6 +47,28 @@ pub struct PolygonInput {
     /// Several polygons; their spans accumulate.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub polygons: Option<Vec<Vec<[f64; 2]>>>,
+}
+
+/// [`PolygonInput`] as JSON spells it, before one polygon in `polygons` becomes `vertices`.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PolygonFields {
+    #[serde(default)]
+    vertices: Option<Vec<[f64; 2]>>,
+    #[serde(default)]
+    polygons: Option<Vec<Vec<[f64; 2]>>>,
+}
+
+impl From<PolygonFields> for PolygonInput {
+    fn from(fields: PolygonFields) -> Self {
+        match fields {
+            PolygonFields {
+                vertices: None,
+                polygons: Some(mut polygons),
+            } if polygons.len() == 1 => Self::single(polygons.remove(0)),
+            PolygonFields { vertices, polygons } => Self { vertices, polygons },
+        }
+    }
 }
 
 impl Edit for PolygonInput {
