@@ -18,7 +18,7 @@ const FRAME_BUDGET: Duration = Duration::from_millis(if cfg!(debug_assertions) {
 
 fn harness() -> Harness<'static, StepwiseApp> {
     let app = StepwiseApp::new(Settings::default(), Some(LONG_RUN));
-    let mut harness = Harness::builder()
+    let harness = Harness::builder()
         .with_size([1280.0, 800.0])
         .build_state(|ctx, app: &mut StepwiseApp| app.ui(ctx), app);
     stepwise_app::install_fonts(&harness.ctx);
