@@ -67,7 +67,8 @@ unsafe impl GlobalAlloc for CountingAllocator {
 static ALLOCATOR: CountingAllocator = CountingAllocator;
 
 const TO: [i64; 2] = [1_000_000, 377_777];
-const RUNS: usize = 5;
+/// Back-to-back pairs of runs (plain loop, timeline) for the ratio.
+const PAIRS: usize = 21;
 const SEEKS: usize = 2000;
 
 /// The script's first-octant loop, no steps, no records: the baseline.
@@ -132,11 +133,28 @@ fn main() {
         TO[0] + 1
     );
 
-    let (plain_time, plain_pixels) = best_of(RUNS, || plain_loop(TO[0] as i32, TO[1] as i32));
-    drop(plain_pixels);
-
-    let (timeline_time, timeline) = best_of(RUNS, build);
-    let ratio = timeline_time.as_secs_f64() / plain_time.as_secs_f64();
+    // The ratio is the median over pairs of runs made back to back (in alternating order), so that
+    // a busy moment of the machine slows both sides of a pair alike and a few bad pairs do not
+    // move the median; the best-of times are printed beside it.
+    let mut ratios = Vec::with_capacity(PAIRS);
+    let (mut plain_time, mut timeline_time) = (Duration::MAX, Duration::MAX);
+    for pair in 0..PAIRS {
+        let plain = || best_of(1, || plain_loop(TO[0] as i32, TO[1] as i32)).0;
+        let timed = || best_of(1, build).0;
+        let (p, t) = if pair % 2 == 0 {
+            let p = plain();
+            (p, timed())
+        } else {
+            let t = timed();
+            (plain(), t)
+        };
+        plain_time = plain_time.min(p);
+        timeline_time = timeline_time.min(t);
+        ratios.push(t.as_secs_f64() / p.as_secs_f64());
+    }
+    ratios.sort_by(f64::total_cmp);
+    let ratio = ratios[ratios.len() / 2];
+    let timeline = build();
     assert_eq!(
         timeline.all_items(),
         plain_loop(TO[0] as i32, TO[1] as i32),
@@ -149,7 +167,11 @@ fn main() {
         timeline.total_steps(),
         timeline.milestones().len()
     );
-    println!("run-to-end ratio timeline / plain: {ratio:.2} (target <= 3)");
+    println!(
+        "run-to-end ratio timeline / plain: median {ratio:.2} of {PAIRS} pairs (range {:.2}-{:.2}; target <= 3)",
+        ratios[0],
+        ratios[ratios.len() - 1]
+    );
     drop(timeline);
 
     LIVE.store(0, Ordering::Relaxed);

@@ -12,7 +12,7 @@ pub const DEFAULT_MAX_STEPS: usize = 1 << 25;
 /// Bytes of keyframe memory allowed per step: a stepper whose state is large (a polygon's active
 /// edge table) keeps its keyframes further apart, so that keyframes cost about this much memory per
 /// step however large the state, while a seek still replays only a few thousand steps.
-const KEYFRAME_BYTES_PER_STEP: usize = 8;
+const KEYFRAME_BYTES_PER_STEP: usize = 16;
 
 /// Keyframes are never further apart than this, so a seek replays at most this many steps.
 const MAX_KEYFRAME_INTERVAL: usize = 1 << 16;
@@ -147,10 +147,15 @@ impl<S: Stepper> Timeline<S> {
                 .min(left)
                 .min(state.max_steps + 1 - *total_steps);
             milestones.reserve_through(*total_steps + budget);
+            // Steps are counted in a local, which the optimizer keeps in a register, and added
+            // to the total once per slice.
+            let first = *total_steps;
+            let mut counted = 0;
             let ran = state.running.run(items, budget, &mut |level| {
-                *total_steps += 1;
-                milestones.mark(*total_steps, level);
+                counted += 1;
+                milestones.mark(first + counted, level);
             });
+            *total_steps += ran;
             if *total_steps > state.max_steps {
                 let limit = state.max_steps;
                 *total_steps = limit;

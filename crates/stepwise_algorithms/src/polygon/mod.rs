@@ -26,9 +26,10 @@ pub const POLYGON_BOUND: f64 = 65_536.0;
 /// Most vertices accepted over all polygons.
 pub const MAX_VERTICES: usize = 100_000;
 
-/// Most pixels the polygons' bounding box may cover (2048 x 2048): every pixel inside may be filled,
-/// drawn and kept in the run, and a fill beyond this would take seconds and hundreds of megabytes.
-pub const MAX_FILL_PIXELS: u64 = 1 << 22;
+/// Most pixels the polygons' bounding box may cover (4096 x 4096, the grid of the fill benchmark):
+/// every pixel inside may be filled, drawn and kept in the run, and a larger fill would take
+/// seconds and hundreds of megabytes.
+pub const MAX_FILL_PIXELS: u64 = 1 << 24;
 
 /// Vertex coordinates as the editor and the handles move them: quarter pixels show the span rules
 /// at work on fractional vertices.
@@ -201,15 +202,15 @@ impl PolygonInput {
                 high[axis] = high[axis].max(point[axis]);
             }
         }
-        let pixels = (0..2)
-            .map(|axis| u64::try_from((high[axis] - low[axis]) / SCALE + 2).unwrap_or(u64::MAX))
-            .fold(1_u64, u64::saturating_mul);
-        if pixels > MAX_FILL_PIXELS {
+        let [width, height] = [0, 1].map(|axis| {
+            u64::try_from(high[axis].saturating_sub(low[axis]) / SCALE).unwrap_or(u64::MAX)
+        });
+        if width.saturating_mul(height) > MAX_FILL_PIXELS {
             return Err(InputError::field(
                 field,
                 format!(
-                    "the polygons' bounding box covers about {pixels} pixels; at most \
-                     {MAX_FILL_PIXELS} (2048 x 2048) can be filled"
+                    "the polygons' bounding box is {width} x {height} pixels; at most \
+                     {MAX_FILL_PIXELS} pixels (4096 x 4096) can be filled"
                 ),
             ));
         }

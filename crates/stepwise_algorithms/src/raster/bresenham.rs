@@ -218,21 +218,37 @@ impl Stepper for BresenhamStepper {
     ) -> usize {
         let mut done = 0;
         while done < max_steps {
-            if self.next == Next::Test && self.u < self.dx && max_steps - done >= 3 {
-                let d_before = self.d;
-                if d_before <= 0 {
-                    self.d += self.inc_e;
-                } else {
-                    self.d += self.inc_ne;
-                    self.v += 1;
+            let passes = usize::try_from(self.dx - self.u)
+                .unwrap_or(0)
+                .min((max_steps - done) / 3);
+            if self.next == Next::Test && passes > 0 {
+                // The loop body's variables in locals, and the pixel moved by the octant's unit
+                // steps instead of mapped from (u, v) each time: the same pixels, fewer loads.
+                let origin = self.world(0, 0);
+                let [eu, ev] = [self.world(1, 0), self.world(0, 1)]
+                    .map(|[x, y]| [x - origin[0], y - origin[1]]);
+                let mut at = self.world(self.u, self.v);
+                let (mut d, mut v) = (self.d, self.v);
+                out.reserve(passes);
+                for _ in 0..passes {
+                    if d <= 0 {
+                        d += self.inc_e;
+                    } else {
+                        d += self.inc_ne;
+                        v += 1;
+                        at = [at[0] + ev[0], at[1] + ev[1]];
+                    }
+                    at = [at[0] + eu[0], at[1] + eu[1]];
+                    out.push(pixel(at[0], at[1]));
+                    record(Milestone::Line);
+                    record(Milestone::Line);
+                    record(Milestone::Write);
                 }
-                self.u += 1;
-                self.write(out);
+                self.d = d;
+                self.v = v;
+                self.u += passes as i64;
                 self.last = Last::Advance;
-                record(Milestone::Line);
-                record(Milestone::Line);
-                record(Milestone::Write);
-                done += 3;
+                done += 3 * passes;
             } else if let Some(event) = self.step(out) {
                 record(event.milestone);
                 done += 1;
