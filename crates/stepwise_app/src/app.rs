@@ -52,6 +52,31 @@ pub const SHORTCUTS: &[(&str, &str)] = &[
     ("Esc", "close overlays"),
 ];
 
+/// What the pointer and touch do on the canvas, for the help overlay.
+pub const GESTURES: &[(&str, &str)] = &[
+    (
+        "drag a handle",
+        "move that point of the input (after a few pixels of travel)",
+    ),
+    (
+        "click the picture",
+        "pick a point, where the algorithm takes one (the chart's colour)",
+    ),
+    (
+        "drag the background",
+        "pan; in 3D scenes turn (Shift+drag pans)",
+    ),
+    ("wheel, pinch", "zoom about the pointer"),
+    ("double-click, double-tap", "fit the picture to the view"),
+];
+
+/// How long a passing notice ("Link copied.") stays, in seconds.
+const NOTICE_SECONDS: f64 = 3.0;
+
+/// Ids of the side panels, whose remembered widths "Reset layout" forgets.
+const ALGORITHMS_PANEL: &str = "algorithms";
+const DETAILS_PANEL: &str = "details";
+
 /// The registry index of the default view (the algorithm the registry opens with).
 fn default_view(views: &[View]) -> usize {
     let default = stepwise_algorithms::DEFAULT_ALGORITHM;
@@ -82,6 +107,9 @@ pub struct StepwiseApp {
     sender: std::sync::mpsc::Sender<Command>,
     /// The hash last written to the address bar.
     written_hash: String,
+    /// When the notice shown goes away by itself (egui time, seconds); `None`: it stays until
+    /// dismissed.
+    notice_expires: Option<(f64, String)>,
     /// A panic message for the next frame (the browser test's crash hook, [`Self::panic_next_frame`]).
     pending_panic: Option<String>,
     /// The longest frame since [`Self::take_slowest_frame`] was last called.
@@ -110,6 +138,7 @@ impl StepwiseApp {
             sender,
             written_hash: String::new(),
             pending_panic: None,
+            notice_expires: None,
             slowest_frame: Duration::ZERO,
         };
         if let Some(hash) = hash {
@@ -413,17 +442,23 @@ impl StepwiseApp {
             .resizable(false)
             .show(ctx, |ui| self.player_ui(ui));
         if self.settings.show_algorithms {
-            egui::SidePanel::left("algorithms")
+            // Remembered widths are clamped to the window each frame: a panel squeezed by a
+            // narrow window comes back when the window grows (and after a reload).
+            let width = ctx.content_rect().width();
+            egui::SidePanel::left(ALGORITHMS_PANEL)
                 .resizable(true)
                 .default_width(210.0)
-                .max_width(ctx.content_rect().width() * 0.25)
+                .min_width(160.0_f32.min(width * 0.25))
+                .max_width(width * 0.25)
                 .show(ctx, |ui| self.algorithms_ui(ui));
         }
         if self.settings.show_details {
-            egui::SidePanel::right("details")
+            let width = ctx.content_rect().width();
+            egui::SidePanel::right(DETAILS_PANEL)
                 .resizable(true)
                 .default_width(470.0)
-                .max_width(ctx.content_rect().width() * 0.45)
+                .min_width(300.0_f32.min(width * 0.45))
+                .max_width(width * 0.45)
                 .show(ctx, |ui| self.details_ui(ui));
         }
         egui::CentralPanel::default()
@@ -531,7 +566,7 @@ impl StepwiseApp {
                     .clicked()
                 {
                     ui.ctx().copy_text(crate::platform::share_url(&self.hash()));
-                    self.notice = Some("Link copied.".to_owned());
+                    self.passing_notice("Link copied.", ui.input(|i| i.time));
                 }
                 let details = ui.toggle_value(&mut self.settings.show_details, "Listing");
                 let algorithms = ui.toggle_value(&mut self.settings.show_algorithms, "Algorithms");
@@ -546,6 +581,20 @@ impl StepwiseApp {
                 });
             });
         });
+        // A passing notice ("Link copied.") fades after a few seconds; a notice set since stays.
+        if let Some((expires, text)) = &self.notice_expires {
+            let now = ui.input(|i| i.time);
+            if self.notice.as_ref() != Some(text) {
+                // Another notice took its place; that one stays.
+                self.notice_expires = None;
+            } else if now >= *expires {
+                self.notice = None;
+                self.notice_expires = None;
+            } else {
+                ui.ctx()
+                    .request_repaint_after(Duration::from_secs_f64(expires - now));
+            }
+        }
         if let Some(notice) = self.notice.clone() {
             ui.horizontal(|ui| {
                 ui.colored_label(Color32::from_rgb(200, 120, 0), notice);
@@ -591,12 +640,20 @@ impl StepwiseApp {
         {
             self.selected = index;
             self.playing = false;
+            if let Some((_, text)) = self.notice_expires.take()
+                && self.notice.as_ref() == Some(&text)
+            {
+                // A passing notice was about the algorithm left.
+                self.notice = None;
+            }
             self.panels.reset();
         }
     }
 
     fn details_ui(&mut self, ui: &mut Ui) {
-        egui::ScrollArea::both().show(ui, |ui| {
+        // Vertical only: listing lines wrap to the panel, and a sideways scroll would hide the
+        // variable names (tables scroll on their own).
+        egui::ScrollArea::vertical().show(ui, |ui| {
             // In presenter mode the input folds away (one state per mode), so that the narration,
             // listing and tables fill the panel.
             let presenter = self.settings.presenter;
@@ -671,25 +728,44 @@ impl StepwiseApp {
         let mut commands = Vec::new();
         let mut stop_building = false;
         ui.add_space(4.0);
-        ui.horizontal(|ui| {
+        // Wrapped: on a narrow window or a small projector the controls take a second row
+        // instead of being cut at the right.
+        let narrow = ui.available_width() < 900.0;
+        ui.horizontal_wrapped(|ui| {
             let mut button = |ui: &mut Ui, text: &str, hint: &str, command: Command| {
                 if ui.button(text).on_hover_text(hint).clicked() {
                     commands.push(command);
                 }
             };
+            // Short labels where room is short; the hover text names each in full.
+            let [previous, back, next, end] = if narrow {
+                ["«", "‹", "»", "⇥"]
+            } else {
+                [
+                    "Previous milestone",
+                    "Step back",
+                    "Next milestone",
+                    "Run to end",
+                ]
+            };
             button(ui, "Reset", "First step (Home)", Command::Home);
             button(
                 ui,
-                "Previous milestone",
-                "Shift+Left",
+                previous,
+                "Previous milestone (Shift+Left)",
                 Command::PreviousMilestone,
             );
-            button(ui, "Step back", "Left, PageUp", Command::Back);
+            button(ui, back, "Step back (Left, PageUp)", Command::Back);
             let play = if self.playing { "Pause" } else { "Play" };
             button(ui, play, "P", Command::TogglePlay);
             button(ui, "Step", "Right, PageDown, Space", Command::Step);
-            button(ui, "Next milestone", "Shift+Right", Command::NextMilestone);
-            button(ui, "Run to end", "End", Command::End);
+            button(
+                ui,
+                next,
+                "Next milestone (Shift+Right)",
+                Command::NextMilestone,
+            );
+            button(ui, end, "Run to end (End)", Command::End);
             ui.separator();
             ui.label(
                 RichText::new(format!("{here} / {total}"))
@@ -745,23 +821,60 @@ impl StepwiseApp {
         self.view().building().is_some()
     }
 
+    /// Shows `text` for [`NOTICE_SECONDS`] from `now` (egui time).
+    fn passing_notice(&mut self, text: &str, now: f64) {
+        self.notice = Some(text.to_owned());
+        self.notice_expires = Some((now + NOTICE_SECONDS, text.to_owned()));
+    }
+
+    /// Forgets the panels' widths (and the canvas's pan and zoom): the layout the app opens with.
+    pub fn reset_layout(&mut self, ctx: &egui::Context) {
+        ctx.data_mut(|data| {
+            for panel in [ALGORITHMS_PANEL, DETAILS_PANEL] {
+                data.remove::<egui::containers::panel::PanelState>(egui::Id::new(panel));
+            }
+        });
+        self.panels.reset();
+        self.passing_notice("Layout reset.", ctx.input(|i| i.time));
+    }
+
     fn help_ui(&mut self, ctx: &egui::Context) {
         let mut open = self.show_help;
-        egui::Window::new("Keyboard shortcuts")
+        let mut reset = false;
+        let room = ctx.content_rect().size();
+        egui::Window::new("Keys, mouse and touch")
             .open(&mut open)
             .collapsible(false)
             .resizable(false)
             .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
+            // Fits a phone: never wider or taller than the window, scrolling inside.
+            .max_width((room.x - 24.0).max(160.0))
+            .max_height((room.y - 80.0).max(160.0))
             .show(ctx, |ui| {
-                egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
-                    for (keys, action) in SHORTCUTS {
-                        ui.label(RichText::new(*keys).monospace());
-                        ui.label(*action);
-                        ui.end_row();
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    for (id, rows) in [("shortcuts", SHORTCUTS), ("gestures", GESTURES)] {
+                        egui::Grid::new(id).striped(true).show(ui, |ui| {
+                            for (keys, action) in rows {
+                                ui.label(RichText::new(*keys).monospace());
+                                ui.add(egui::Label::new(*action).wrap());
+                                ui.end_row();
+                            }
+                        });
+                        ui.separator();
+                    }
+                    if ui
+                        .button("Reset layout")
+                        .on_hover_text("Panel widths and the view as the app opens with them")
+                        .clicked()
+                    {
+                        reset = true;
                     }
                 });
             });
         self.show_help = open && self.show_help;
+        if reset {
+            self.reset_layout(ctx);
+        }
     }
 }
 
@@ -770,20 +883,80 @@ fn listing_line_text(index: usize, line: &str) -> String {
     format!("{:>2}  {line}", index + 1)
 }
 
-/// The pseudocode with line numbers, the line the last step executed highlighted.
+/// The pseudocode with line numbers, the line the last step executed highlighted. A line wider than
+/// the panel wraps at spaces, its continuation indented under its statement, so that nothing is
+/// cut and the panel never scrolls sideways.
 fn listing_ui(ui: &mut Ui, lines: &[&str], current: Option<usize>) {
     let highlight = ui.visuals().selection.bg_fill;
+    let font = egui::TextStyle::Monospace.resolve(ui.style());
+    let char_width = ui.fonts_mut(|fonts| fonts.glyph_width(&font, '0')).max(1.0);
+    let columns = ((ui.available_width() / char_width).floor() as usize).max(24);
     for (index, line) in lines.iter().enumerate() {
-        let text = RichText::new(listing_line_text(index, line)).monospace();
-        // Pseudocode must not wrap: indentation carries its structure.
-        if current == Some(index) {
+        let full = listing_line_text(index, line);
+        let text = RichText::new(wrap_listing_line(&full, columns).join("\n")).monospace();
+        let response = if current == Some(index) {
             let text = text.background_color(highlight).strong();
             ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Extend))
-                .on_hover_text("the line the last step executed");
+                .on_hover_text("the line the last step executed")
         } else {
-            ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Extend));
-        }
+            ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Extend))
+        };
+        // Screen readers (and the UI tests) read the line whole, however it wraps.
+        response.widget_info(|| egui::WidgetInfo::labeled(egui::WidgetType::Label, true, &full));
     }
+}
+
+/// `text` in rows of at most `columns` characters, broken at spaces where it can be; rows after
+/// the first start under the statement's first character plus two (a hanging indent).
+fn wrap_listing_line(text: &str, columns: usize) -> Vec<String> {
+    let chars: Vec<char> = text.chars().collect();
+    if chars.len() <= columns {
+        return vec![text.to_owned()];
+    }
+    // "NN  " then the statement's own indentation.
+    let indent = 4 + chars.iter().skip(4).take_while(|c| **c == ' ').count() + 2;
+    let indent = indent.min(columns / 2);
+    let mut rows = Vec::new();
+    let mut start = 0;
+    let mut width = columns;
+    while chars.len() - start > width {
+        let window = &chars[start..start + width];
+        // The last space in the row (not in its leading indentation) breaks it; a row without one
+        // breaks at the width.
+        let leading = window.iter().take_while(|c| **c == ' ').count();
+        let cut = if chars.get(start + width) == Some(&' ') {
+            // The row ends just before a space: it breaks there.
+            width
+        } else {
+            window
+                .iter()
+                .rposition(|c| *c == ' ')
+                .filter(|&at| at > leading)
+                .map_or(width, |at| at + 1)
+        };
+        let row: String = window[..cut].iter().collect();
+        rows.push(row.trim_end().to_owned());
+        start += cut;
+        while chars.get(start) == Some(&' ') {
+            start += 1;
+        }
+        width = columns - indent;
+    }
+    let rest: String = chars[start..].iter().collect();
+    if !rest.is_empty() {
+        rows.push(rest);
+    }
+    let pad = " ".repeat(indent);
+    rows.iter()
+        .enumerate()
+        .map(|(i, row)| {
+            if i == 0 {
+                row.clone()
+            } else {
+                format!("{pad}{row}")
+            }
+        })
+        .collect()
 }
 
 /// The variables table; values the last step changed are marked.
@@ -873,5 +1046,28 @@ mod tests {
         assert_eq!(super::thousands(999), "999");
         assert_eq!(super::thousands(1000), "1,000");
         assert_eq!(super::thousands(1_234_567), "1,234,567");
+    }
+
+    #[test]
+    fn long_listing_lines_wrap_under_their_statement() {
+        let line = format!(
+            "{:>2}  {}",
+            5, "    else:  d += 2*(x - y) + 5;  y -= 1   -- M on or outside: SE"
+        );
+        let rows = super::wrap_listing_line(&line, 40);
+        assert!(rows.len() > 1, "{rows:?}");
+        assert!(rows.iter().all(|row| row.chars().count() <= 40), "{rows:?}");
+        assert_eq!(rows[0], " 5      else:  d += 2*(x - y) + 5;  y -=");
+        // Continuation rows start under the statement (column 8) plus two.
+        for row in &rows[1..] {
+            assert!(
+                row.starts_with(&" ".repeat(10)) && !row[10..].starts_with(' '),
+                "{row:?}"
+            );
+        }
+        let joined: Vec<&str> = rows.iter().flat_map(|row| row.split_whitespace()).collect();
+        let original: Vec<&str> = line.split_whitespace().collect();
+        assert_eq!(joined, original, "wrapping loses or adds nothing");
+        assert_eq!(super::wrap_listing_line(" 1  x = 0", 40), [" 1  x = 0"]);
     }
 }

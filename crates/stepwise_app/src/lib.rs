@@ -14,7 +14,7 @@ pub mod web;
 
 pub use app::{Command, SHORTCUTS, StepwiseApp};
 pub use export::Format;
-pub use settings::{PRESENTER_ZOOM, Settings, install_fonts};
+pub use settings::{PRESENTER_ZOOM, Settings, install_fonts, presenter_zoom};
 
 /// Builds the app for eframe: fonts, persisted settings, and the share link to open.
 pub fn create_app(cc: &eframe::CreationContext<'_>, hash: Option<&str>) -> StepwiseApp {

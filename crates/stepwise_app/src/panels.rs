@@ -167,6 +167,14 @@ pub fn table_ui(ui: &mut Ui, table: &Table) {
         return;
     }
     let highlight = ui.visuals().selection.bg_fill;
+    // A wide table scrolls sideways on its own; the panel around it does not.
+    egui::ScrollArea::horizontal()
+        .id_salt(("table_scroll", &table.title))
+        .show(ui, |ui| table_grid_ui(ui, table, highlight));
+}
+
+/// The table's cells, the highlighted row marked.
+fn table_grid_ui(ui: &mut Ui, table: &Table, highlight: Color32) {
     egui::Grid::new(("table", &table.title))
         .striped(true)
         .num_columns(table.columns.len())

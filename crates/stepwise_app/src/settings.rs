@@ -45,6 +45,18 @@ pub const SPEED_RANGE: std::ops::RangeInclusive<f64> = 0.5..=60.0;
 /// The UI scale in presenter mode.
 pub const PRESENTER_ZOOM: f32 = 1.75;
 
+/// The room presenter mode keeps at its zoom, in points: the player bar, the listing and a canvas
+/// fit in it. A window smaller than this times [`PRESENTER_ZOOM`] (a 1280 x 720 or 1024 x 768
+/// projector) gets a smaller zoom, never below 1.
+pub const PRESENTER_ROOM: egui::Vec2 = egui::vec2(1000.0, 600.0);
+
+/// Presenter mode's zoom for a window of `window` points (at zoom 1).
+pub fn presenter_zoom(window: egui::Vec2) -> f32 {
+    let fit = (window.x / PRESENTER_ROOM.x).min(window.y / PRESENTER_ROOM.y);
+    // Quarter steps, so that resizing the window does not change the zoom at every pixel.
+    ((fit * 4.0).floor() / 4.0).clamp(1.0, PRESENTER_ZOOM)
+}
+
 impl Settings {
     /// The scene palette for the current theme and mode.
     pub fn palette(&self) -> Palette {
@@ -97,8 +109,14 @@ impl Settings {
             visuals.widgets.noninteractive.bg_stroke.color = text.gamma_multiply(0.5);
         }
         ctx.set_visuals(visuals);
-        let zoom = if self.presenter { PRESENTER_ZOOM } else { 1.0 };
-        if (ctx.zoom_factor() - zoom).abs() > f32::EPSILON {
+        let zoom = if self.presenter {
+            // The window's size in points at zoom 1 (what the zoom divides).
+            let window = ctx.content_rect().size() * ctx.zoom_factor();
+            presenter_zoom(window)
+        } else {
+            1.0
+        };
+        if (ctx.zoom_factor() - zoom).abs() > 0.01 {
             ctx.set_zoom_factor(zoom);
         }
     }
@@ -128,4 +146,20 @@ pub fn install_fonts(ctx: &egui::Context) {
         vec!["Hack".to_owned(), "Ubuntu-Light".to_owned()],
     );
     ctx.set_fonts(fonts);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{PRESENTER_ZOOM, presenter_zoom};
+
+    #[test]
+    fn presenter_zoom_fits_the_projector() {
+        assert_eq!(presenter_zoom(egui::vec2(1920.0, 1080.0)), PRESENTER_ZOOM);
+        assert_eq!(presenter_zoom(egui::vec2(1600.0, 900.0)), 1.5);
+        assert_eq!(presenter_zoom(egui::vec2(1280.0, 800.0)), 1.25);
+        assert_eq!(presenter_zoom(egui::vec2(1280.0, 720.0)), 1.0);
+        assert_eq!(presenter_zoom(egui::vec2(1024.0, 768.0)), 1.0);
+        assert_eq!(presenter_zoom(egui::vec2(800.0, 600.0)), 1.0);
+        assert_eq!(presenter_zoom(egui::vec2(3840.0, 2160.0)), PRESENTER_ZOOM);
+    }
 }

@@ -28,7 +28,9 @@ pub struct View {
     input: Box<dyn AnyInput>,
     /// The input as JSON, to tell whether an edit changed it.
     input_json: serde_json::Value,
-    run: Result<Box<dyn Run>, String>,
+    /// The run, started when the view is first shown (`None` before): opening the page starts
+    /// one run, not one per algorithm.
+    run: Option<Result<Box<dyn Run>, String>>,
     /// The scene, info and handles of the step last shown: idle frames, panning and zooming
     /// redraw them without asking the stepper again.
     shown: Option<Shown>,
@@ -82,7 +84,7 @@ impl View {
         let input = algorithm.example();
         Self {
             input_json: input.to_json(),
-            run: begin(&*input),
+            run: None,
             input,
             algorithm,
             shown: None,
@@ -101,7 +103,8 @@ impl View {
     /// Returns a notice for the player (the run hit the step limit; a link's step lies past the
     /// end).
     pub fn build_slice(&mut self, budget: Duration) -> Option<String> {
-        let run = self.run.as_deref_mut().ok()?;
+        self.started();
+        let run = self.run.as_mut()?.as_deref_mut().ok()?;
         let mut notice = None;
         if !run.is_complete()
             && let Err(error) = build_for(run, budget)
@@ -129,7 +132,7 @@ impl View {
 
     /// Stops building the run: it ends at the steps built so far. Returns the notice to show.
     pub fn stop_building(&mut self) -> Option<String> {
-        let run = self.run.as_deref_mut().ok()?;
+        let run = self.run.as_mut()?.as_deref_mut().ok()?;
         if run.is_complete() {
             return None;
         }
@@ -154,6 +157,7 @@ impl View {
     /// The current step's scene, info and handles: computed once per step shown, and again only
     /// when the step or the input changes.
     pub fn shown(&mut self) -> Option<Shown> {
+        self.started();
         let step = self.run()?.step_index();
         if let Some(shown) = self.shown.as_ref().filter(|shown| shown.step == step) {
             return Some(shown.clone());
@@ -176,17 +180,22 @@ impl View {
 
     /// The run for the current input, unless the input is invalid.
     pub fn run(&self) -> Option<&dyn Run> {
-        self.run.as_deref().ok()
+        self.run.as_ref()?.as_deref().ok()
     }
 
     /// The run, mutable (to seek).
     pub fn run_mut(&mut self) -> Option<&mut (dyn Run + 'static)> {
-        self.run.as_deref_mut().ok()
+        self.started().as_deref_mut().ok()
+    }
+
+    /// The run, started now if it was not yet.
+    fn started(&mut self) -> &mut Result<Box<dyn Run>, String> {
+        self.run.get_or_insert_with(|| begin(&*self.input))
     }
 
     /// Why the current input was refused.
     pub fn error(&self) -> Option<&str> {
-        self.run.as_ref().err().map(String::as_str)
+        self.run.as_ref()?.as_ref().err().map(String::as_str)
     }
 
     /// The share link of the current input at `step`.
@@ -198,7 +207,7 @@ impl View {
     pub fn apply_link(&mut self, link: &Link) -> Result<(), String> {
         if link.params.is_empty() {
             // A bare `#id` opens the algorithm with the input it has.
-            return self.run.as_ref().map(|_| ()).map_err(Clone::clone);
+            return self.started().as_ref().map(|_| ()).map_err(Clone::clone);
         }
         let input = self
             .algorithm
@@ -208,7 +217,7 @@ impl View {
         let run = begin(&*input)?;
         self.input_json = input.to_json();
         self.input = input;
-        self.run = Ok(run);
+        self.run = Some(Ok(run));
         self.shown = None;
         self.pending_step = None;
         Ok(())
@@ -218,11 +227,11 @@ impl View {
     /// Returns whether the input changed.
     fn set_input(&mut self, input: Box<dyn AnyInput>) -> bool {
         let json = input.to_json();
-        if json == self.input_json && self.run.is_ok() {
+        if json == self.input_json && !matches!(self.run, Some(Err(_))) {
             return false;
         }
         let step = self.run().map_or(0, Run::step_index);
-        self.run = begin(&*input);
+        self.run = Some(begin(&*input));
         self.input = input;
         self.input_json = json;
         self.shown = None;

@@ -146,7 +146,12 @@ fn shortcuts_step_and_navigate() {
     harness.key_press(Key::F);
     harness.run();
     assert!(harness.state().settings.presenter);
-    assert!(harness.ctx.zoom_factor() >= 1.75);
+    // Presenter mode zooms as far as the window allows (`presenter_zoom`'s own test has the sizes).
+    let zoom = harness.ctx.zoom_factor();
+    assert!(
+        zoom > 1.0 && zoom <= stepwise_app::PRESENTER_ZOOM,
+        "zoom {zoom}"
+    );
     harness.key_press(Key::F);
     harness.run();
     assert!(!harness.state().settings.presenter);
@@ -162,13 +167,13 @@ fn shortcuts_step_and_navigate() {
     harness.key_press(Key::Questionmark);
     harness.run();
     assert!(
-        harness.query_by_label("Keyboard shortcuts").is_some(),
+        harness.query_by_label("Keys, mouse and touch").is_some(),
         "the overlay opens"
     );
     harness.key_press(Key::Escape);
     harness.run();
     assert!(
-        harness.query_by_label("Keyboard shortcuts").is_none(),
+        harness.query_by_label("Keys, mouse and touch").is_none(),
         "Esc closes it"
     );
 }
