@@ -154,12 +154,18 @@ mod tests {
 
     #[test]
     fn presenter_zoom_fits_the_projector() {
-        assert_eq!(presenter_zoom(egui::vec2(1920.0, 1080.0)), PRESENTER_ZOOM);
-        assert_eq!(presenter_zoom(egui::vec2(1600.0, 900.0)), 1.5);
-        assert_eq!(presenter_zoom(egui::vec2(1280.0, 800.0)), 1.25);
-        assert_eq!(presenter_zoom(egui::vec2(1280.0, 720.0)), 1.0);
-        assert_eq!(presenter_zoom(egui::vec2(1024.0, 768.0)), 1.0);
-        assert_eq!(presenter_zoom(egui::vec2(800.0, 600.0)), 1.0);
-        assert_eq!(presenter_zoom(egui::vec2(3840.0, 2160.0)), PRESENTER_ZOOM);
+        let cases = [
+            ([1920.0, 1080.0], PRESENTER_ZOOM),
+            ([1600.0, 900.0], 1.5),
+            ([1280.0, 800.0], 1.25),
+            ([1280.0, 720.0], 1.0),
+            ([1024.0, 768.0], 1.0),
+            ([800.0, 600.0], 1.0),
+            ([3840.0, 2160.0], PRESENTER_ZOOM),
+        ];
+        for ([width, height], expected) in cases {
+            let zoom = presenter_zoom(egui::vec2(width, height));
+            assert!((zoom - expected).abs() < 1e-6, "{width} x {height}: {zoom}");
+        }
     }
 }
