@@ -225,3 +225,35 @@ fn fused_runs_match_single_steps() {
         }
     }
 }
+
+/// A variable shows "?" until the step that assigns it has run (the hall test saw dx = 11 and
+/// d = 0 at step 0).
+#[test]
+fn bresenham_variables_are_unknown_until_assigned() {
+    let algorithm = stepwise_algorithms::find("line.bresenham").expect("registered");
+    let mut run = algorithm
+        .start(&serde_json::json!({"from": [0, 0], "to": [11, 4]}))
+        .expect("valid");
+    let value = |run: &dyn stepwise_core::Run, name: &str| {
+        run.info()
+            .vars
+            .iter()
+            .find(|var| var.name == name)
+            .map(|var| var.value.to_string())
+    };
+    run.seek(0);
+    for name in ["dx", "dy", "octant", "d", "incE", "incNE", "x", "y", "x1"] {
+        assert_eq!(
+            value(run.as_ref(), name).as_deref(),
+            Some("?"),
+            "{name} at step 0"
+        );
+    }
+    run.seek(1);
+    assert_eq!(value(run.as_ref(), "dx").as_deref(), Some("11"));
+    assert_eq!(value(run.as_ref(), "d").as_deref(), Some("?"));
+    run.seek(run.total_steps());
+    let d = value(run.as_ref(), "d").expect("d is listed");
+    assert!(d.parse::<i64>().is_ok(), "d = {d} at the end");
+    assert_eq!(value(run.as_ref(), "x").as_deref(), Some("11"));
+}

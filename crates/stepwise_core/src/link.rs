@@ -18,8 +18,10 @@ pub struct Link {
     pub step: Option<usize>,
 }
 
-/// Longest hash accepted; a real link is a few dozen characters.
-const MAX_LEN: usize = 2048;
+/// Longest hash accepted. A link typed by hand is a few dozen characters, but every input the CLI
+/// accepts must have a link the app opens (the fuzz targets check it): a fill of 100,000 vertices
+/// written with full-precision coordinates is about 4 MB.
+const MAX_LEN: usize = 8 << 20;
 
 impl Link {
     /// Parses a hash (with or without the leading `#`). An empty hash is `Ok(None)`.

@@ -582,7 +582,7 @@ impl ScanlineStepper {
             .collect();
         Table {
             title: "ET (bucket = first scanline)".to_owned(),
-            columns: vec!["bucket", "edge", "ymax", "x at ymin", "1/m"],
+            columns: vec!["bucket", "edge", "ymax", "x at bucket", "1/m"],
             rows: Table::capped(rows, waiting.len()),
             highlight: highlight.filter(|h| *h < MAX_ROWS),
         }

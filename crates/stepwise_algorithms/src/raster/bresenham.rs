@@ -14,7 +14,7 @@
 use serde_json::Value;
 use stepwise_core::{
     AlgorithmSpec, Anchor, InputError, Listing, Meta, Milestone, Role, Scene, StepEvent, StepInfo,
-    Stepper,
+    Stepper, VarValue,
 };
 
 use super::{LineInput, Octant, Pixel, at, grid_scene, pixel, pixels_output, sign_role};
@@ -44,8 +44,9 @@ stepwise_core::listing! {
     }
 }
 
-/// Where the stepper is in the listing.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// Where the stepper is in the listing, in the listing's order (a value is known once the step
+/// that computes it has run).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 enum Next {
     Deltas,
     Reflect,
@@ -309,30 +310,47 @@ impl Stepper for BresenhamStepper {
             ),
         };
         let started = !matches!(self.last, Last::Nothing | Last::Deltas);
+        // "?" until the step that assigns a variable has run, as in the other listings.
+        let known = |after: Next, value: i64| -> VarValue {
+            if self.next > after {
+                VarValue::Int(value)
+            } else {
+                VarValue::Text("?".to_owned())
+            }
+        };
         let mut info = StepInfo::new(narration)
             .var(
                 "dx",
-                if started {
-                    self.dx
-                } else {
-                    self.to[0] - self.from[0]
-                },
+                known(
+                    Next::Deltas,
+                    if started {
+                        self.dx
+                    } else {
+                        self.to[0] - self.from[0]
+                    },
+                ),
             )
             .var(
                 "dy",
-                if started {
-                    self.dy
-                } else {
-                    self.to[1] - self.from[1]
-                },
+                known(
+                    Next::Deltas,
+                    if started {
+                        self.dy
+                    } else {
+                        self.to[1] - self.from[1]
+                    },
+                ),
             )
-            .var("octant", i64::from(self.octant.number()))
-            .var("d", self.d)
-            .var("incE", self.inc_e)
-            .var("incNE", self.inc_ne)
-            .var("x", self.frame_x0() + self.u)
-            .var("y", self.frame_y0() + self.v)
-            .var("x1", self.frame_x0() + self.dx);
+            .var(
+                "octant",
+                known(Next::Reflect, i64::from(self.octant.number())),
+            )
+            .var("d", known(Next::Init, self.d))
+            .var("incE", known(Next::Init, self.inc_e))
+            .var("incNE", known(Next::Init, self.inc_ne))
+            .var("x", known(Next::Init, self.frame_x0() + self.u))
+            .var("y", known(Next::Init, self.frame_y0() + self.v))
+            .var("x1", known(Next::Init, self.frame_x0() + self.dx));
         if self.octant.number() != 1 {
             info = info.var("pixel", self.current_text());
         }
