@@ -265,6 +265,74 @@ await check("every registered algorithm opens by link, steps, and logs no error"
   return `${ids.length} algorithms: ${ids.join(", ")}`;
 });
 
+/// Colours covering at least `min` pixels of the picture, as [r, g, b] triples.
+function coloursCovering(png, min, [x0, y0, x1, y1] = [0, 0, Infinity, Infinity]) {
+  const image = PNG.sync.read(png);
+  const counts = new Map();
+  for (let y = y0; y < Math.min(y1, image.height); y += 1) {
+    for (let x = x0; x < Math.min(x1, image.width); x += 1) {
+      const i = (y * image.width + x) * 4;
+      if (image.data[i + 3] < 255) continue;
+      const c = (image.data[i] << 16) | (image.data[i + 1] << 8) | image.data[i + 2];
+      counts.set(c, (counts.get(c) ?? 0) + 1);
+    }
+  }
+  return [...counts].filter(([, n]) => n >= min).map(([c]) => [c >> 16, (c >> 8) & 255, c & 255]);
+}
+
+/// Whether a colour is a scene colour rather than the greys of background, grid, axes and text.
+function saturated([r, g, b]) {
+  const max = Math.max(r, g, b);
+  return max >= 60 && (max - Math.min(r, g, b)) / max >= 0.25;
+}
+
+/// A colour's hue in degrees: a fill and the same fill under a grid line share it.
+function hue([r, g, b]) {
+  const max = Math.max(r, g, b);
+  const d = max - Math.min(r, g, b);
+  if (d === 0) return 0;
+  const h = max === r ? ((g - b) / d) % 6 : max === g ? (b - r) / d + 2 : (r - g) / d + 4;
+  return (h * 60 + 360) % 360;
+}
+
+await check("the app's canvas shows every scene colour of the export of the same step, for every algorithm", async () => {
+  // The class of bug the hall test found (BSP walls drawn by the export and not by the app): at two
+  // steps of each algorithm's example, each saturated colour that covers a visible part of the
+  // exported picture must appear on the app's canvas too, by hue (a fill seen through a grid line
+  // keeps its hue; the greys of grid and background are left out).
+  const ids = stepwise("list").trim().split("\n").map((line) => line.split("\t")[0]);
+  const dir = mkdtempSync(join(tmpdir(), "stepwise-compare-"));
+  let compared = 0;
+  const misses = [];
+  for (const id of ids) {
+    const described = JSON.parse(stepwise("describe", id));
+    const input = JSON.stringify(described.example_input);
+    const total = JSON.parse(stepwise("run", id, "--input", input, "--step", "0")).total_steps;
+    for (const step of [Math.floor(total / 2), total]) {
+      const hash = stepwise("link", id, "--input", input, "--step", String(step)).trim();
+      const file = join(dir, `${id}-${step}.png`);
+      stepwise("export", "--link", hash, "--out", file);
+      const exported = readFileSync(file);
+      const { width, height } = PNG.sync.read(exported);
+      const wanted = coloursCovering(exported, Math.max(80, Math.round(width * height * 0.004))).filter(saturated);
+      const view = await open(context, `${base}?nosw${hash}`);
+      await view.waitForTimeout(200);
+      const shot = await view.screenshot();
+      await view.close();
+      // The canvas lies between the algorithm list and the right panel.
+      const present = coloursCovering(shot, 20, [215, 30, 805, 740]).filter(saturated).map(hue);
+      for (const colour of wanted) {
+        const h = hue(colour);
+        const near = present.some((p) => Math.min(Math.abs(p - h), 360 - Math.abs(p - h)) <= 10);
+        if (!near) misses.push(`${id} step ${step}: rgb(${colour.join(", ")})`);
+      }
+      compared += 1;
+    }
+  }
+  assert(misses.length === 0, `colours of the export missing on the canvas: ${misses.join("; ")}`);
+  return `${compared} steps of ${ids.length} algorithms compared`;
+});
+
 await check("a corrupt hash leaves a working page", async () => {
   const broken = await open(context, `${base}?nosw#line.bresenham?from=banana&to=%zz`);
   assert(!(await broken.evaluate(() => window.stepwise.has_panicked())), "panicked");

@@ -122,6 +122,9 @@ enum Theme {
 /// Most step records `run --events` prints (each is a line of narration and the variables).
 const MAX_EVENTS: usize = 100_000;
 
+/// Most pixels a GIF export draws over all its frames.
+const MAX_GIF_PIXELS: u64 = 200_000_000;
+
 /// Most frames a GIF export draws.
 const MAX_GIF_FRAMES: usize = 2000;
 
@@ -439,6 +442,23 @@ fn export(
                     "the animation would have {} frames, over the limit of {MAX_GIF_FRAMES}; \
                      choose a shorter range with --from-step and --step",
                     frames.len()
+                )));
+            }
+            // The frames' count bounds the file; their size times their count bounds the work
+            // (2,000 frames of a chart with its tables took two minutes).
+            run.seek(from_step);
+            let first = stepwise_render::render_rgba(&picture.scene(run), options)
+                .map_err(|e| usage(e.to_string()))?;
+            let pixels = u64::from(first.width()) * u64::from(first.height()) * frames.len() as u64;
+            if pixels > MAX_GIF_PIXELS {
+                return Err(usage(format!(
+                    "the animation would draw {} frames of {} x {} pixels, over the limit of \
+                     {} million pixels; choose a shorter range with --from-step and --step, or a \
+                     smaller --scale",
+                    frames.len(),
+                    first.width(),
+                    first.height(),
+                    MAX_GIF_PIXELS / 1_000_000
                 )));
             }
             let scenes: Vec<_> = frames

@@ -15,10 +15,15 @@ use serde_json::{Value, json};
 use stepwise_core::edit::Random;
 use stepwise_core::{Algorithm, Link};
 
-/// The longest one input may take to decode and validate (and, for the CLI, to run): 1 s in the
-/// release build of `cargo xtask fuzz`; the unoptimized short run of `cargo test` builds runs
-/// about ten times slower.
+/// The longest one input may take to decode (a link or a JSON input), or a CLI command other than
+/// `export` to run: 1 s in the release build of `cargo xtask fuzz`; the unoptimized short run of
+/// `cargo test` is about ten times slower.
 const HANG: Duration = Duration::from_secs(if cfg!(debug_assertions) { 10 } else { 1 });
+
+/// The longest the whole check of a decoded input may take, building its run (validation)
+/// included: the bounded-run benchmark holds every run under 2 s; this leaves room for a loaded
+/// machine.
+const BUILD_LIMIT: Duration = Duration::from_secs(if cfg!(debug_assertions) { 60 } else { 10 });
 
 /// The longest an `export` command line may take: drawing up to 2,000 GIF frames is work, not a
 /// hang (the slowest is reported).
@@ -276,13 +281,19 @@ fn mutate_json(rng: &mut Rng, value: &Value, depth: usize) -> Value {
 /// Decodes `text` as the app does when it opens a link; if it is accepted, checks that the CLI
 /// accepts the same input as JSON and writes the same link. Returns whether the app accepted it.
 fn check_link(registry: &[Box<dyn Algorithm>], text: &str, start: bool) -> Result<bool, String> {
-    let Ok(Some(link)) = Link::parse(text) else {
-        return Ok(false);
-    };
-    let Some(algorithm) = registry.iter().find(|a| a.meta().id == link.id) else {
-        return Ok(false);
-    };
-    let Ok(mut input) = algorithm.input_from_link(&link) else {
+    let decoding = Instant::now();
+    let decoded = Link::parse(text).ok().flatten().and_then(|link| {
+        let algorithm = registry.iter().find(|a| a.meta().id == link.id)?;
+        let input = algorithm.input_from_link(&link).ok()?;
+        Some((link, algorithm, input))
+    });
+    if decoding.elapsed() > HANG {
+        return Err(format!(
+            "decoding {text:?} took {} ms",
+            decoding.elapsed().as_millis()
+        ));
+    }
+    let Some((link, algorithm, mut input)) = decoded else {
         return Ok(false);
     };
     if start && input.start().is_err() {
@@ -313,7 +324,15 @@ fn check_link(registry: &[Box<dyn Algorithm>], text: &str, start: bool) -> Resul
 /// accepted and must come back from its link as the same JSON; otherwise the link written from the
 /// re-read input must be the same link (the app shows the same state).
 fn check_json(algorithm: &dyn Algorithm, json: &Value, start: bool) -> Result<bool, String> {
-    let Ok(mut input) = algorithm.input(json) else {
+    let decoding = Instant::now();
+    let decoded = algorithm.input(json);
+    if decoding.elapsed() > HANG {
+        return Err(format!(
+            "decoding {json} took {} ms",
+            decoding.elapsed().as_millis()
+        ));
+    }
+    let Ok(mut input) = decoded else {
         return Ok(false);
     };
     if start && input.start().is_err() {
@@ -345,7 +364,7 @@ fn check_json(algorithm: &dyn Algorithm, json: &Value, start: bool) -> Result<bo
 
 /// Runs `body` on `input`, turning a panic or a slow input into a failure that names the input.
 fn guarded(target: &str, input: &str, body: impl FnOnce() -> Result<bool, String>) -> bool {
-    guarded_within(HANG, target, input, body).0
+    guarded_within(BUILD_LIMIT, target, input, body).0
 }
 
 /// [`guarded`] with another time limit; also returns the time taken.
