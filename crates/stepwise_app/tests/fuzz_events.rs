@@ -181,6 +181,9 @@ fn random_event_sequences_never_break_the_app() {
             let batch = action(&mut rng, harness.state(), size);
             in_episode += 1;
             events += 1;
+            if events.is_multiple_of(100_000) {
+                println!("fuzz events: {events} of {count} actions");
+            }
             let described =
                 format!("{id} at {size:?}, episode {episode}, action {in_episode}: {batch:?}");
             harness.input_mut().events.extend(batch);

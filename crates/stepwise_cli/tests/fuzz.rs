@@ -36,6 +36,13 @@ fn count() -> usize {
         .unwrap_or(2_000)
 }
 
+/// Prints how far a long run has got, every 100,000 inputs.
+fn progress(target: &str, done: usize, total: usize) {
+    if done > 0 && done.is_multiple_of(100_000) {
+        println!("fuzz {target}: {done} of {total} inputs");
+    }
+}
+
 /// A small fast generator (xorshift64*).
 struct Rng(u64);
 
@@ -408,6 +415,7 @@ fn share_links() {
     let mut rng = Rng::new(1);
     let (mut accepted, total) = (0, count());
     for i in 0..total {
+        progress("links", i, total);
         // A third are links written from inputs with random field values (inside their ranges
         // mostly, at and beyond the ends sometimes); the rest are mutated corpus links.
         let text = if i % 3 == 0 {
@@ -441,7 +449,8 @@ fn json_inputs() {
     }
     let mut rng = Rng::new(2);
     let (mut accepted, total) = (0, count());
-    for _ in 0..total {
+    for i in 0..total {
+        progress("json", i, total);
         let (id, base, _) = rng.pick(&corpus);
         let algorithm = registry
             .iter()
@@ -546,7 +555,8 @@ fn cli_arguments() {
     let mut rng = Rng::new(3);
     let (mut accepted, total) = (0, count());
     let (mut slowest, mut slowest_export) = (Duration::ZERO, Duration::ZERO);
-    for _ in 0..total {
+    for i in 0..total {
+        progress("args", i, total);
         let args = arguments(&mut rng, &corpus, &out);
         let shown = serde_json::to_string(&args).unwrap_or_default();
         let (ok, took) = guarded_within(limit(&args), "args", &shown, || run(&args));
