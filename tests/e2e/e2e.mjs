@@ -295,11 +295,34 @@ function hue([r, g, b]) {
   return (h * 60 + 360) % 360;
 }
 
+/// Hue bins of 10 degrees.
+const BINS = 36;
+
+/// The share of a rectangle's pixels in each hue bin, counting saturated colours only (the greys
+/// of background, grid, axes and text are left out).
+function hueShares(png, [x0, y0, x1, y1]) {
+  const image = PNG.sync.read(png);
+  const counts = new Map();
+  let total = 0;
+  for (let y = y0; y < Math.min(y1, image.height); y += 1) {
+    for (let x = x0; x < Math.min(x1, image.width); x += 1) {
+      const i = (y * image.width + x) * 4;
+      total += 1;
+      const colour = [image.data[i], image.data[i + 1], image.data[i + 2]];
+      if (!saturated(colour)) continue;
+      const bin = Math.floor(hue(colour) / (360 / BINS)) % BINS;
+      counts.set(bin, (counts.get(bin) ?? 0) + 1);
+    }
+  }
+  return new Map([...counts].map(([bin, n]) => [bin, n / Math.max(total, 1)]));
+}
+
 await check("the app's canvas shows every scene colour of the export of the same step, for every algorithm", async () => {
-  // The class of bug the hall test found (BSP walls drawn by the export and not by the app): at two
-  // steps of each algorithm's example, each saturated colour that covers a visible part of the
-  // exported picture must appear on the app's canvas too, by hue (a fill seen through a grid line
-  // keeps its hue; the greys of grid and background are left out).
+  // The class of bug the hall test found (BSP walls drawn by the export and not by the app, only
+  // their labels): at two steps of each algorithm's example, each hue that covers at least 0.2 % of
+  // the exported picture (a wall seen edge-on in a top view is a line of about that much) must
+  // cover at least a third of that share of the app's canvas (a missing shape leaves only its
+  // label, a few pixels).
   const ids = stepwise("list").trim().split("\n").map((line) => line.split("\t")[0]);
   const dir = mkdtempSync(join(tmpdir(), "stepwise-compare-"));
   let compared = 0;
@@ -314,23 +337,45 @@ await check("the app's canvas shows every scene colour of the export of the same
       stepwise("export", "--link", hash, "--out", file);
       const exported = readFileSync(file);
       const { width, height } = PNG.sync.read(exported);
-      const wanted = coloursCovering(exported, Math.max(80, Math.round(width * height * 0.004))).filter(saturated);
+      const wanted = hueShares(exported, [0, 0, width, height]);
       const view = await open(context, `${base}?nosw${hash}`);
       await view.waitForTimeout(200);
       const shot = await view.screenshot();
       await view.close();
       // The canvas lies between the algorithm list and the right panel.
-      const present = coloursCovering(shot, 20, [215, 30, 805, 740]).filter(saturated).map(hue);
-      for (const colour of wanted) {
-        const h = hue(colour);
-        const near = present.some((p) => Math.min(Math.abs(p - h), 360 - Math.abs(p - h)) <= 10);
-        if (!near) misses.push(`${id} step ${step}: rgb(${colour.join(", ")})`);
+      const present = hueShares(shot, [215, 30, 805, 740]);
+      for (const [bin, share] of wanted) {
+        if (share < 0.002) continue;
+        const shown = [-1, 0, 1].reduce((sum, d) => sum + (present.get((bin + d + BINS) % BINS) ?? 0), 0);
+        if (shown < share / 3) {
+          misses.push(`${id} step ${step}: hue ${bin * (360 / BINS)}-${(bin + 1) * (360 / BINS)} covers ${(100 * share).toFixed(1)} % of the export, ${(100 * shown).toFixed(1)} % of the canvas`);
+        }
       }
       compared += 1;
     }
   }
   assert(misses.length === 0, `colours of the export missing on the canvas: ${misses.join("; ")}`);
   return `${compared} steps of ${ids.length} algorithms compared`;
+});
+
+await check("at a device scale factor of 2 the canvas is drawn at full resolution", async () => {
+  // The hall test saw a half-size, blurry page in an emulated high-DPI browser.
+  // Chromium's own flag, as a high-DPI screen sets it, with the context at the same factor (an
+  // emulated factor alone leaves the canvas's device-pixel size unreported to the page, so that
+  // any canvas sized from it looks blurry: the hall test's emulated browser).
+  const hiBrowser = await chromium.launch({ executablePath: "/usr/bin/chromium", headless: true, args: [...FLAGS, "--force-device-scale-factor=2"] });
+  const sharp = await hiBrowser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 2 });
+  const hi = await open(sharp, `${base}?nosw#line.bresenham?from=0,0&to=11,4&step=12`);
+  await hi.waitForTimeout(300);
+  const size = await hi.evaluate(() => {
+    const canvas = document.getElementById("stepwise_canvas");
+    return { dpr: devicePixelRatio, backing: canvas.width, css: canvas.clientWidth, ppp: window.stepwise.frame_count() };
+  });
+  await hi.screenshot({ path: join(shots, "web-dpr2.png") });
+  await hiBrowser.close();
+  assert(size.dpr === 2, `devicePixelRatio ${size.dpr}`);
+  assert(size.backing === 2 * size.css, `the canvas has ${size.backing} pixels for ${size.css} CSS pixels`);
+  return `canvas ${size.backing} px for ${size.css} CSS px`;
 });
 
 await check("a corrupt hash leaves a working page", async () => {

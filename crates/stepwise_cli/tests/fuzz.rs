@@ -25,8 +25,8 @@ const HANG: Duration = Duration::from_secs(if cfg!(debug_assertions) { 10 } else
 /// machine.
 const BUILD_LIMIT: Duration = Duration::from_secs(if cfg!(debug_assertions) { 60 } else { 10 });
 
-/// The longest an `export` command line may take: drawing up to 2,000 GIF frames is work, not a
-/// hang (the slowest is reported).
+/// The longest an `export` or `run --events` command line may take: drawing up to 2,000 GIF frames
+/// or writing 100,000 step records is work, not a hang (the slowest is reported).
 const EXPORT_LIMIT: Duration = Duration::from_secs(30);
 
 fn count() -> usize {
@@ -541,8 +541,10 @@ fn cli_arguments() {
         }
         Ok(result.is_ok())
     };
+    // Exports and `run --events` write output in proportion to the run (pictures, a record per
+    // step): work, not a hang, bounded by their own limits (frames, pixels, events).
     let limit = |args: &[String]| {
-        if args.iter().any(|a| a == "export") {
+        if args.iter().any(|a| a == "export" || a == "--events") {
             EXPORT_LIMIT
         } else {
             HANG
