@@ -486,6 +486,15 @@ impl StepwiseApp {
         if self.fingerprint() != before {
             ctx.request_repaint();
         }
+        // egui 0.33 keeps the focus on a widget that was not drawn this frame (a panel that a
+        // narrow layout dropped) and names it as the focused node of its AccessKit tree, which is
+        // then invalid: AccessKit's consumer panics on it (the event fuzz found this). Let such a
+        // focus go.
+        if let Some(focused) = ctx.memory(egui::Memory::focused)
+            && !ctx.viewport(|viewport| viewport.this_pass.widgets.get(focused).is_some())
+        {
+            ctx.memory_mut(|memory| memory.surrender_focus(focused));
+        }
         self.slowest_frame = self.slowest_frame.max(frame_start.elapsed());
     }
 
