@@ -169,7 +169,8 @@ mod tests {
         ] {
             assert!(Link::parse(hash).is_err(), "{hash}");
         }
-        let long = format!("#line.dda?{}", "a=1&".repeat(1000));
+        // Longer than the 8 MB limit.
+        let long = format!("#line.dda?{}", "a=1&".repeat(2_200_000));
         assert!(Link::parse(&long).is_err());
     }
 }
