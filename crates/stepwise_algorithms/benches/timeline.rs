@@ -11,60 +11,21 @@
 //! a busy machine shifts both sides alike.
 
 #![allow(
-    unsafe_code,
-    reason = "a counting global allocator is the only way to measure peak heap use"
-)]
-#![allow(
     clippy::print_stdout,
     reason = "a benchmark reports its figures on stdout"
 )]
 
-use std::alloc::{GlobalAlloc, Layout, System};
+#[path = "../tests/common/heap.rs"]
+mod heap;
+
 use std::hint::black_box;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 use stepwise_algorithms::raster::{LineInput, Pixel, bresenham::BresenhamStepper};
 use stepwise_core::Timeline;
 
-/// Counts live heap bytes and remembers the peak.
-struct CountingAllocator;
-
-static LIVE: AtomicUsize = AtomicUsize::new(0);
-static PEAK: AtomicUsize = AtomicUsize::new(0);
-
-// SAFETY: every call is forwarded unchanged to the system allocator; only counters are added.
-unsafe impl GlobalAlloc for CountingAllocator {
-    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        // SAFETY: same contract as the caller's.
-        let pointer = unsafe { System.alloc(layout) };
-        if !pointer.is_null() {
-            let live = LIVE.fetch_add(layout.size(), Ordering::Relaxed) + layout.size();
-            PEAK.fetch_max(live, Ordering::Relaxed);
-        }
-        pointer
-    }
-
-    unsafe fn dealloc(&self, pointer: *mut u8, layout: Layout) {
-        // SAFETY: same contract as the caller's.
-        unsafe { System.dealloc(pointer, layout) };
-        LIVE.fetch_sub(layout.size(), Ordering::Relaxed);
-    }
-
-    unsafe fn realloc(&self, pointer: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        // SAFETY: same contract as the caller's.
-        let moved = unsafe { System.realloc(pointer, layout, new_size) };
-        if !moved.is_null() {
-            LIVE.fetch_sub(layout.size(), Ordering::Relaxed);
-            let live = LIVE.fetch_add(new_size, Ordering::Relaxed) + new_size;
-            PEAK.fetch_max(live, Ordering::Relaxed);
-        }
-        moved
-    }
-}
-
 #[global_allocator]
-static ALLOCATOR: CountingAllocator = CountingAllocator;
+static ALLOCATOR: heap::Counting = heap::Counting;
 
 const TO: [i64; 2] = [1_000_000, 377_777];
 /// Back-to-back pairs of runs (plain loop, timeline) for the ratio.
@@ -174,12 +135,10 @@ fn main() {
     );
     drop(timeline);
 
-    LIVE.store(0, Ordering::Relaxed);
-    let baseline = LIVE.load(Ordering::Relaxed);
-    PEAK.store(baseline, Ordering::Relaxed);
-    let before = LIVE.load(Ordering::Relaxed);
+    heap::reset_peak();
+    let before = heap::live();
     let mut timeline = build();
-    let held = LIVE.load(Ordering::Relaxed).saturating_sub(before);
+    let held = heap::live().saturating_sub(before);
 
     let total = timeline.total_steps();
     let mut state = 0x5eed_u64;
@@ -201,7 +160,7 @@ fn main() {
         median.as_secs_f64() * 1e6,
         max.as_secs_f64() * 1e6
     );
-    let peak = PEAK.load(Ordering::Relaxed).saturating_sub(before);
+    let peak = heap::peak().saturating_sub(before);
     println!(
         "memory: timeline holds {:.1} MB, peak heap while building and seeking {:.1} MB (target <= 64 MB)",
         held as f64 / 1e6,
