@@ -5,9 +5,12 @@ use std::time::Duration;
 use egui::{Align, Color32, Key, Layout, Modifiers, RichText, Ui};
 use stepwise_core::{Link, Run};
 
+mod details;
+mod player;
+
 use crate::export::Export;
-use crate::panels::{Panels, table_ui};
-use crate::settings::{SPEED_RANGE, Settings};
+use crate::panels::Panels;
+use crate::settings::Settings;
 use crate::views::{View, registry};
 
 /// Something the player does; keys, buttons and the browser's page-level key listener all end here.
@@ -21,6 +24,10 @@ pub enum Command {
     NextMilestone,
     /// To the previous milestone.
     PreviousMilestone,
+    /// To the next phase (a polygon, a region, a pass: the coarse level above milestones).
+    NextPhase,
+    /// To the previous phase.
+    PreviousPhase,
     /// To step 0.
     Home,
     /// To the last step.
@@ -44,6 +51,10 @@ pub const SHORTCUTS: &[(&str, &str)] = &[
     ("Right, PageDown, Space", "step"),
     ("Left, PageUp", "step back"),
     ("Shift+Right / Shift+Left", "next / previous milestone"),
+    (
+        "Ctrl+Right / Ctrl+Left, Shift+PageDown / Shift+PageUp",
+        "next / previous phase (polygon, region, pass)",
+    ),
     ("Home / End", "first / last step"),
     ("P", "play / pause"),
     ("+ / -", "faster / slower"),
@@ -190,7 +201,7 @@ impl StepwiseApp {
         run.listing()
             .lines
             .get(line)
-            .map(|text| listing_line_text(line, text))
+            .map(|text| details::listing_line_text(line, text))
     }
 
     /// The message shown in the banner, if any.
@@ -290,47 +301,6 @@ impl StepwiseApp {
         message
     }
 
-    /// Carries out a player command.
-    pub fn command(&mut self, command: Command) {
-        match command {
-            Command::TogglePlay => self.toggle_play(),
-            Command::Faster => self.settings.faster(),
-            Command::Slower => self.settings.slower(),
-            Command::TogglePresenter => self.toggle_presenter(),
-            Command::ToggleHelp => self.show_help = !self.show_help,
-            Command::Escape => {
-                self.show_help = false;
-                self.export.open = false;
-                self.notice = None;
-            }
-            Command::Step
-            | Command::Back
-            | Command::NextMilestone
-            | Command::PreviousMilestone
-            | Command::Home
-            | Command::End => {
-                if matches!(
-                    command,
-                    Command::Back | Command::Home | Command::PreviousMilestone
-                ) {
-                    self.playing = false;
-                }
-                if let Some(run) = self.view_mut().run_mut() {
-                    let here = run.step_index();
-                    let target = match command {
-                        Command::Step => here + 1,
-                        Command::Back => here.saturating_sub(1),
-                        Command::NextMilestone => run.next_milestone().unwrap_or(run.total_steps()),
-                        Command::PreviousMilestone => run.previous_milestone(),
-                        Command::Home => 0,
-                        _ => run.total_steps(),
-                    };
-                    run.seek(target);
-                }
-            }
-        }
-    }
-
     /// Presenter mode on or off. Turning it on hides the algorithm list, so that the enlarged canvas
     /// keeps its room on a projector (the list comes back with the "Algorithms" button).
     fn toggle_presenter(&mut self) {
@@ -364,10 +334,15 @@ impl StepwiseApp {
                 let presses = input.count_and_consume_key(modifiers, key);
                 commands.extend(std::iter::repeat_n(command, presses));
             };
+            // Modified keys first: a plain key also matches some extra modifiers.
+            take(Modifiers::SHIFT, Key::PageDown, Command::NextPhase);
+            take(Modifiers::SHIFT, Key::PageUp, Command::PreviousPhase);
             take(Modifiers::NONE, Key::PageDown, Command::Step);
             take(Modifiers::NONE, Key::PageUp, Command::Back);
             if !typing {
                 // Shift combinations first: plain keys ignore extra Shift.
+                take(Modifiers::COMMAND, Key::ArrowRight, Command::NextPhase);
+                take(Modifiers::COMMAND, Key::ArrowLeft, Command::PreviousPhase);
                 take(Modifiers::SHIFT, Key::ArrowRight, Command::NextMilestone);
                 take(Modifiers::SHIFT, Key::ArrowLeft, Command::PreviousMilestone);
                 take(Modifiers::NONE, Key::ArrowRight, Command::Step);
@@ -495,6 +470,11 @@ impl StepwiseApp {
         {
             ctx.memory_mut(|memory| memory.surrender_focus(focused));
         }
+        // The arrow keys are the player's here, not egui's focus navigation, which (in 0.33)
+        // can move the focus at the end of the pass to a widget used this pass but not focusable
+        // in it, again an invalid AccessKit tree (the event fuzz found this). Tab still moves
+        // the focus: that is resolved while widgets are drawn.
+        ctx.memory_mut(|memory| memory.move_focus(egui::FocusDirection::None));
         self.slowest_frame = self.slowest_frame.max(frame_start.elapsed());
     }
 
@@ -659,49 +639,6 @@ impl StepwiseApp {
         }
     }
 
-    fn details_ui(&mut self, ui: &mut Ui) {
-        // Vertical only: listing lines wrap to the panel, and a sideways scroll would hide the
-        // variable names (tables scroll on their own).
-        egui::ScrollArea::vertical().show(ui, |ui| {
-            // In presenter mode the input folds away (one state per mode), so that the narration,
-            // listing and tables fill the panel.
-            let presenter = self.settings.presenter;
-            egui::CollapsingHeader::new(RichText::new("Input").strong())
-                .id_salt(("input", presenter))
-                .default_open(!presenter)
-                .show(ui, |ui| {
-                    if self.view_mut().input_ui(ui) {
-                        self.panels.refit();
-                    }
-                    if ui.small_button("Example input").clicked() {
-                        self.view_mut().reset_input();
-                        self.panels.refit();
-                    }
-                });
-            if let Some(error) = self.view().error() {
-                ui.colored_label(Color32::from_rgb(200, 60, 0), error);
-            }
-            let Some(shown) = self.view_mut().shown() else {
-                return;
-            };
-            let Some(run) = self.view().run() else {
-                return;
-            };
-            ui.separator();
-            let info = &shown.info;
-            ui.label(RichText::new(&info.narration).size(18.0));
-            ui.separator();
-            let current = run.event().map(|event| usize::from(event.line));
-            listing_ui(ui, run.listing().lines, current);
-            for table in &info.tables {
-                ui.separator();
-                table_ui(ui, table);
-            }
-            ui.separator();
-            variables_ui(ui, &info.vars);
-        });
-    }
-
     fn canvas_ui(&mut self, ui: &mut Ui) {
         let palette = self.settings.palette();
         let stroke_scale = self.settings.stroke_scale();
@@ -722,106 +659,6 @@ impl StepwiseApp {
         }
         if let Some(world) = response.clicked.filter(|_| !locked) {
             self.view_mut().click(world);
-        }
-    }
-
-    fn player_ui(&mut self, ui: &mut Ui) {
-        let Some((here, total)) = self
-            .view()
-            .run()
-            .map(|run| (run.step_index(), run.total_steps()))
-        else {
-            ui.label("No run: the input is invalid.");
-            return;
-        };
-        let mut commands = Vec::new();
-        let mut stop_building = false;
-        ui.add_space(4.0);
-        // Wrapped: on a narrow window or a small projector the controls take a second row
-        // instead of being cut at the right.
-        let narrow = ui.available_width() < 900.0;
-        ui.horizontal_wrapped(|ui| {
-            let mut button = |ui: &mut Ui, text: &str, hint: &str, command: Command| {
-                if ui.button(text).on_hover_text(hint).clicked() {
-                    commands.push(command);
-                }
-            };
-            // Short labels where room is short; the hover text names each in full.
-            let [previous, back, next, end] = if narrow {
-                ["«", "‹", "»", "⇥"]
-            } else {
-                [
-                    "Previous milestone",
-                    "Step back",
-                    "Next milestone",
-                    "Run to end",
-                ]
-            };
-            button(ui, "Reset", "First step (Home)", Command::Home);
-            button(
-                ui,
-                previous,
-                "Previous milestone (Shift+Left)",
-                Command::PreviousMilestone,
-            );
-            button(ui, back, "Step back (Left, PageUp)", Command::Back);
-            let play = if self.playing { "Pause" } else { "Play" };
-            button(ui, play, "P", Command::TogglePlay);
-            button(ui, "Step", "Right, PageDown, Space", Command::Step);
-            button(
-                ui,
-                next,
-                "Next milestone (Shift+Right)",
-                Command::NextMilestone,
-            );
-            button(ui, end, "Run to end (End)", Command::End);
-            ui.separator();
-            ui.label(
-                RichText::new(format!("{here} / {total}"))
-                    .monospace()
-                    .strong(),
-            );
-            ui.separator();
-            if let Some(built) = self.view().building() {
-                ui.spinner();
-                ui.label(format!("building run: {} steps", thousands(built)));
-                if ui
-                    .button("Cancel")
-                    .on_hover_text("Stop building: the run ends where it is")
-                    .clicked()
-                {
-                    stop_building = true;
-                }
-                ui.separator();
-            }
-            ui.add(
-                egui::Slider::new(&mut self.settings.speed, SPEED_RANGE)
-                    .logarithmic(true)
-                    .text("steps/s")
-                    .max_decimals(1),
-            );
-        });
-        let mut scrub = here;
-        ui.spacing_mut().slider_width = (ui.available_width() - 60.0).max(100.0);
-        let slider = ui.add(
-            egui::Slider::new(&mut scrub, 0..=total)
-                .show_value(false)
-                .text("scrub"),
-        );
-        if let Some(run) = self.view().run() {
-            milestone_ticks_ui(ui, slider.rect, run, total);
-        }
-        ui.add_space(4.0);
-        for command in commands {
-            self.command(command);
-        }
-        if stop_building && let Some(notice) = self.view_mut().stop_building() {
-            self.notice = Some(notice);
-        }
-        if scrub != here
-            && let Some(run) = self.view_mut().run_mut()
-        {
-            run.seek(scrub);
         }
     }
 
@@ -887,132 +724,6 @@ impl StepwiseApp {
     }
 }
 
-/// A listing line as displayed: its 1-based number and its text.
-fn listing_line_text(index: usize, line: &str) -> String {
-    format!("{:>2}  {line}", index + 1)
-}
-
-/// The pseudocode with line numbers, the line the last step executed highlighted. A line wider than
-/// the panel wraps at spaces, its continuation indented under its statement, so that nothing is
-/// cut and the panel never scrolls sideways.
-fn listing_ui(ui: &mut Ui, lines: &[&str], current: Option<usize>) {
-    let highlight = ui.visuals().selection.bg_fill;
-    let font = egui::TextStyle::Monospace.resolve(ui.style());
-    let char_width = ui.fonts_mut(|fonts| fonts.glyph_width(&font, '0')).max(1.0);
-    let columns = ((ui.available_width() / char_width).floor() as usize).max(24);
-    for (index, line) in lines.iter().enumerate() {
-        let full = listing_line_text(index, line);
-        let text = RichText::new(wrap_listing_line(&full, columns).join("\n")).monospace();
-        let response = if current == Some(index) {
-            let text = text.background_color(highlight).strong();
-            ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Extend))
-                .on_hover_text("the line the last step executed")
-        } else {
-            ui.add(egui::Label::new(text).wrap_mode(egui::TextWrapMode::Extend))
-        };
-        // Screen readers (and the UI tests) read the line whole, however it wraps.
-        response.widget_info(|| egui::WidgetInfo::labeled(egui::WidgetType::Label, true, &full));
-    }
-}
-
-/// `text` in rows of at most `columns` characters, broken at spaces where it can be; rows after
-/// the first start under the statement's first character plus two (a hanging indent).
-fn wrap_listing_line(text: &str, columns: usize) -> Vec<String> {
-    let chars: Vec<char> = text.chars().collect();
-    if chars.len() <= columns {
-        return vec![text.to_owned()];
-    }
-    // "NN  " then the statement's own indentation.
-    let indent = 4 + chars.iter().skip(4).take_while(|c| **c == ' ').count() + 2;
-    let indent = indent.min(columns / 2);
-    let mut rows = Vec::new();
-    let mut start = 0;
-    let mut width = columns;
-    while chars.len() - start > width {
-        let window = &chars[start..start + width];
-        // The last space in the row (not in its leading indentation) breaks it; a row without one
-        // breaks at the width.
-        let leading = window.iter().take_while(|c| **c == ' ').count();
-        let cut = if chars.get(start + width) == Some(&' ') {
-            // The row ends just before a space: it breaks there.
-            width
-        } else {
-            window
-                .iter()
-                .rposition(|c| *c == ' ')
-                .filter(|&at| at > leading)
-                .map_or(width, |at| at + 1)
-        };
-        let row: String = window[..cut].iter().collect();
-        rows.push(row.trim_end().to_owned());
-        start += cut;
-        while chars.get(start) == Some(&' ') {
-            start += 1;
-        }
-        width = columns - indent;
-    }
-    let rest: String = chars[start..].iter().collect();
-    if !rest.is_empty() {
-        rows.push(rest);
-    }
-    let pad = " ".repeat(indent);
-    rows.iter()
-        .enumerate()
-        .map(|(i, row)| {
-            if i == 0 {
-                row.clone()
-            } else {
-                format!("{pad}{row}")
-            }
-        })
-        .collect()
-}
-
-/// The variables table; values the last step changed are marked.
-fn variables_ui(ui: &mut Ui, vars: &[stepwise_core::Var]) {
-    egui::Grid::new("variables")
-        .striped(true)
-        .num_columns(2)
-        .show(ui, |ui| {
-            for var in vars {
-                ui.label(RichText::new(var.name).monospace());
-                let value = RichText::new(var.value.to_string()).monospace();
-                if var.changed {
-                    ui.label(value.strong().color(ui.visuals().warn_fg_color))
-                        .on_hover_text("changed by the last step");
-                } else {
-                    ui.label(value);
-                }
-                ui.end_row();
-            }
-        });
-}
-
-/// Small ticks under the scrub slider at the milestones (thinned out when there are many).
-fn milestone_ticks_ui(ui: &Ui, rect: egui::Rect, run: &dyn Run, total: usize) {
-    if total == 0 {
-        return;
-    }
-    let painter = ui.painter();
-    let color = ui.visuals().weak_text_color();
-    let width = rect.width().max(1.0);
-    let mut last_x = f32::NEG_INFINITY;
-    for (step, _) in run.milestones().in_range(1, total) {
-        let x = rect.left() + width * step as f32 / total as f32;
-        // At most one tick every 3 points keeps a million milestones cheap.
-        if x - last_x >= 3.0 {
-            painter.line_segment(
-                [
-                    egui::pos2(x, rect.bottom() - 3.0),
-                    egui::pos2(x, rect.bottom() + 2.0),
-                ],
-                egui::Stroke::new(1.0, color),
-            );
-            last_x = x;
-        }
-    }
-}
-
 impl eframe::App for StepwiseApp {
     fn update(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
         if let Some(message) = self.pending_panic.take() {
@@ -1031,52 +742,5 @@ impl eframe::App for StepwiseApp {
         if let Ok(json) = serde_json::to_string(&self.settings) {
             storage.set_string(crate::SETTINGS_KEY, json);
         }
-    }
-}
-
-/// `1234567` as `1,234,567`.
-fn thousands(n: usize) -> String {
-    let digits = n.to_string();
-    let mut out = String::with_capacity(digits.len() + digits.len() / 3);
-    for (i, c) in digits.chars().enumerate() {
-        if i > 0 && (digits.len() - i).is_multiple_of(3) {
-            out.push(',');
-        }
-        out.push(c);
-    }
-    out
-}
-
-#[cfg(test)]
-mod tests {
-    #[test]
-    fn thousands_are_grouped() {
-        assert_eq!(super::thousands(0), "0");
-        assert_eq!(super::thousands(999), "999");
-        assert_eq!(super::thousands(1000), "1,000");
-        assert_eq!(super::thousands(1_234_567), "1,234,567");
-    }
-
-    #[test]
-    fn long_listing_lines_wrap_under_their_statement() {
-        let line = format!(
-            "{:>2}  {}",
-            5, "    else:  d += 2*(x - y) + 5;  y -= 1   -- M on or outside: SE"
-        );
-        let rows = super::wrap_listing_line(&line, 40);
-        assert!(rows.len() > 1, "{rows:?}");
-        assert!(rows.iter().all(|row| row.chars().count() <= 40), "{rows:?}");
-        assert_eq!(rows[0], " 5      else:  d += 2*(x - y) + 5;  y -=");
-        // Continuation rows start under the statement (column 8) plus two.
-        for row in &rows[1..] {
-            assert!(
-                row.starts_with(&" ".repeat(10)) && !row[10..].starts_with(' '),
-                "{row:?}"
-            );
-        }
-        let joined: Vec<&str> = rows.iter().flat_map(|row| row.split_whitespace()).collect();
-        let original: Vec<&str> = line.split_whitespace().collect();
-        assert_eq!(joined, original, "wrapping loses or adds nothing");
-        assert_eq!(super::wrap_listing_line(" 1  x = 0", 40), [" 1  x = 0"]);
     }
 }

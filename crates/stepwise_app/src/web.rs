@@ -93,7 +93,7 @@ impl WebHandle {
     }
 
     /// Carries out a player command sent by the page: `step`, `back`, `next-milestone`,
-    /// `previous-milestone`, `home`, `end`, `play`, `faster`, `slower`, `presenter`, `help`,
+    /// `previous-milestone`, `next-phase`, `previous-phase`, `home`, `end`, `play`, `faster`, `slower`, `presenter`, `help`,
     /// `escape`. Used for keys pressed while the canvas does not have focus (presenter clickers).
     pub fn command(&self, name: &str) -> bool {
         let command = match name {
@@ -101,6 +101,8 @@ impl WebHandle {
             "back" => Command::Back,
             "next-milestone" => Command::NextMilestone,
             "previous-milestone" => Command::PreviousMilestone,
+            "next-phase" => Command::NextPhase,
+            "previous-phase" => Command::PreviousPhase,
             "home" => Command::Home,
             "end" => Command::End,
             "play" => Command::TogglePlay,

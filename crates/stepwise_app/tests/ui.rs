@@ -512,3 +512,91 @@ fn a_locked_canvas_in_presenter_mode_edits_nothing_but_keys_still_step() {
     harness.run();
     assert_eq!(harness.state().step_index(), 4);
 }
+
+/// The arrow keys step the player and never move the keyboard focus: egui's arrow navigation
+/// picked a widget not focusable in that frame, an invalid AccessKit tree that panicked (the event
+/// fuzz found it on the HSV hexcone at 390 x 768, seed 20261216). Tab still moves the focus.
+#[test]
+fn arrow_keys_never_move_the_focus() {
+    let app = StepwiseApp::new(Settings::default(), Some("#color.hexcone_colors"));
+    let mut harness = Harness::builder().with_size([390.0, 768.0]).build_state(
+        |ctx, app: &mut StepwiseApp| {
+            app.ui(ctx);
+        },
+        app,
+    );
+    stepwise_app::install_fonts(&harness.ctx);
+    harness.run();
+    let mut focused_some = 0;
+    for _ in 0..40 {
+        harness.key_press(Key::Tab);
+        harness.step();
+        let focused = harness.ctx.memory(egui::Memory::focused);
+        if focused.is_none() {
+            continue;
+        }
+        focused_some += 1;
+        for key in [
+            Key::ArrowDown,
+            Key::ArrowUp,
+            Key::ArrowRight,
+            Key::ArrowLeft,
+        ] {
+            harness.key_press(key);
+            harness.step();
+            let now = harness.ctx.memory(egui::Memory::focused);
+            // A text field being typed in keeps the focus too (its arrows move the caret).
+            assert_eq!(now, focused, "{key:?} moved the focus");
+        }
+    }
+    assert!(
+        focused_some >= 10,
+        "Tab focused a widget {focused_some} times"
+    );
+}
+
+/// Phases, the level above milestones, move a polygon at a time through the z-buffer: Ctrl+Right
+/// and Shift+PageDown go to the next step of level 2 in the algorithm's own event list, the
+/// player's "Phase" buttons too, and Ctrl+Left / Shift+PageUp come back.
+#[test]
+fn phases_move_through_a_long_run_a_polygon_at_a_time() {
+    let algorithm = stepwise_algorithms::find("hidden.zbuffer").expect("registered");
+    let run = algorithm
+        .start(&algorithm.example_input())
+        .expect("example runs");
+    let events = run.events();
+    let phases: Vec<usize> = events
+        .iter()
+        .filter(|event| event.milestone == 2)
+        .map(|event| event.step)
+        .collect();
+    let milestones = events.iter().filter(|event| event.milestone >= 1).count();
+    assert!(
+        phases.len() >= 3 && phases.len() * 10 < milestones,
+        "{} phases, {milestones} milestones",
+        phases.len()
+    );
+    let mut harness = harness(Some("#hidden.zbuffer"));
+    for &phase in &phases {
+        harness.key_press_modifiers(egui::Modifiers::COMMAND, Key::ArrowRight);
+        harness.run();
+        assert_eq!(harness.state().step_index(), phase);
+    }
+    for &phase in phases.iter().rev().skip(1) {
+        harness.key_press_modifiers(egui::Modifiers::SHIFT, Key::PageUp);
+        harness.run();
+        assert_eq!(harness.state().step_index(), phase);
+    }
+    harness.key_press_modifiers(egui::Modifiers::COMMAND, Key::ArrowLeft);
+    harness.run();
+    assert_eq!(harness.state().step_index(), 0);
+    harness.key_press_modifiers(egui::Modifiers::SHIFT, Key::PageDown);
+    harness.run();
+    assert_eq!(harness.state().step_index(), phases[0]);
+    harness.get_by_label("Phase ⇉").click();
+    harness.run();
+    assert_eq!(harness.state().step_index(), phases[1]);
+    harness.get_by_label("⇇ Phase").click();
+    harness.run();
+    assert_eq!(harness.state().step_index(), phases[0]);
+}

@@ -110,6 +110,21 @@ impl Milestones {
         }
     }
 
+    /// The first [`Milestone::Phase`] step after `step` (a polygon, a region, the end of a run):
+    /// the coarse level a lecturer moves through a long run by.
+    pub fn next_phase_after(&self, step: usize) -> Option<usize> {
+        let index = self.phases.partition_point(|&phase| phase <= step);
+        self.phases.get(index).copied()
+    }
+
+    /// The last [`Milestone::Phase`] step before `step`.
+    pub fn previous_phase_before(&self, step: usize) -> Option<usize> {
+        let index = self.phases.partition_point(|&phase| phase < step);
+        index
+            .checked_sub(1)
+            .and_then(|index| self.phases.get(index).copied())
+    }
+
     /// Every milestone step in `first..=last` with its level, ascending.
     pub fn in_range(
         &self,
@@ -177,5 +192,32 @@ mod tests {
             ]
         );
         assert_eq!(milestones.level(3), Milestone::Line);
+    }
+
+    #[test]
+    fn phases_are_a_coarser_level() {
+        let phases = [10_usize, 11, 300, 999];
+        let mut milestones = Milestones::default();
+        milestones.reserve_through(1000);
+        for step in 1..=1000 {
+            let level = if phases.contains(&step) {
+                Milestone::Phase
+            } else if step % 2 == 0 {
+                Milestone::Write
+            } else {
+                Milestone::Line
+            };
+            milestones.mark(step, level);
+        }
+        for probe in 0..1100 {
+            let next = phases.iter().copied().find(|&s| s > probe);
+            let previous = phases.iter().rev().copied().find(|&s| s < probe);
+            assert_eq!(milestones.next_phase_after(probe), next, "after {probe}");
+            assert_eq!(
+                milestones.previous_phase_before(probe),
+                previous,
+                "before {probe}"
+            );
+        }
     }
 }

@@ -1,5 +1,7 @@
 //! A stepper's whole run, with random access to every step.
 
+use std::collections::VecDeque;
+
 use crate::{InputError, Milestones, StepEvent, StepInfo, Stepper};
 
 /// Steps between two keyframes unless a timeline is built with another interval.
@@ -9,13 +11,18 @@ pub const DEFAULT_KEYFRAME_INTERVAL: usize = 256;
 /// coordinate range (2^21 pixels, three steps per pixel) stays well below it.
 pub const DEFAULT_MAX_STEPS: usize = 1 << 25;
 
-/// Bytes of keyframe memory allowed per step: a stepper whose state is large (a polygon's active
-/// edge table) keeps its keyframes further apart, so that keyframes cost about this much memory per
-/// step however large the state, while a seek still replays only a few thousand steps.
-const KEYFRAME_BYTES_PER_STEP: usize = 16;
+/// Bytes the keyframes of one run may hold. Keyframes start `keyframe_interval` steps apart; when
+/// they outgrow this budget every other one is dropped and the interval doubles, so a run of any
+/// length with a state of any size keeps them as close as the budget allows (a z-buffer's 800 KB
+/// state gets about 20 keyframes, a Bresenham line's 100 bytes up to 160,000).
+const KEYFRAME_BUDGET_BYTES: usize = 16 << 20;
 
-/// Keyframes are never further apart than this, so a seek replays at most this many steps.
-const MAX_KEYFRAME_INTERVAL: usize = 1 << 16;
+/// Bytes the states kept behind the cursor may hold, so that stepping back one step at a time
+/// restores a kept state instead of replaying from a keyframe.
+const BACK_BUDGET_BYTES: usize = 1 << 20;
+
+/// At most this many states are kept behind the cursor, however small.
+const MAX_BACK_STATES: usize = 64;
 
 /// The stepper's state at a step.
 #[derive(Clone)]
@@ -28,10 +35,11 @@ struct Keyframe<S> {
 /// A stepper's run from start to finish, with a cursor that can move to any step.
 ///
 /// Building a timeline runs the stepper to the end once, keeping a clone of it every
-/// `keyframe_interval` steps (further apart for steppers with a large state, see
-/// [`Stepper::state_bytes`], up to 65536), the log of items written, and the steps that are
-/// milestones. Seeking restores the nearest keyframe before the target and replays the rest, so any
-/// seek replays at most one interval; moving forward by a few steps replays only those.
+/// `keyframe_interval` steps (further apart once the keyframes reach their memory budget, see
+/// [`Stepper::state_bytes`]), the log of items written, and the steps that are milestones. Seeking
+/// restores the nearest keyframe before the target and replays the rest, so any seek replays at
+/// most one interval; moving forward by a few steps replays only those, and the last few states
+/// before the cursor are kept, so that stepping back one step at a time replays nothing.
 ///
 /// Step `0` is the state before anything ran; step `k` is the state after `k` calls to
 /// [`Stepper::step`]. [`Timeline::total_steps`] is the last valid step.
@@ -42,6 +50,9 @@ pub struct Timeline<S: Stepper> {
     milestones: Milestones,
     total_steps: usize,
     cursor: Cursor<S>,
+    /// The states of the steps just before the cursor's, oldest first and without gaps: the last
+    /// one is the cursor's previous state (to mark changed variables), and stepping back pops it.
+    back: VecDeque<Cursor<S>>,
     /// The run still being built ([`Timeline::start`]), or `None` once it is complete.
     building: Option<Building<S>>,
     /// Whether building was stopped before the run's end ([`Timeline::stop_building`]).
@@ -52,21 +63,42 @@ pub struct Timeline<S: Stepper> {
 struct Building<S> {
     /// The stepper at the last step built.
     running: S,
+    /// Steps between keyframes (doubled each time the keyframes outgrow their budget).
     keyframe_interval: usize,
+    /// Bytes the keyframes hold ([`Stepper::state_bytes`] summed).
+    keyframe_bytes: usize,
+    /// [`KEYFRAME_BUDGET_BYTES`], a field so that tests can thin keyframes of small states.
+    keyframe_budget: usize,
     max_steps: usize,
     /// Steps built since the last keyframe.
     since_keyframe: usize,
 }
 
 /// The state at the timeline's current step.
-#[derive(Clone)]
 struct Cursor<S> {
     stepper: S,
-    /// The state one step earlier, kept to mark changed variables.
-    previous: Option<S>,
     step_index: usize,
     items_len: usize,
     event: Option<StepEvent>,
+}
+
+impl<S: Clone> Clone for Cursor<S> {
+    fn clone(&self) -> Self {
+        Self {
+            stepper: self.stepper.clone(),
+            step_index: self.step_index,
+            items_len: self.items_len,
+            event: self.event,
+        }
+    }
+
+    /// Reuses the stepper's allocations where its `clone_from` does (a large state's buffers).
+    fn clone_from(&mut self, source: &Self) {
+        self.stepper.clone_from(&source.stepper);
+        self.step_index = source.step_index;
+        self.items_len = source.items_len;
+        self.event = source.event;
+    }
 }
 
 impl<S: Stepper> Timeline<S> {
@@ -92,6 +124,7 @@ impl<S: Stepper> Timeline<S> {
     /// cursor can move over the steps built so far.
     pub fn start(stepper: S, keyframe_interval: usize, max_steps: usize) -> Self {
         let items = Vec::with_capacity(stepper.items_hint());
+        let keyframe_bytes = stepper.state_bytes();
         Self {
             keyframes: vec![Keyframe {
                 step: 0,
@@ -104,17 +137,19 @@ impl<S: Stepper> Timeline<S> {
             building: Some(Building {
                 running: stepper.clone(),
                 keyframe_interval: keyframe_interval.max(1),
+                keyframe_bytes,
+                keyframe_budget: KEYFRAME_BUDGET_BYTES,
                 max_steps,
                 since_keyframe: 0,
             }),
             cut: false,
             cursor: Cursor {
                 stepper,
-                previous: None,
                 step_index: 0,
                 items_len: 0,
                 event: None,
             },
+            back: VecDeque::new(),
         }
     }
 
@@ -136,11 +171,7 @@ impl<S: Stepper> Timeline<S> {
         };
         let mut left = steps.max(1);
         while left > 0 {
-            // The state's size sets the distance to the next keyframe (see KEYFRAME_BYTES_PER_STEP).
-            let interval = state
-                .keyframe_interval
-                .max(state.running.state_bytes() / KEYFRAME_BYTES_PER_STEP)
-                .min(MAX_KEYFRAME_INTERVAL.max(state.keyframe_interval));
+            let interval = state.keyframe_interval;
             let to_keyframe = interval.saturating_sub(state.since_keyframe).max(1);
             // Never more than one step past the limit.
             let budget = to_keyframe
@@ -178,6 +209,10 @@ impl<S: Stepper> Timeline<S> {
                     items_len: items.len(),
                 });
                 state.since_keyframe = 0;
+                state.keyframe_bytes += state.running.state_bytes();
+                if state.keyframe_bytes > state.keyframe_budget && keyframes.len() > 2 {
+                    thin(keyframes, state, *total_steps);
+                }
             }
         }
         Ok(false)
@@ -218,24 +253,26 @@ impl<S: Stepper> Timeline<S> {
     }
 
     /// Moves the cursor to `step_index`, clamped to `0..=total_steps()`. Replays at most one
-    /// keyframe interval of steps.
+    /// keyframe interval of steps, and none when the target's state and its previous one are among
+    /// the states kept behind the cursor (stepping back).
     pub fn seek(&mut self, step_index: usize) {
         let target = step_index.min(self.total_steps);
         let here = self.cursor.step_index;
         if target == here {
             return;
         }
+        if target < here && self.restore_kept(target) {
+            return;
+        }
         let Some(first) = self.keyframes.first() else {
             return;
         };
         if target == 0 {
-            self.cursor = Cursor {
-                stepper: first.stepper.clone(),
-                previous: None,
-                step_index: 0,
-                items_len: 0,
-                event: None,
-            };
+            self.cursor.stepper.clone_from(&first.stepper);
+            self.cursor.step_index = 0;
+            self.cursor.items_len = 0;
+            self.cursor.event = None;
+            self.back.clear();
             return;
         }
         // The last keyframe strictly before the target, so that at least one step is replayed and
@@ -249,18 +286,36 @@ impl<S: Stepper> Timeline<S> {
         };
         let replay_from_cursor = keyframe.step <= here && here < target;
         if !replay_from_cursor {
-            self.cursor = Cursor {
-                stepper: keyframe.stepper.clone(),
-                previous: None,
-                step_index: keyframe.step,
-                items_len: keyframe.items_len,
-                event: None,
-            };
+            self.cursor.stepper.clone_from(&keyframe.stepper);
+            self.cursor.step_index = keyframe.step;
+            self.cursor.items_len = keyframe.items_len;
+            self.cursor.event = None;
+            self.back.clear();
         }
+        // The states kept behind the target: as many as the budget allows for this state's size,
+        // and at least the previous one.
+        let keep = (BACK_BUDGET_BYTES / self.cursor.stepper.state_bytes().max(1))
+            .clamp(1, MAX_BACK_STATES);
         let mut scratch = Vec::new();
         while self.cursor.step_index < target {
-            if self.cursor.step_index + 1 == target {
-                self.cursor.previous = Some(self.cursor.stepper.clone());
+            if self.cursor.step_index + keep >= target {
+                while self.back.len() > keep {
+                    self.back.pop_front();
+                }
+                // The oldest kept state's allocations are reused for the newest.
+                let kept = if self.back.len() == keep {
+                    self.back.pop_front().map(|mut oldest| {
+                        oldest.clone_from(&self.cursor);
+                        oldest
+                    })
+                } else {
+                    None
+                };
+                self.back
+                    .push_back(kept.unwrap_or_else(|| self.cursor.clone()));
+            } else {
+                // Too far from the target to be kept: the kept states must have no gaps.
+                self.back.clear();
             }
             scratch.clear();
             let Some(event) = self.cursor.stepper.step(&mut scratch) else {
@@ -269,6 +324,36 @@ impl<S: Stepper> Timeline<S> {
             self.cursor.step_index += 1;
             self.cursor.items_len += scratch.len();
             self.cursor.event = Some(event);
+        }
+    }
+
+    /// Makes the kept state of step `target` (before the cursor) current, when it and its previous
+    /// state are kept (or the target is step 0); returns whether it did.
+    fn restore_kept(&mut self, target: usize) -> bool {
+        let Some(oldest) = self.back.front().map(|kept| kept.step_index) else {
+            return false;
+        };
+        // The target's previous state must stay kept, unless there is none.
+        if target < oldest || (target == oldest && target > 0) {
+            return false;
+        }
+        while self.back.len() > 1
+            && self
+                .back
+                .back()
+                .is_some_and(|kept| kept.step_index > target)
+        {
+            self.back.pop_back();
+        }
+        match self.back.pop_back() {
+            Some(kept) if kept.step_index == target => {
+                self.cursor = kept;
+                true
+            }
+            _ => {
+                self.back.clear();
+                false
+            }
         }
     }
 
@@ -306,8 +391,12 @@ impl<S: Stepper> Timeline<S> {
     /// changed marked.
     pub fn info(&self) -> StepInfo {
         let mut info = self.cursor.stepper.info();
-        if let Some(previous) = &self.cursor.previous {
-            info.mark_changed_since(&previous.info());
+        if let Some(previous) = self
+            .back
+            .back()
+            .filter(|kept| kept.step_index + 1 == self.cursor.step_index)
+        {
+            info.mark_changed_since(&previous.stepper.info());
         }
         info.tables = self.cursor.stepper.tables();
         info
@@ -345,6 +434,11 @@ impl<S: Stepper> Timeline<S> {
             .unwrap_or(0)
     }
 
+    /// How many keyframes the run keeps (for tests and benchmarks).
+    pub fn keyframe_count(&self) -> usize {
+        self.keyframes.len()
+    }
+
     /// Bytes held by the keyframes, the item log and the milestone list (not counting heap data
     /// owned by a stepper), for memory budgets.
     pub fn approximate_bytes(&self) -> usize {
@@ -352,6 +446,19 @@ impl<S: Stepper> Timeline<S> {
             + self.items.capacity() * size_of::<S::Item>()
             + self.milestones.heap_bytes()
     }
+}
+
+/// Drops every other keyframe (keeping step 0's) and doubles the interval, when the keyframes
+/// outgrow their budget.
+fn thin<S: Stepper>(keyframes: &mut Vec<Keyframe<S>>, state: &mut Building<S>, built: usize) {
+    let mut index = 0;
+    keyframes.retain(|_| {
+        index += 1;
+        index % 2 == 1
+    });
+    state.keyframe_bytes = keyframes.iter().map(|k| k.stepper.state_bytes()).sum();
+    state.keyframe_interval = state.keyframe_interval.saturating_mul(2);
+    state.since_keyframe = keyframes.last().map_or(built, |k| built - k.step);
 }
 
 #[cfg(test)]
@@ -479,6 +586,101 @@ mod tests {
         assert_eq!(t.total_steps(), built);
         t.seek(usize::MAX);
         assert!(t.is_finished());
+    }
+
+    /// A [`Counter`] that tallies the steps executed by all its clones.
+    #[derive(Clone)]
+    struct Tallied {
+        counter: Counter,
+        calls: std::rc::Rc<std::cell::Cell<usize>>,
+    }
+
+    impl Stepper for Tallied {
+        type Item = usize;
+        fn step(&mut self, out: &mut Vec<usize>) -> Option<StepEvent> {
+            self.calls.set(self.calls.get() + 1);
+            self.counter.step(out)
+        }
+        fn info(&self) -> StepInfo {
+            self.counter.info()
+        }
+        fn scene(&self, items: &[usize]) -> Scene {
+            self.counter.scene(items)
+        }
+    }
+
+    #[test]
+    fn stepping_back_restores_kept_states_without_replaying() {
+        let calls = std::rc::Rc::default();
+        let stepper = Tallied {
+            counter: Counter { at: 0, n: 1000 },
+            calls: std::rc::Rc::clone(&calls),
+        };
+        let mut t = Timeline::with_limits(stepper, 256, 10_000).expect("small run");
+        t.seek(900);
+        let replayed = calls.get();
+        let mut back_steps = 0;
+        let mut replays = 0;
+        while t.step_index() > 0 {
+            let before = calls.get();
+            assert!(t.step_back());
+            back_steps += 1;
+            if calls.get() > before {
+                replays += 1;
+            }
+            // The same state, items, event and changed marks as a fresh replay.
+            let at = t.step_index();
+            assert_eq!(t.stepper().counter.at, at);
+            assert_eq!(t.items().len(), at / 3);
+            assert_eq!(t.event().is_some(), at > 0);
+            if at > 0 {
+                assert!(t.info().vars[0].changed, "step {at}");
+            }
+        }
+        assert_eq!(back_steps, 900);
+        // One replay refills the kept states for the next MAX_BACK_STATES - 1 steps back.
+        assert!(
+            replays <= 900 / (MAX_BACK_STATES - 1) + 1,
+            "{replays} replays for 900 steps back ({replayed} steps to reach 900)"
+        );
+        // Forward again, then back: the states kept on the way forward are used.
+        t.seek(500);
+        let before = calls.get();
+        for _ in 0..10 {
+            assert!(t.step_back());
+        }
+        assert_eq!(calls.get(), before, "stepping back after stepping forward");
+        assert_eq!(t.stepper().counter.at, 490);
+        // A jump back beyond the kept states replays from a keyframe.
+        t.seek(100);
+        assert_eq!(t.stepper().counter.at, 100);
+        assert!(t.info().vars[0].changed);
+    }
+
+    #[test]
+    fn keyframes_outgrowing_their_budget_are_thinned() {
+        let state = size_of::<Counter>();
+        for budget_states in [3, 4, 10] {
+            let mut t = Timeline::start(Counter { at: 0, n: 5000 }, 4, 10_000);
+            if let Some(building) = t.building.as_mut() {
+                building.keyframe_budget = budget_states * state;
+            }
+            while !t.build(37).expect("small run") {
+                assert!(
+                    t.keyframe_count() <= budget_states + 1,
+                    "{} keyframes for a budget of {budget_states}",
+                    t.keyframe_count()
+                );
+            }
+            assert!(t.keyframe_count() <= budget_states + 1);
+            // Keyframes still start at step 0, and every seek matches a fresh replay.
+            assert_eq!(t.keyframes[0].step, 0);
+            for target in [5000, 0, 4999, 2500, 1, 3333, 17] {
+                t.seek(target);
+                assert_eq!(t.stepper().at, target);
+                assert_eq!(t.items().len(), target / 3);
+            }
+        }
     }
 
     #[test]

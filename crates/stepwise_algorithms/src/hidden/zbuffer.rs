@@ -132,7 +132,7 @@ enum Last {
 }
 
 /// The state of a z-buffer run.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct ZBufferStepper {
     fixed: Rc<Fixed>,
     /// The depth buffer, row by row.
@@ -150,6 +150,33 @@ pub struct ZBufferStepper {
     writes: usize,
     next: Next,
     last: Last,
+}
+
+impl Clone for ZBufferStepper {
+    fn clone(&self) -> Self {
+        Self {
+            fixed: Rc::clone(&self.fixed),
+            depth: self.depth.clone(),
+            frame: self.frame.clone(),
+            ..*self
+        }
+    }
+
+    /// Copies into the buffers already allocated: the timeline restores keyframes into its
+    /// cursor, and a fresh allocation of two buffers per seek would cost more than the copy.
+    fn clone_from(&mut self, source: &Self) {
+        self.fixed = Rc::clone(&source.fixed);
+        self.depth.clone_from(&source.depth);
+        self.frame.clone_from(&source.frame);
+        self.polygon = source.polygon;
+        self.run = source.run;
+        self.x = source.x;
+        self.z = source.z;
+        self.zrow = source.zrow;
+        self.writes = source.writes;
+        self.next = source.next;
+        self.last = source.last;
+    }
 }
 
 impl ZBufferStepper {
