@@ -130,3 +130,58 @@ fn schemas_name_the_json_fields() {
         }
     }
 }
+
+/// Every number in `value`, with its JSON path.
+fn numbers(value: &Value, path: &str, out: &mut Vec<(String, f64)>) {
+    match value {
+        Value::Number(number) => out.extend(number.as_f64().map(|n| (path.to_owned(), n))),
+        Value::Array(items) => {
+            for (index, item) in items.iter().enumerate() {
+                numbers(item, &format!("{path}[{index}]"), out);
+            }
+        }
+        Value::Object(fields) => {
+            for (key, item) in fields {
+                numbers(item, &format!("{path}.{key}"), out);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// The numbers a student reads in the input's text fields and links are short: no example or
+/// preset has a value with more than five decimals (Weiler-Atherton's strips showed 17 digits;
+/// the NTSC white's chromaticity has five).
+#[test]
+fn examples_and_presets_have_short_numbers() {
+    let mut long = Vec::new();
+    for algorithm in stepwise_algorithms::registry() {
+        let id = algorithm.meta().id;
+        let mut inputs = vec![("example".to_owned(), algorithm.example())];
+        inputs.extend(
+            algorithm
+                .presets()
+                .into_iter()
+                .map(|(name, input)| (name.to_owned(), input)),
+        );
+        for (name, input) in inputs {
+            let mut found = Vec::new();
+            numbers(&input.to_json(), "", &mut found);
+            for (path, number) in found {
+                let text = stepwise_core::edit::real_text(number);
+                let decimals = text
+                    .split_once('.')
+                    .map_or(0, |(_, fraction)| fraction.len());
+                if decimals > 5 {
+                    long.push(format!("{id} {name}{path} = {text}"));
+                }
+            }
+        }
+    }
+    assert!(
+        long.is_empty(),
+        "{} long numbers:\n{}",
+        long.len(),
+        long.join("\n")
+    );
+}

@@ -227,3 +227,62 @@ fn huge_ellipse_decisions_are_exact() {
     assert!(pixels.contains(&[1 << 20, 0]));
     assert!(pixels.contains(&[0, 3]));
 }
+
+/// At every step of every circle variant, a filled "current" cell is a pixel already written: the
+/// position about to be plotted is drawn as an outline until its points are written.
+#[test]
+fn the_circles_current_pixel_is_filled_only_once_written() {
+    use stepwise_core::{Role, Shape, Stepper as _};
+    for variant in [
+        CircleVariant::Float,
+        CircleVariant::Integer,
+        CircleVariant::SecondOrder,
+    ] {
+        let mut stepper = CircleStepper::new(&CircleInput {
+            center: [2, 1],
+            radius: 9,
+            variant,
+        });
+        let mut items = Vec::new();
+        let mut outlined_steps = 0;
+        let mut filled_steps = 0;
+        loop {
+            let scene = stepper.scene(&items);
+            let written: BTreeSet<[i64; 2]> =
+                items.iter().map(|p: &Pixel| p.map(i64::from)).collect();
+            for shape in &scene.shapes {
+                if let Shape::Cells {
+                    cells,
+                    role: Role::Current,
+                } = shape
+                {
+                    filled_steps += 1;
+                    for cell in cells {
+                        assert!(
+                            written.contains(cell),
+                            "{variant:?}: {cell:?} filled before written"
+                        );
+                    }
+                }
+            }
+            if scene.shapes.iter().any(|shape| {
+                matches!(
+                    shape,
+                    Shape::Segment {
+                        role: Role::Current,
+                        ..
+                    }
+                )
+            }) {
+                outlined_steps += 1;
+            }
+            if stepper.step(&mut items).is_none() {
+                break;
+            }
+        }
+        assert!(
+            filled_steps > 0 && outlined_steps > 0,
+            "{filled_steps} {outlined_steps}"
+        );
+    }
+}

@@ -501,6 +501,19 @@ pub(crate) fn draw_rect(scene: &mut Scene, rect: &Rect, role: Role) {
     }
 }
 
+/// The outline of pixel `[x, y]` (a unit square about its centre): a pixel the algorithm is at
+/// or looks at, told apart from the filled pixels already written.
+pub(crate) fn outline_cell(scene: &mut Scene, [x, y]: [i64; 2], role: Role) {
+    let (x, y) = (x as f64, y as f64);
+    let corners = [
+        DVec2::new(x - 0.5, y - 0.5),
+        DVec2::new(x + 0.5, y - 0.5),
+        DVec2::new(x + 0.5, y + 0.5),
+        DVec2::new(x - 0.5, y + 0.5),
+    ];
+    draw_outline(scene, &corners, role, false);
+}
+
 /// Draws a closed polygon's outline, optionally with its vertices named.
 pub(crate) fn draw_outline(scene: &mut Scene, points: &[DVec2], role: Role, dashed: bool) {
     let count = points.len();

@@ -220,7 +220,8 @@ impl XyzInput {
     pub fn example(formula: Formula) -> Self {
         Self {
             xyz: [41.24, 34.5, 8.2],
-            white: D65_WHITE_XYZ,
+            // D65_WHITE_XYZ to four decimals, as a student types it into the field.
+            white: [95.0456, 100.0, 108.9058],
             formula,
         }
     }

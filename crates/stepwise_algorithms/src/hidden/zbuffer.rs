@@ -29,7 +29,7 @@ use stepwise_core::{
 };
 
 use super::{Face, IdBuffer, SceneInput, covered_pixels, face_name, id_image};
-use crate::clip::{draw_outline, num};
+use crate::clip::{draw_outline, num, outline_cell};
 
 /// The registry entry.
 pub struct ZBuffer;
@@ -693,17 +693,6 @@ fn shade(z: f64, near: f64, far: f64) -> f32 {
     } else {
         0.6
     }
-}
-
-fn outline_cell(scene: &mut Scene, [x, y]: [i64; 2], role: Role) {
-    let (x, y) = (x as f64, y as f64);
-    let corners = [
-        DVec2::new(x - 0.5, y - 0.5),
-        DVec2::new(x + 0.5, y - 0.5),
-        DVec2::new(x + 0.5, y + 0.5),
-        DVec2::new(x - 0.5, y + 0.5),
-    ];
-    draw_outline(scene, &corners, role, false);
 }
 
 fn real_text(value: f64) -> String {

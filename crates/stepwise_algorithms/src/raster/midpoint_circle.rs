@@ -399,7 +399,14 @@ impl Stepper for CircleStepper {
             }
             scene.cells(self.circle_points().to_vec(), Role::Chosen);
         }
-        scene.cells(vec![[cx + self.x, cy + self.y]], Role::Current);
+        // The current (x, y) is filled once its eight points are written; before that it is an
+        // outline, so that it is not mistaken for a written pixel.
+        let current = [cx + self.x, cy + self.y];
+        if self.last == Last::Points {
+            scene.cells(vec![current], Role::Current);
+        } else {
+            crate::clip::outline_cell(&mut scene, current, Role::Current);
+        }
         let deciding = self.next == Next::Decide;
         let decided = matches!(self.last, Last::ChoseE { .. } | Last::ChoseSe { .. });
         if deciding || decided {

@@ -5,18 +5,25 @@ use crate::hidden::{PolygonSpec, SceneInput};
 /// A strip from `from` to `to` (extended by `extend` past both ends), `half` wide on each side,
 /// its depth running from `z_from` to `z_to` along it.
 fn strip(from: [f64; 2], to: [f64; 2], half: f64, extend: [f64; 2], z: [f64; 2]) -> PolygonSpec {
+    // Ends and half-width are rounded to hundredths apart, so that the input's text field shows
+    // short numbers; the strip stays a parallelogram (slightly sheared), with z equal along each
+    // end, hence planar. Sums are rounded again, as float sums of hundredths are not.
+    let round = |value: f64| (value * 100.0).round() / 100.0;
     let (dx, dy) = (to[0] - from[0], to[1] - from[1]);
     let length = (dx * dx + dy * dy).sqrt();
     let (ux, uy) = (dx / length, dy / length);
-    let (nx, ny) = (-uy * half, ux * half);
-    let start = [from[0] - ux * extend[0], from[1] - uy * extend[0]];
-    let end = [to[0] + ux * extend[1], to[1] + uy * extend[1]];
+    let (nx, ny) = (round(-uy * half), round(ux * half));
+    let start = [
+        round(from[0] - ux * extend[0]),
+        round(from[1] - uy * extend[0]),
+    ];
+    let end = [round(to[0] + ux * extend[1]), round(to[1] + uy * extend[1])];
     PolygonSpec {
         vertices: vec![
-            [start[0] + nx, start[1] + ny, z[0]],
-            [start[0] - nx, start[1] - ny, z[0]],
-            [end[0] - nx, end[1] - ny, z[1]],
-            [end[0] + nx, end[1] + ny, z[1]],
+            [round(start[0] + nx), round(start[1] + ny), z[0]],
+            [round(start[0] - nx), round(start[1] - ny), z[0]],
+            [round(end[0] - nx), round(end[1] - ny), z[1]],
+            [round(end[0] + nx), round(end[1] + ny), z[1]],
         ],
     }
 }
