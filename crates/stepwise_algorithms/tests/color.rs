@@ -1469,3 +1469,56 @@ fn the_spectrum_plots_its_curves_on_a_panel() {
         "the integral so far is filled"
     );
 }
+
+/// Every polygon filled in a colour shown as itself, in the scene and its panels.
+fn shown_colours(scene: &stepwise_core::Scene) -> Vec<[u8; 3]> {
+    let mut colours = Vec::new();
+    let mut scenes = vec![scene];
+    while let Some(scene) = scenes.pop() {
+        for shape in &scene.shapes {
+            if let stepwise_core::Shape::Polygon {
+                role: stepwise_core::Role::Rgb(rgb),
+                ..
+            } = shape
+            {
+                colours.push(*rgb);
+            }
+        }
+        for panel in &scene.panels {
+            if let stepwise_core::Panel::Scene(inner) = panel {
+                scenes.push(inner);
+            }
+        }
+    }
+    colours
+}
+
+/// The conversions show their colours as colour: RGB to HSV a swatch of the input from step 0,
+/// then of its hue at full saturation and value and of its value as a grey; HSV to RGB a swatch
+/// of the input, and at the end one of the output, the same colour.
+#[test]
+fn the_hsv_conversions_show_swatches_of_their_colours() {
+    let algorithm = stepwise_algorithms::find("color.rgb_to_hsv").expect("registered");
+    let mut run = algorithm
+        .start(&json!({"rgb": [1.0, 0.6, 0.2]}))
+        .expect("valid");
+    assert_eq!(shown_colours(&run.scene()), [[255, 153, 51]]);
+    run.seek(run.total_steps());
+    let mut end = shown_colours(&run.scene());
+    end.sort_unstable();
+    // Hue 30 degrees at full saturation and value is (1, 0.5, 0); the value 1 is white.
+    assert_eq!(end, [[255, 128, 0], [255, 153, 51], [255, 255, 255]]);
+
+    let algorithm = stepwise_algorithms::find("color.hsv_to_rgb").expect("registered");
+    let mut run = algorithm
+        .start(&json!({"hsv": [200.0, 0.5, 0.8]}))
+        .expect("valid");
+    let input = shown_colours(&run.scene());
+    assert_eq!(input.len(), 1);
+    run.seek(run.total_steps());
+    let end = shown_colours(&run.scene());
+    assert_eq!(end.len(), 2);
+    assert_eq!(end[0], end[1], "the output is the input's colour");
+    // (200°, 0.5, 0.8): rgb (0.4, 0.667, 0.8).
+    assert_eq!(end[0], [102, 170, 204]);
+}

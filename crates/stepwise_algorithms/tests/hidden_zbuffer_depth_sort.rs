@@ -765,3 +765,29 @@ fn large_scenes_stay_within_sane_step_counts() {
     assert!(levels.len() < 2_000_000, "{}", levels.len());
     assert_eq!(items.last(), Some(&DepthSortItem::Finished));
 }
+
+/// The z-buffer's frame buffer has a legend tying each colour to its polygon: a cell of the
+/// polygon's colour next to its name, for every polygon of the example.
+#[test]
+fn the_frame_buffer_has_a_legend() {
+    let algorithm = stepwise_algorithms::find("hidden.zbuffer").expect("registered");
+    let input = algorithm.example_input();
+    let count = input["polygons"].as_array().map_or(0, Vec::len);
+    assert!(count >= 2);
+    let run = algorithm.start(&input).expect("example");
+    let scene = run.scene();
+    for id in 0..count {
+        let name = format!("P{id}");
+        let role = stepwise_core::Role::Series(id as u8);
+        assert!(
+            scene.shapes.iter().any(|shape| matches!(shape,
+                stepwise_core::Shape::Text { text, .. } if *text == name)),
+            "no {name} in the legend"
+        );
+        assert!(
+            scene.shapes.iter().any(|shape| matches!(shape,
+                stepwise_core::Shape::Cells { role: r, .. } if *r == role)),
+            "no cell of {name}'s colour"
+        );
+    }
+}

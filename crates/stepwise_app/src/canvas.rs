@@ -578,7 +578,7 @@ impl Draw<'_> {
     fn polygon(&self, points: &[DVec2], role: Role) {
         let rgba = self.palette.color(role);
         let screen: Vec<Pos2> = points.iter().map(|p| self.screen(*p)).collect();
-        let fill = Color32::from_rgba_unmultiplied(rgba[0], rgba[1], rgba[2], 90);
+        let fill = Color32::from_rgba_unmultiplied(rgba[0], rgba[1], rgba[2], role.fill_alpha());
         let mut triangles: Vec<u32> = Vec::new();
         earcut::Earcut::new().earcut(screen.iter().map(|p| [p.x, p.y]), &[], &mut triangles);
         let mut mesh = egui::Mesh::default();

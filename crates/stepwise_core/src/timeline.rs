@@ -14,8 +14,8 @@ pub const DEFAULT_MAX_STEPS: usize = 1 << 25;
 /// Bytes the keyframes of one run may hold. Keyframes start `keyframe_interval` steps apart; when
 /// they outgrow this budget every other one is dropped and the interval doubles, so a run of any
 /// length with a state of any size keeps them as close as the budget allows (a z-buffer's 800 KB
-/// state gets about 20 keyframes, a Bresenham line's 100 bytes up to 160,000).
-const KEYFRAME_BUDGET_BYTES: usize = 16 << 20;
+/// state gets about 80 keyframes, a Bresenham line's 100 bytes up to 670,000).
+const KEYFRAME_BUDGET_BYTES: usize = 64 << 20;
 
 /// Bytes the states kept behind the cursor may hold, so that stepping back one step at a time
 /// restores a kept state instead of replaying from a keyframe.

@@ -366,7 +366,7 @@ impl Canvas<'_> {
         }
         builder.close();
         let rgba = self.palette.color(role);
-        let fill = [rgba[0], rgba[1], rgba[2], 90];
+        let fill = [rgba[0], rgba[1], rgba[2], role.fill_alpha()];
         let outline = builder.clone();
         self.fill_path(builder, fill);
         self.stroke_path(outline, rgba, stroke_px(self.layout.scale), false);

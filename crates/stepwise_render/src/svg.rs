@@ -197,8 +197,9 @@ impl SvgWriter<'_> {
                 let color = css(self.palette.color(*role));
                 let _ = writeln!(
                     self.out,
-                    r#"<polygon points="{}" fill="{color}" fill-opacity="0.35" stroke="{color}" stroke-width="{:.2}"/>"#,
+                    r#"<polygon points="{}" fill="{color}" fill-opacity="{:.2}" stroke="{color}" stroke-width="{:.2}"/>"#,
                     list.join(" "),
+                    f64::from(role.fill_alpha()) / 255.0,
                     stroke_px(self.layout.scale)
                 );
             }

@@ -190,6 +190,12 @@ impl Snapshot for RgbState {
         };
         scene.segment3(DVec3::new(0.0, at.y, 0.0), at, Role::Chosen, false);
         scene.point3(at, label, Role::Current);
+        // The input's colour, and once returned the colour the computed components make.
+        let mut colours = vec![("input hsv".to_owned(), super::hsv_bytes(h, s, v))];
+        if let (true, Some(rgb)) = (self.returned, self.rgb) {
+            colours.push(("output rgb".to_owned(), rgb.map(super::to_byte)));
+        }
+        scene.add_panel(super::swatches(&colours));
         scene
     }
 }

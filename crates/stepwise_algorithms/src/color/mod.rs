@@ -38,7 +38,7 @@ pub mod xyz_to_luv;
 use serde::{Deserialize, Serialize};
 use stepwise_core::edit::{Choice, Editor, Field, Number};
 use stepwise_core::{
-    Anchor, DVec2, DVec3, Edit, InputError, Orbit, Role, Scene, Shape, VarValue, WorldRect,
+    Anchor, DVec2, DVec3, Edit, InputError, Orbit, Panel, Role, Scene, Shape, VarValue, WorldRect,
 };
 
 /// Input of the conversions that start from an RGB colour.
@@ -381,8 +381,12 @@ pub(crate) fn hexcone_point(h: f64, s: f64, v: f64) -> DVec3 {
     DVec3::new(rim.x * s * v, v * SPACE_UNIT, rim.z * s * v)
 }
 
-/// The HSV hexcone: black at the apex, the hexagon of full value on top with its hues named.
+/// The HSV hexcone: black at the apex, the hexagon of full value on top with its hues named. Its
+/// edges are drawn in the colours they stand for: the rim through the hues, each edge from the
+/// apex from black to its hue.
 pub(crate) fn hexcone(scene: &mut Scene) {
+    /// Pieces per edge, so that the colour changes smoothly along it.
+    const PIECES: u32 = 10;
     let apex = DVec3::ZERO;
     let top = DVec3::new(0.0, SPACE_UNIT, 0.0);
     let names = [
@@ -394,13 +398,79 @@ pub(crate) fn hexcone(scene: &mut Scene) {
         "magenta 300°",
     ];
     for (i, name) in names.iter().enumerate() {
-        scene.segment3(apex, hex_vertex(i), Role::Guide, false);
-        scene.segment3(hex_vertex(i), hex_vertex(i + 1), Role::Guide, false);
+        let start = i as f64 * 60.0;
+        for piece in 0..PIECES {
+            let (a, b) = (f64::from(piece), f64::from(piece + 1));
+            let along = |t: f64| t / f64::from(PIECES);
+            // Along the rim, the hue turns; up the edge, the value grows.
+            let color = Role::Rgb(hsv_bytes(start + 60.0 * along(a + 0.5), 1.0, 1.0));
+            scene.segment3(
+                hexcone_point(start + 60.0 * along(a), 1.0, 1.0),
+                hexcone_point(start + 60.0 * along(b), 1.0, 1.0),
+                color,
+                false,
+            );
+            let color = Role::Rgb(hsv_bytes(start, 1.0, along(a + 0.5)));
+            scene.segment3(
+                hexcone_point(start, 1.0, along(a)),
+                hexcone_point(start, 1.0, along(b)),
+                color,
+                false,
+            );
+        }
         scene.point3(hex_vertex(i), *name, Role::Label);
     }
     scene.segment3(apex, top, Role::Grid, true);
     scene.point3(apex, "black V = 0", Role::Label);
     scene.point3(top, "white", Role::Label);
+}
+
+/// The colour of hue `h` (degrees), saturation `s` and value `v` as bytes, in closed form: the
+/// colours drawn on the hexcone and in swatches (the steppers compute it line by line).
+pub(crate) fn hsv_bytes(h: f64, s: f64, v: f64) -> [u8; 3] {
+    let sector = h.rem_euclid(360.0) / 60.0;
+    let f = sector.fract();
+    let hue = match sector.floor() as u8 {
+        0 => [1.0, f, 0.0],
+        1 => [1.0 - f, 1.0, 0.0],
+        2 => [0.0, 1.0, f],
+        3 => [0.0, 1.0 - f, 1.0],
+        4 => [f, 0.0, 1.0],
+        _ => [1.0, 0.0, 1.0 - f],
+    };
+    hue.map(|c: f64| to_byte(v * (1.0 - s + s * c)))
+}
+
+/// A panel of colour swatches, each a square of its colour over its name: what a colour
+/// conversion is about, shown as colour.
+pub(crate) fn swatches(entries: &[(String, [u8; 3])]) -> Panel {
+    const SIDE: f64 = 4.0;
+    const GAP: f64 = 2.0;
+    let count = entries.len().max(1) as f64;
+    let mut panel = Scene::new(WorldRect::from_corners(
+        DVec2::new(-GAP, -2.5),
+        DVec2::new(count * (SIDE + GAP), SIDE + 0.5),
+    ))
+    .titled("colours");
+    for (index, (name, rgb)) in entries.iter().enumerate() {
+        let left = index as f64 * (SIDE + GAP);
+        panel.push(Shape::Polygon {
+            points: vec![
+                DVec2::new(left, 0.0),
+                DVec2::new(left + SIDE, 0.0),
+                DVec2::new(left + SIDE, SIDE),
+                DVec2::new(left, SIDE),
+            ],
+            role: Role::Rgb(*rgb),
+        });
+        panel.text(
+            DVec2::new(left + SIDE / 2.0, -1.2),
+            name.clone(),
+            Anchor::Center,
+            Role::Label,
+        );
+    }
+    Panel::Scene(Box::new(panel))
 }
 
 /// The hexagon of value `v` scaled by `s`, dashed, in `role` (the slice a computed V or S picks).

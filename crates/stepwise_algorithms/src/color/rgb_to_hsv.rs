@@ -114,6 +114,16 @@ impl Snapshot for HsvState {
             scene.segment3(hexcone_point(-1.0, 0.0, v), at, Role::Chosen, false);
             scene.point3(at, format!("hsv {}", triple([h, s, v])), Role::Current);
         }
+        // The colour itself, and once known its hue at full saturation and value, and its value
+        // as a grey.
+        let mut colours = vec![("input rgb".to_owned(), self.rgb.map(super::to_byte))];
+        if let Some([h, _, v]) = self.hsv {
+            if h >= 0.0 {
+                colours.push((format!("hue {}°", num(h)), super::hsv_bytes(h, 1.0, 1.0)));
+            }
+            colours.push((format!("value {}", num(v)), super::hsv_bytes(0.0, 0.0, v)));
+        }
+        scene.add_panel(super::swatches(&colours));
         scene
     }
 }

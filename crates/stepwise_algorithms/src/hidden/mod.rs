@@ -24,7 +24,7 @@ use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 use stepwise_core::Edit;
 use stepwise_core::edit::{Editor, Field, Number, Place, Polygons};
-use stepwise_core::{DVec2, DVec3, Image, InputError, Pixels, Role, Scene, Shape3};
+use stepwise_core::{Anchor, DVec2, DVec3, Image, InputError, Pixels, Role, Scene, Shape, Shape3};
 
 /// The largest width or height of the image buffers.
 pub const MAX_BUFFER_SIDE: u32 = 256;
@@ -516,6 +516,26 @@ pub fn paint(pieces: &[(usize, Vec<DVec2>)], width: usize, height: usize) -> IdB
 /// The colour of polygon `id`.
 pub fn face_role(id: usize) -> Role {
     Role::Series((id % 8) as u8)
+}
+
+/// The legend of a frame buffer's colours: a cell of each polygon's colour and its name, in a
+/// row from `at` across `width` world units (the first eight polygons: the colours repeat).
+pub fn polygon_legend(scene: &mut Scene, count: usize, at: DVec2, width: f64) {
+    let shown = count.min(8);
+    let spacing = (width / shown.max(1) as f64).max(3.0);
+    for id in 0..shown {
+        let cell = at + DVec2::new(id as f64 * spacing, 0.0);
+        scene.push(Shape::Cells {
+            cells: vec![[cell.x.round() as i64, cell.y.round() as i64]],
+            role: face_role(id),
+        });
+        scene.text(
+            cell + DVec2::new(0.9, 0.0),
+            face_name(id),
+            Anchor::Left,
+            Role::Label,
+        );
+    }
 }
 
 /// A name for polygon `id` in narration and tables: `P0`, `P1`, ...

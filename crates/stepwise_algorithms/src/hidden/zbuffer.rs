@@ -493,8 +493,9 @@ impl Stepper for ZBufferStepper {
     fn scene(&self, _items: &[ZBufferItem]) -> Scene {
         let fixed = &self.fixed;
         let (w, h) = (fixed.width as i64, fixed.height as i64);
+        // Room below the buffers for the legend, under the grid's coordinate labels.
         let view = WorldRect::from_corners(
-            DVec2::new(-1.5, -1.5),
+            DVec2::new(-1.5, -4.0),
             DVec2::new(w as f64 + 0.5, h as f64 + 0.5),
         );
         // Two panels of the same size: the frame buffer, and the depth buffer beside it.
@@ -504,6 +505,12 @@ impl Stepper for ZBufferStepper {
             min: [0, 0],
             max: [w - 1, h - 1],
         });
+        super::polygon_legend(
+            &mut frame,
+            fixed.polygons.len(),
+            DVec2::new(0.0, -3.2),
+            w as f64,
+        );
         let mut depth = Scene::new(view).titled("z-buffer (nearer = stronger shade; blank = R)");
         let (near, far) = fixed.z_range;
         let values = self

@@ -33,11 +33,14 @@ pub enum Role {
     /// The n-th of several objects told apart by colour (the polygons of a hidden-surface scene);
     /// the eight colours repeat.
     Series(u8),
+    /// A colour shown as itself, the same in every theme: a swatch of the input or output of a
+    /// colour conversion, a face of a colour solid. Filled opaque.
+    Rgb([u8; 3]),
 }
 
 impl Role {
-    /// A number per role (the series after the named roles), for digests.
-    pub const fn index(self) -> u16 {
+    /// A number per role (the series after the named roles, then the colours), for digests.
+    pub const fn index(self) -> u32 {
         match self {
             Self::Grid => 0,
             Self::Ideal => 1,
@@ -50,7 +53,17 @@ impl Role {
             Self::Negative => 8,
             Self::Guide => 9,
             Self::Label => 10,
-            Self::Series(n) => 11 + n as u16,
+            Self::Series(n) => 11 + n as u32,
+            Self::Rgb([r, g, b]) => 1 << 24 | (r as u32) << 16 | (g as u32) << 8 | b as u32,
+        }
+    }
+
+    /// How opaque a filled polygon of this role is: a colour shown as itself is opaque, other
+    /// roles are translucent, so that what lies under them shows.
+    pub const fn fill_alpha(self) -> u8 {
+        match self {
+            Self::Rgb(_) => 255,
+            _ => 90,
         }
     }
 }

@@ -159,6 +159,7 @@ impl Palette {
             Role::Guide => self.guide,
             Role::Label => self.label,
             Role::Series(n) => self.series[n as usize % 8],
+            Role::Rgb([r, g, b]) => [r, g, b, 255],
         }
     }
 

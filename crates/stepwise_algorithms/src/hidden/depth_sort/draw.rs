@@ -8,7 +8,7 @@ use super::piece::{Evidence, Side};
 use super::stepper::Last;
 use super::{DepthSortItem, DepthSortStepper, Piece};
 use crate::clip::num;
-use crate::hidden::{face_role, paint};
+use crate::hidden::{face_name, face_role, paint};
 
 impl DepthSortStepper {
     #[allow(
@@ -70,6 +70,15 @@ impl DepthSortStepper {
             text: "frame buffer (as seen from -z)".to_owned(),
             role: Role::Label,
         });
+        // The legend under the frame buffer: each polygon's name in its colour.
+        let shown = fixed.polygons.min(8);
+        for id in 0..shown {
+            scene.push3(Shape3::Text {
+                at: at(DVec3::new((id as f64 + 0.5) * w / shown as f64, -1.5, back)),
+                text: face_name(id),
+                role: face_role(id),
+            });
+        }
         // Drawn pieces stay as dashed outlines; the list's pieces are translucent faces.
         for piece in pieces_of(items) {
             outline(&mut scene, &piece.vertices, Role::Guide, true, at);
