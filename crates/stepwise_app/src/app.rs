@@ -6,6 +6,7 @@ use egui::{Align, Color32, Key, Layout, Modifiers, RichText, Ui};
 use stepwise_core::{Link, Run};
 
 mod details;
+mod narrow;
 mod player;
 
 use crate::export::Export;
@@ -125,6 +126,8 @@ pub struct StepwiseApp {
     pending_panic: Option<String>,
     /// The longest frame since [`Self::take_slowest_frame`] was last called.
     slowest_frame: Duration,
+    /// The drawer open over a narrow window's canvas (the algorithm list or the input).
+    drawer: Option<narrow::Drawer>,
 }
 
 impl StepwiseApp {
@@ -149,6 +152,7 @@ impl StepwiseApp {
             sender,
             written_hash: String::new(),
             pending_panic: None,
+            drawer: None,
             notice_expires: None,
             slowest_frame: Duration::ZERO,
         };
@@ -412,33 +416,12 @@ impl StepwiseApp {
         self.shortcuts(ctx);
         self.play(ctx);
 
-        egui::TopBottomPanel::top("top_bar").show(ctx, |ui| self.top_bar_ui(ui));
-        egui::TopBottomPanel::bottom("player")
-            .resizable(false)
-            .show(ctx, |ui| self.player_ui(ui));
-        if self.settings.show_algorithms {
-            // Remembered widths are clamped to the window each frame: a panel squeezed by a
-            // narrow window comes back when the window grows (and after a reload).
-            let width = ctx.content_rect().width();
-            egui::SidePanel::left(ALGORITHMS_PANEL)
-                .resizable(true)
-                .default_width(210.0)
-                .min_width(160.0_f32.min(width * 0.25))
-                .max_width(width * 0.25)
-                .show(ctx, |ui| self.algorithms_ui(ui));
+        if narrow::is_narrow(ctx) {
+            self.narrow_ui(ctx);
+        } else {
+            self.drawer = None;
+            self.wide_ui(ctx);
         }
-        if self.settings.show_details {
-            let width = ctx.content_rect().width();
-            egui::SidePanel::right(DETAILS_PANEL)
-                .resizable(true)
-                .default_width(470.0)
-                .min_width(300.0_f32.min(width * 0.45))
-                .max_width(width * 0.45)
-                .show(ctx, |ui| self.details_ui(ui));
-        }
-        egui::CentralPanel::default()
-            .frame(egui::Frame::NONE)
-            .show(ctx, |ui| self.canvas_ui(ui));
 
         if self.show_help {
             self.help_ui(ctx);
@@ -476,6 +459,38 @@ impl StepwiseApp {
         // the focus: that is resolved while widgets are drawn.
         ctx.memory_mut(|memory| memory.move_focus(egui::FocusDirection::None));
         self.slowest_frame = self.slowest_frame.max(frame_start.elapsed());
+    }
+
+    /// The layout of a laptop or a projector: the algorithm list at the left, the canvas in the
+    /// middle, the input, narration and listing at the right, the player under them.
+    fn wide_ui(&mut self, ctx: &egui::Context) {
+        egui::TopBottomPanel::top("top_bar").show(ctx, |ui| self.top_bar_ui(ui));
+        egui::TopBottomPanel::bottom("player")
+            .resizable(false)
+            .show(ctx, |ui| self.player_ui(ui));
+        if self.settings.show_algorithms {
+            // Remembered widths are clamped to the window each frame: a panel squeezed by a
+            // narrow window comes back when the window grows (and after a reload).
+            let width = ctx.content_rect().width();
+            egui::SidePanel::left(ALGORITHMS_PANEL)
+                .resizable(true)
+                .default_width(210.0)
+                .min_width(160.0_f32.min(width * 0.25))
+                .max_width(width * 0.25)
+                .show(ctx, |ui| self.algorithms_ui(ui));
+        }
+        if self.settings.show_details {
+            let width = ctx.content_rect().width();
+            egui::SidePanel::right(DETAILS_PANEL)
+                .resizable(true)
+                .default_width(470.0)
+                .min_width(300.0_f32.min(width * 0.45))
+                .max_width(width * 0.45)
+                .show(ctx, |ui| self.details_ui(ui));
+        }
+        egui::CentralPanel::default()
+            .frame(egui::Frame::NONE)
+            .show(ctx, |ui| self.canvas_ui(ui));
     }
 
     /// The longest time [`Self::ui`] took since the last call (building a slice of a long run
@@ -570,6 +585,11 @@ impl StepwiseApp {
                 });
             });
         });
+        self.notice_ui(ui);
+    }
+
+    /// The notice under the top bar (an error, "Link copied."), with its Dismiss button.
+    fn notice_ui(&mut self, ui: &mut Ui) {
         // A passing notice ("Link copied.") fades after a few seconds; a notice set since stays.
         if let Some((expires, text)) = &self.notice_expires {
             let now = ui.input(|i| i.time);

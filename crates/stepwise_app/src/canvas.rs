@@ -22,8 +22,21 @@ const CELL_TEXTURE_SIDE: i64 = 4096;
 /// double-click meant to fit the view, never edits.
 const DRAG_THRESHOLD: f32 = 4.0;
 
-/// Points per cell allowed when zooming.
-const ZOOM_RANGE: std::ops::RangeInclusive<f32> = 0.05..=200.0;
+/// Points per world unit a fit may choose. Below the least, a million-pixel line would be drawn
+/// cell by cell across the whole screen (see `CELL_TEXTURE_SIDE`).
+const FIT_RANGE: std::ops::RangeInclusive<f32> = 0.05..=200.0;
+
+/// How far the wheel and pinch zoom out from the fitted view: until the scene is a quarter of it,
+/// not to a dot.
+const ZOOM_OUT_FROM_FIT: f32 = 4.0;
+
+/// How far they zoom in: to 200 points per unit, or 8 times the fitted view when that is closer.
+const ZOOM_IN_POINTS: f32 = 200.0;
+const ZOOM_IN_FROM_FIT: f32 = 8.0;
+
+/// How close (points) to the canvas's edge what the algorithm is at may come before the view
+/// follows it.
+const FOLLOW_MARGIN: f32 = 24.0;
 
 /// What the user did on the canvas this frame.
 #[derive(Debug, Default)]
@@ -44,6 +57,11 @@ pub struct Canvas {
     pub zoom: f32,
     /// Set until the first fit, and again when the view should refit (another algorithm).
     pub needs_fit: bool,
+    /// The zoom of the last fit, which bounds zooming.
+    fitted_zoom: f32,
+    /// Where the current step's position was last frame (the "current" shapes' centre): the view
+    /// follows it when it moves out of sight, not when the user pans away from it.
+    followed: Option<DVec2>,
     /// The canvas size of the last fit, while the user has not panned or zoomed since: the view then
     /// refits when the canvas changes size (a window resize, presenter mode, a panel toggled).
     fitted_size: Option<Vec2>,
@@ -73,6 +91,8 @@ impl Default for Canvas {
             center: DVec2::ZERO,
             zoom: 24.0,
             needs_fit: true,
+            fitted_zoom: 24.0,
+            followed: None,
             fitted_size: None,
             orbit: None,
             textures: Vec::new(),
@@ -102,11 +122,35 @@ impl Canvas {
         let size = view.size().max(DVec2::splat(1.0));
         let zoom_x = f64::from(rect.width()) / size.x;
         let zoom_y = f64::from(rect.height()) / size.y;
-        self.zoom =
-            (zoom_x.min(zoom_y) as f32 * 0.95).clamp(*ZOOM_RANGE.start(), *ZOOM_RANGE.end());
+        self.zoom = (zoom_x.min(zoom_y) as f32 * 0.95).clamp(*FIT_RANGE.start(), *FIT_RANGE.end());
+        self.fitted_zoom = self.zoom;
         self.center = (view.min + view.max) * 0.5;
         self.needs_fit = false;
         self.fitted_size = Some(rect.size());
+    }
+
+    /// The zooms the wheel and pinch may reach, relative to the fitted view.
+    pub fn zoom_bounds(&self) -> (f32, f32) {
+        let least = (self.fitted_zoom / ZOOM_OUT_FROM_FIT).max(*FIT_RANGE.start());
+        let most = (self.fitted_zoom * ZOOM_IN_FROM_FIT).max(ZOOM_IN_POINTS);
+        (least.min(self.fitted_zoom), most)
+    }
+
+    /// Moves the view to what the algorithm is at when that moved since the last frame and is now
+    /// out of sight (playing or stepping through a line longer than the screen).
+    fn follow(&mut self, rect: Rect, scene: &Scene) {
+        let focus = current_focus(scene);
+        if focus == self.followed {
+            return;
+        }
+        self.followed = focus;
+        if let Some(focus) = focus
+            && !rect
+                .shrink(FOLLOW_MARGIN)
+                .contains(self.to_screen(rect, focus))
+        {
+            self.center = focus;
+        }
     }
 
     fn to_screen(&self, rect: Rect, world: DVec2) -> Pos2 {
@@ -149,7 +193,8 @@ impl Canvas {
             if (factor - 1.0).abs() > 1e-4 {
                 // Zoom about the pointer: the world point under it stays put.
                 let before = self.to_world(rect, pointer);
-                self.zoom = (self.zoom * factor).clamp(*ZOOM_RANGE.start(), *ZOOM_RANGE.end());
+                let (least, most) = self.zoom_bounds();
+                self.zoom = (self.zoom * factor).clamp(least, most);
                 let after = self.to_world(rect, pointer);
                 self.center += before - after;
                 self.fitted_size = None;
@@ -300,6 +345,7 @@ impl Canvas {
         if self.needs_fit || resized || background.double_clicked() {
             self.fit(scene.view, rect);
         }
+        self.follow(rect, scene);
         let mut out = CanvasResponse::default();
 
         // Handles sit on top of the background, so they take the drag when the pointer is on them.
@@ -424,6 +470,33 @@ fn cells_image(cells: &[[i64; 2]], role: Role) -> Option<Image> {
 
 /// The pointer's position as text: the pixel of an image under it, else whole world coordinates
 /// (never `-0`).
+/// The centre of the shapes marking where the algorithm is (its current pixel or point).
+fn current_focus(scene: &Scene) -> Option<DVec2> {
+    let mut bounds: Option<(DVec2, DVec2)> = None;
+    let mut add = |p: DVec2| {
+        bounds = Some(bounds.map_or((p, p), |(lo, hi)| (lo.min(p), hi.max(p))));
+    };
+    for shape in &scene.shapes {
+        match shape {
+            Shape::Cells {
+                cells,
+                role: Role::Current,
+            } => {
+                for [x, y] in cells {
+                    add(DVec2::new(*x as f64, *y as f64));
+                }
+            }
+            Shape::Point {
+                at,
+                role: Role::Current,
+                ..
+            } => add(*at),
+            _ => {}
+        }
+    }
+    bounds.map(|(lo, hi)| (lo + hi) * 0.5)
+}
+
 fn pointer_text(scene: &Scene, world: DVec2) -> String {
     let whole = |v: f64| {
         let v = v.round();

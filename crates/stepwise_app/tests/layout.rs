@@ -88,3 +88,73 @@ fn a_passing_notice_fades_and_reset_layout_answers() {
     harness.step();
     assert_eq!(harness.state().notice(), Some("Layout reset."));
 }
+
+/// A phone (390 x 844): the canvas takes the width (Bresenham's two handles lie most of it apart),
+/// the narration and listing sit under it, and the algorithm list and the input are drawers that
+/// open from the top bar; choosing an algorithm closes the list.
+#[test]
+fn a_phone_stacks_the_canvas_over_the_narration_with_drawers() {
+    let mut harness = harness([390.0, 844.0], "#line.bresenham?from=0,0&to=11,4", false);
+    let zoom = harness.ctx.zoom_factor();
+    let xs: Vec<f32> = harness
+        .state()
+        .handle_screens()
+        .iter()
+        .map(|(_, at)| at.x)
+        .collect();
+    let spread =
+        xs.iter().copied().fold(f32::MIN, f32::max) - xs.iter().copied().fold(f32::MAX, f32::min);
+    assert!(spread > 250.0, "handles {xs:?}: the canvas is a strip");
+    // No side columns: their toggles are gone, and the listing is under the canvas.
+    assert!(harness.query_by_label("Listing").is_none());
+    let handles_bottom = harness
+        .state()
+        .handle_screens()
+        .iter()
+        .map(|(_, at)| at.y)
+        .fold(f32::MIN, f32::max);
+    let line = harness
+        .state()
+        .highlighted_line()
+        .or_else(|| Some(" 1".to_owned()));
+    let listing_top = harness
+        .query_all_by_label_contains(line.as_deref().unwrap_or(" 1"))
+        .map(|node| node.rect().min.y / zoom)
+        .fold(f32::MAX, f32::min);
+    assert!(
+        listing_top > handles_bottom / zoom,
+        "listing at {listing_top}, canvas down to {handles_bottom}"
+    );
+    // The algorithm drawer opens, and choosing closes it.
+    harness.get_by_label("Algorithms").click();
+    harness.run();
+    assert!(
+        harness.query_by_label("Filter").is_some(),
+        "the drawer opens"
+    );
+    // The list is longer than the drawer: the filter finds the entry.
+    harness
+        .get_by_role(egui::accesskit::Role::TextInput)
+        .focus();
+    harness.run();
+    harness
+        .get_by_role(egui::accesskit::Role::TextInput)
+        .type_text("midpoint circle");
+    harness.run();
+    harness.get_by_label_contains("Midpoint circle").click();
+    harness.run();
+    assert_eq!(harness.state().selected_id(), "circle.midpoint");
+    assert!(
+        harness.query_by_label("Filter").is_none(),
+        "choosing closes it"
+    );
+    // The input drawer holds the editor.
+    harness.get_by_label("Input").click();
+    harness.run();
+    assert!(harness.query_by_label("Example input").is_some());
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::Button, "Input")
+        .click();
+    harness.run();
+    assert!(harness.query_by_label("Example input").is_none());
+}

@@ -600,3 +600,113 @@ fn phases_move_through_a_long_run_a_polygon_at_a_time() {
     harness.run();
     assert_eq!(harness.state().step_index(), phases[0]);
 }
+
+/// The two handles' horizontal distance on screen (Bresenham's from and to).
+fn handle_spread(harness: &Harness<'_, StepwiseApp>) -> f32 {
+    let xs: Vec<f32> = harness
+        .state()
+        .handle_screens()
+        .iter()
+        .map(|(_, at)| at.x)
+        .collect();
+    xs.iter().copied().fold(f32::MIN, f32::max) - xs.iter().copied().fold(f32::MAX, f32::min)
+}
+
+/// Zooming out stops when the scene is a quarter of the fitted view, not a dot; zooming in stops
+/// too.
+#[test]
+fn zoom_is_bounded_relative_to_the_fitted_view() {
+    let mut harness = harness(Some("#line.bresenham?from=0,0&to=11,4"));
+    let fitted = handle_spread(&harness);
+    assert!(fitted > 200.0, "{fitted}");
+    let over_canvas = egui::pos2(640.0, 300.0);
+    for delta in [-400.0_f32, 400.0] {
+        for _ in 0..60 {
+            harness.hover_at(over_canvas);
+            harness.event(egui::Event::MouseWheel {
+                unit: egui::MouseWheelUnit::Point,
+                delta: egui::vec2(0.0, delta),
+                modifiers: egui::Modifiers::NONE,
+            });
+            harness.step();
+        }
+        let spread = handle_spread(&harness);
+        if delta < 0.0 {
+            assert!(
+                spread >= fitted / 4.0 - 1.0,
+                "zoomed out to {spread} of {fitted}"
+            );
+        } else {
+            // Eight times the fitted view, or 200 points per cell (11 cells apart) if more.
+            let most = (fitted * 8.0).max(11.0 * 200.0);
+            assert!(
+                spread > fitted * 4.0 && spread <= most * 1.02,
+                "zoomed in to {spread} of {fitted}"
+            );
+        }
+    }
+}
+
+/// A line longer than the screen: stepping to its first pixel brings the view to it (the fit of
+/// the whole line showed its middle), and the user's own pan away stays while nothing moves.
+#[test]
+fn the_view_follows_the_current_step_out_of_sight() {
+    let mut harness = harness(Some("#line.bresenham?from=0,0&to=100000,0"));
+    let from_x = |h: &Harness<'_, StepwiseApp>| {
+        h.state()
+            .handle_screens()
+            .iter()
+            .map(|(_, at)| at.x)
+            .fold(f32::MAX, f32::min)
+    };
+    assert!(from_x(&harness) < 0.0, "the start is off-screen at first");
+    for _ in 0..6 {
+        harness.key_press(Key::ArrowRight);
+        harness.run();
+    }
+    let x = from_x(&harness);
+    assert!(
+        (0.0..1280.0).contains(&x),
+        "the start at {x} after stepping to it"
+    );
+}
+
+/// Choosing an algorithm low in the scrolled list keeps the list where it is: the chosen entry
+/// stays under the pointer.
+#[test]
+fn choosing_in_the_scrolled_list_keeps_it_in_place() {
+    let mut harness = harness(None);
+    for _ in 0..10 {
+        harness.hover_at(egui::pos2(100.0, 500.0));
+        harness.event(egui::Event::MouseWheel {
+            unit: egui::MouseWheelUnit::Point,
+            delta: egui::vec2(0.0, -120.0),
+            modifiers: egui::Modifiers::NONE,
+        });
+        harness.step();
+    }
+    harness.run();
+    let label = "6.2 Midpoint circle";
+    let entry = |h: &Harness<'_, StepwiseApp>| {
+        h.get_by_role_and_label(egui::accesskit::Role::Button, label)
+            .rect()
+    };
+    let before = entry(&harness);
+    assert!(
+        before.min.y > 60.0 && before.max.y < 700.0,
+        "{label} on screen after scrolling: {before:?}"
+    );
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::Button, label)
+        .click();
+    for _ in 0..10 {
+        harness.step();
+    }
+    harness.run();
+    assert_eq!(harness.state().selected_id(), "circle.midpoint");
+    let after = entry(&harness);
+    assert!(
+        (after.min.y - before.min.y).abs() <= 2.0,
+        "the entry moved from {before:?} to {after:?}"
+    );
+}

@@ -17,37 +17,46 @@ impl StepwiseApp {
             egui::CollapsingHeader::new(RichText::new("Input").strong())
                 .id_salt(("input", presenter))
                 .default_open(!presenter)
-                .show(ui, |ui| {
-                    if self.view_mut().input_ui(ui) {
-                        self.panels.refit();
-                    }
-                    if ui.small_button("Example input").clicked() {
-                        self.view_mut().reset_input();
-                        self.panels.refit();
-                    }
-                });
-            if let Some(error) = self.view().error() {
-                ui.colored_label(Color32::from_rgb(200, 60, 0), error);
-            }
-            let Some(shown) = self.view_mut().shown() else {
-                return;
-            };
-            let Some(run) = self.view().run() else {
-                return;
-            };
-            ui.separator();
-            let info = &shown.info;
-            ui.label(RichText::new(&info.narration).size(18.0));
-            ui.separator();
-            let current = run.event().map(|event| usize::from(event.line));
-            listing_ui(ui, run.listing().lines, current);
-            for table in &info.tables {
-                ui.separator();
-                table_ui(ui, table);
-            }
-            ui.separator();
-            variables_ui(ui, &info.vars);
+                .show(ui, |ui| self.input_ui(ui));
+            self.run_details_ui(ui);
         });
+    }
+
+    /// The input's editor and the button back to the example.
+    pub(super) fn input_ui(&mut self, ui: &mut Ui) {
+        if self.view_mut().input_ui(ui) {
+            self.panels.refit();
+        }
+        if ui.small_button("Example input").clicked() {
+            self.view_mut().reset_input();
+            self.panels.refit();
+        }
+    }
+
+    /// The input's error, or the step's narration, the listing with the line it executed, the
+    /// tables and the variables.
+    pub(super) fn run_details_ui(&mut self, ui: &mut Ui) {
+        if let Some(error) = self.view().error() {
+            ui.colored_label(Color32::from_rgb(200, 60, 0), error);
+        }
+        let Some(shown) = self.view_mut().shown() else {
+            return;
+        };
+        let Some(run) = self.view().run() else {
+            return;
+        };
+        ui.separator();
+        let info = &shown.info;
+        ui.label(RichText::new(&info.narration).size(18.0));
+        ui.separator();
+        let current = run.event().map(|event| usize::from(event.line));
+        listing_ui(ui, run.listing().lines, current);
+        for table in &info.tables {
+            ui.separator();
+            table_ui(ui, table);
+        }
+        ui.separator();
+        variables_ui(ui, &info.vars);
     }
 }
 

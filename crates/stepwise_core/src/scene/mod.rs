@@ -275,11 +275,22 @@ impl Readout {
     /// The text for a world point, e.g. `x = 0.313, y = 0.329`.
     pub fn text(&self, world: DVec2) -> String {
         let value = (world - self.origin) / self.per_unit;
-        let decimals = self.decimals;
         format!(
-            "{} = {:.decimals$}, {} = {:.decimals$}",
-            self.names[0], value.x, self.names[1], value.y
+            "{} = {}, {} = {}",
+            self.names[0],
+            fixed_text(value.x, self.decimals),
+            self.names[1],
+            fixed_text(value.y, self.decimals)
         )
+    }
+}
+
+/// `value` with `decimals` decimals, without the sign of a value that rounds to zero ("-0.00").
+fn fixed_text(value: f64, decimals: usize) -> String {
+    let text = format!("{value:.decimals$}");
+    match text.strip_prefix('-') {
+        Some(unsigned) if unsigned.chars().all(|c| c == '0' || c == '.') => unsigned.to_owned(),
+        _ => text,
     }
 }
 
@@ -676,6 +687,23 @@ pub use palette::Palette;
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_pointer_readout_never_prints_minus_zero() {
+        let readout = Readout {
+            origin: DVec2::ZERO,
+            per_unit: 10.0,
+            decimals: 2,
+            names: ["x", "y"],
+        };
+        assert_eq!(
+            readout.text(DVec2::new(-0.0001, -0.04)),
+            "x = 0.00, y = 0.00"
+        );
+        assert_eq!(readout.text(DVec2::new(-0.06, 12.5)), "x = -0.01, y = 1.25");
+        assert_eq!(fixed_text(-0.4, 0), "0");
+        assert_eq!(fixed_text(-0.6, 0), "-1");
+    }
 
     #[test]
     fn a_perspective_camera_shrinks_what_is_farther() {
