@@ -5,9 +5,9 @@
 //! - the time to build the whole timeline (budget 2 s) and the peak heap while building it and
 //!   holding it (budget 256 MB);
 //! - 1,000 seeks to random steps, each followed by reading the step's narration, variables and
-//!   tables as the app does: median and maximum (budget 1 ms each), each seek's time the least of
-//!   three timings of it from the same place; and the same followed by the step's scene, for
-//!   information.
+//!   tables as the app does: median and maximum (budget 1 ms each), each seek's time the median
+//!   of three timings of it from the same place; and the same followed by the step's scene (timed
+//!   once), for information.
 //!
 //! Run with `cargo xtask bench` or `cargo bench -p stepwise_algorithms --bench bounds`; exits 1 when
 //! an algorithm misses a budget.
@@ -47,10 +47,10 @@ fn xorshift(state: &mut u64) -> u64 {
     *state
 }
 
-/// How often each seek is timed; its time is the least of these. A seek is deterministic (the same
-/// replay from the same cursor), so the least time is its cost, and the rest is the machine
-/// (another process, a page fault): the maximum over 1,000 seeks then measures the worst seek,
-/// not the worst interruption.
+/// How often each seek is timed; its time is the median of these. A seek is deterministic (the
+/// same replay from the same cursor), so a timing far above the others is the machine (another
+/// process, a page fault): the maximum over 1,000 seeks then measures the worst seek, not the
+/// worst single interruption.
 const REPEATS: usize = 3;
 
 /// Random seeks over `run`, each followed by the step's info, then by its scene: the median and
@@ -63,20 +63,21 @@ fn seeks(run: &mut dyn stepwise_core::Run) -> ((Duration, Duration), (Duration, 
     let mut from = 0;
     for _ in 0..SEEKS {
         let target = (xorshift(&mut state) % (total as u64 + 1)) as usize;
-        let (mut info, mut scene) = (Duration::MAX, Duration::MAX);
-        for _ in 0..REPEATS {
+        let mut timings = [Duration::ZERO; REPEATS];
+        for timing in &mut timings {
             run.seek(from);
             let start = Instant::now();
             run.seek(target);
             black_box(run.info());
-            let seek_and_info = start.elapsed();
-            let start = Instant::now();
-            black_box(run.scene());
-            info = info.min(seek_and_info);
-            scene = scene.min(seek_and_info + start.elapsed());
+            *timing = start.elapsed();
         }
+        timings.sort_unstable();
+        let info = timings[REPEATS / 2];
+        // The scene, for information, is timed once (some take tens of milliseconds).
+        let start = Instant::now();
+        black_box(run.scene());
         with_info.push(info);
-        with_scene.push(scene);
+        with_scene.push(info + start.elapsed());
         from = target;
     }
     (median_and_max(with_info), median_and_max(with_scene))

@@ -1522,3 +1522,28 @@ fn the_hsv_conversions_show_swatches_of_their_colours() {
     // (200°, 0.5, 0.8): rgb (0.4, 0.667, 0.8).
     assert_eq!(end[0], [102, 170, 204]);
 }
+
+/// The CIE chart names its gamut triangles: once drawn, each has its name in the legend, in the
+/// triangle's colour.
+#[test]
+fn the_cie_chart_names_its_gamuts() {
+    let algorithm = stepwise_algorithms::find("color.cie_chart").expect("registered");
+    let mut run = algorithm
+        .start(&algorithm.example_input())
+        .expect("example");
+    run.seek(run.total_steps());
+    let scene = run.scene();
+    for name in [
+        "sRGB",
+        "NTSC",
+        "short-persistence phosphors",
+        "long-persistence phosphors",
+    ] {
+        assert!(
+            scene.shapes.iter().any(|shape| matches!(shape,
+                stepwise_core::Shape::Text { text, role, .. }
+                    if text == name && *role != stepwise_core::Role::Label)),
+            "{name} is not in the legend"
+        );
+    }
+}

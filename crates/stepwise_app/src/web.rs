@@ -39,7 +39,17 @@ impl WebHandle {
         self.runner
             .start(
                 canvas,
-                eframe::WebOptions::default(),
+                eframe::WebOptions {
+                    // eframe listens to touch moves on the document, which the browser makes a
+                    // passive listener: a preventDefault there does nothing but log "Unable to
+                    // preventDefault inside passive event listener" on every move. A pointer move
+                    // has no default action to prevent (the page's `touch-action: none` keeps
+                    // touches from scrolling it), so none is asked for.
+                    should_prevent_default: Box::new(|event| {
+                        !matches!(event, egui::Event::PointerMoved(_))
+                    }),
+                    ..eframe::WebOptions::default()
+                },
                 Box::new(move |cc| {
                     *context.borrow_mut() = Some(cc.egui_ctx.clone());
                     Ok(Box::new(crate::create_app(cc, hash.as_deref())))

@@ -526,6 +526,12 @@ impl Snapshot for ChartState {
                 ChartItem::Gamut(k) => {
                     let gamut = GAMUTS[*k % GAMUTS.len()];
                     draw_triangle(&mut scene, gamut.primaries, GAMUT_ROLES[*k % 4], latest);
+                    // The legend, in the empty corner above the red end of the locus: a stroke
+                    // of the triangle's colour and its name.
+                    let row = 0.86 - 0.05 * (*k % GAMUTS.len()) as f64;
+                    let role = GAMUT_ROLES[*k % 4];
+                    scene.segment(chart_point([0.5, row]), chart_point([0.55, row]), role);
+                    scene.text(chart_point([0.57, row]), gamut.name, Anchor::Left, role);
                 }
                 ChartItem::Dominant(_) => {}
             }
