@@ -381,6 +381,76 @@ await check("at a device scale factor of 2 the canvas is drawn at full resolutio
   return `canvas ${size.backing} px for ${size.css} CSS px`;
 });
 
+await check("on a phone, touch drags and taps log no passive-listener message", async () => {
+  // The hall test saw "Unable to preventDefault inside passive event listener" 20+ times: eframe
+  // listens to touch moves on the document, which the browser makes passive.
+  const phone = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  const page = await phone.newPage();
+  const passive = [];
+  page.on("console", (message) => { if (/passive event listener/.test(message.text())) passive.push(message.text()); });
+  await page.goto(`${base}?nosw#line.bresenham?from=0,0&to=11,4`);
+  await page.waitForFunction(() => window.stepwise && window.stepwise.frame_count() > 0, null, { timeout: 30000 });
+  const cdp = await phone.newCDPSession(page);
+  for (let drag = 0; drag < 5; drag += 1) {
+    await cdp.send("Input.dispatchTouchEvent", { type: "touchStart", touchPoints: [{ x: 200, y: 250 }] });
+    for (let i = 1; i <= 10; i += 1) {
+      await cdp.send("Input.dispatchTouchEvent", { type: "touchMove", touchPoints: [{ x: 200 + 5 * i, y: 250 + 3 * i }] });
+    }
+    await cdp.send("Input.dispatchTouchEvent", { type: "touchEnd", touchPoints: [] });
+  }
+  await page.waitForTimeout(300);
+  await page.screenshot({ path: join(shots, "web-phone.png") });
+  await phone.close();
+  assert(passive.length === 0, `${passive.length} passive-listener messages: ${passive[0]}`);
+  return "50 touch moves, 0 messages";
+});
+
+/// The vertical shift (pixels, within ±`range`) that best lays picture `b` over picture `a`, over
+/// the columns `x0..x1`: how far a list moved between two screenshots.
+function verticalShift(a, b, [x0, x1], range) {
+  let best = { shift: 0, cost: Infinity };
+  for (let shift = -range; shift <= range; shift += 1) {
+    let cost = 0;
+    let count = 0;
+    for (let y = 80; y < a.height - 80; y += 5) {
+      const y2 = y + shift;
+      if (y2 < 0 || y2 >= b.height) continue;
+      for (let x = x0; x < x1; x += 7) {
+        const i = (a.width * y + x) << 2;
+        const j = (b.width * y2 + x) << 2;
+        cost += Math.abs(a.data[i] - b.data[j]) + Math.abs(a.data[i + 1] - b.data[j + 1]);
+        count += 1;
+      }
+    }
+    if (count > 0 && cost / count < best.cost) best = { shift, cost: cost / count };
+  }
+  return best.shift;
+}
+
+await check("choosing in the scrolled algorithm list keeps the list in place", async () => {
+  // The hall test saw the list jump by about 240 px after a click: a browser can deliver the
+  // pointer's move and the press in one frame, and egui dragged the list by the move.
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+  const page = await open(context, `${base}?nosw#line.bresenham?from=0,0&to=11,4`);
+  await page.mouse.move(100, 500);
+  for (let i = 0; i < 2; i += 1) {
+    await page.mouse.wheel(0, 120);
+    await page.waitForTimeout(150);
+  }
+  await page.waitForTimeout(800);
+  const clip = { x: 0, y: 0, width: 200, height: 800 };
+  const before = PNG.sync.read(await page.screenshot({ clip }));
+  const hash = await page.evaluate(() => location.hash);
+  await page.mouse.click(60, 600);
+  await page.waitForFunction((old) => location.hash !== old, hash, { timeout: 10000 });
+  await page.waitForTimeout(800);
+  const after = PNG.sync.read(await page.screenshot({ clip }));
+  await context.close();
+  const shift = verticalShift(before, after, [10, 190], 300);
+  assert(shift === 0, `the list moved by ${shift} px`);
+  return "moved 0 px";
+});
+
 await check("a corrupt hash leaves a working page", async () => {
   const broken = await open(context, `${base}?nosw#line.bresenham?from=banana&to=%zz`);
   assert(!(await broken.evaluate(() => window.stepwise.has_panicked())), "panicked");

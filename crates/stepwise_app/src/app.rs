@@ -624,7 +624,7 @@ impl StepwiseApp {
         let filter = self.filter.to_lowercase();
         let mut chapter = None;
         let mut choose = None;
-        egui::ScrollArea::vertical().show(ui, |ui| {
+        crate::panels::touch_scroll(egui::ScrollArea::vertical(), ui).show(ui, |ui| {
             for (index, view) in self.views.iter().enumerate() {
                 let meta = view.meta();
                 let text = format!("{} {}", meta.section, meta.title);
@@ -717,7 +717,7 @@ impl StepwiseApp {
             .max_width((room.x - 24.0).max(160.0))
             .max_height((room.y - 80.0).max(160.0))
             .show(ctx, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
+                crate::panels::touch_scroll(egui::ScrollArea::vertical(), ui).show(ui, |ui| {
                     for (id, rows) in [("shortcuts", SHORTCUTS), ("gestures", GESTURES)] {
                         egui::Grid::new(id).striped(true).show(ui, |ui| {
                             for (keys, action) in rows {

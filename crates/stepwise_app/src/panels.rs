@@ -140,7 +140,7 @@ impl Panels {
                     }
                     Panel::Table(table) => {
                         paint_background(ui, palette);
-                        egui::ScrollArea::both()
+                        touch_scroll(egui::ScrollArea::both(), ui)
                             .id_salt(("panel_table", index))
                             .show(ui, |ui| table_ui(ui, table));
                     }
@@ -168,7 +168,7 @@ pub fn table_ui(ui: &mut Ui, table: &Table) {
     }
     let highlight = ui.visuals().selection.bg_fill;
     // A wide table scrolls sideways on its own; the panel around it does not.
-    egui::ScrollArea::horizontal()
+    touch_scroll(egui::ScrollArea::horizontal(), ui)
         .id_salt(("table_scroll", &table.title))
         .show(ui, |ui| table_grid_ui(ui, table, highlight));
 }
@@ -223,4 +223,15 @@ fn plot_ui(ui: &mut Ui, index: usize, plot: &Plot, palette: Palette) {
                 plot_ui.line(line);
             }
         });
+}
+
+/// A scroll area that a touch drags but a mouse does not. egui drags scroll areas with the pointer
+/// by default, and a browser can deliver a mouse move and the press that follows in one frame:
+/// the move then counted as a drag, and clicking an entry of the scrolled algorithm list moved the
+/// list by the pointer's travel (the chosen entry left the view).
+pub fn touch_scroll(area: egui::ScrollArea, ui: &Ui) -> egui::ScrollArea {
+    area.scroll_source(egui::scroll_area::ScrollSource {
+        drag: ui.input(egui::InputState::any_touches),
+        ..egui::scroll_area::ScrollSource::ALL
+    })
 }

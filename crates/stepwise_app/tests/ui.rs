@@ -696,9 +696,25 @@ fn choosing_in_the_scrolled_list_keeps_it_in_place() {
         before.min.y > 60.0 && before.max.y < 700.0,
         "{label} on screen after scrolling: {before:?}"
     );
-    harness
-        .get_by_role_and_label(egui::accesskit::Role::Button, label)
-        .click();
+    // The pointer was elsewhere the frame before (a browser delivers the move and the press in
+    // one frame): egui's drag-to-scroll took the move as a drag of the list.
+    harness.hover_at(egui::pos2(100.0, before.min.y - 150.0));
+    harness.step();
+    let at = before.center();
+    harness.event(egui::Event::PointerMoved(at));
+    harness.event(egui::Event::PointerButton {
+        pos: at,
+        button: egui::PointerButton::Primary,
+        pressed: true,
+        modifiers: egui::Modifiers::NONE,
+    });
+    harness.step();
+    harness.event(egui::Event::PointerButton {
+        pos: at,
+        button: egui::PointerButton::Primary,
+        pressed: false,
+        modifiers: egui::Modifiers::NONE,
+    });
     for _ in 0..10 {
         harness.step();
     }

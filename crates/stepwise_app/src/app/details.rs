@@ -10,7 +10,7 @@ impl StepwiseApp {
     pub(super) fn details_ui(&mut self, ui: &mut Ui) {
         // Vertical only: listing lines wrap to the panel, and a sideways scroll would hide the
         // variable names (tables scroll on their own).
-        egui::ScrollArea::vertical().show(ui, |ui| {
+        crate::panels::touch_scroll(egui::ScrollArea::vertical(), ui).show(ui, |ui| {
             // In presenter mode the input folds away (one state per mode), so that the narration,
             // listing and tables fill the panel.
             let presenter = self.settings.presenter;

@@ -40,7 +40,8 @@ impl StepwiseApp {
             .min_height(80.0_f32.min(height * 0.2))
             .max_height(height * 0.7)
             .show(ctx, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.run_details_ui(ui));
+                crate::panels::touch_scroll(egui::ScrollArea::vertical(), ui)
+                    .show(ui, |ui| self.run_details_ui(ui));
             });
         egui::CentralPanel::default()
             .frame(egui::Frame::NONE)
@@ -128,7 +129,8 @@ impl StepwiseApp {
             .show(ctx, |ui| match drawer {
                 Drawer::Algorithms => self.algorithms_ui(ui),
                 Drawer::Input => {
-                    egui::ScrollArea::vertical().show(ui, |ui| self.input_ui(ui));
+                    crate::panels::touch_scroll(egui::ScrollArea::vertical(), ui)
+                        .show(ui, |ui| self.input_ui(ui));
                 }
             });
         if !open || self.selected != before {
