@@ -3,7 +3,7 @@
 use egui::{
     Align2, Color32, FontId, Pos2, Rect, Sense, Shape as EguiShape, Stroke, Ui, Vec2, pos2, vec2,
 };
-use stepwise_core::{Anchor, DVec2, Image, Orbit, Palette, Rgba, Role, Scene, Shape, WorldRect};
+use stepwise_core::{DVec2, Image, Orbit, Palette, Rgba, Role, Scene, Shape, WorldRect};
 
 use stepwise_core::edit::Handle;
 
@@ -377,6 +377,7 @@ impl Canvas {
                 None => draw.shape(shape),
             }
         }
+        draw.labels(scene);
         if !scene.title.is_empty() {
             painter.text(
                 rect.left_top() + vec2(8.0, 6.0),
@@ -597,15 +598,16 @@ impl Draw<'_> {
                     ));
                 }
             }
-            Shape::Point { at, label, role } => self.point(*at, label.as_deref(), *role),
+            Shape::Point { at, role, .. } => self.point(*at, *role),
             Shape::Arrow { from, to, role } => {
                 let origin = self.screen(*from);
                 self.painter
                     .arrow(origin, self.screen(*to) - origin, self.stroke(*role, 1.5));
             }
             Shape::Polygon { points, role } => self.polygon(points, *role),
-            // Images are drawn from their texture (see `canvas_ui`).
-            Shape::Image(_) => {}
+            // Images are drawn from their texture (see `canvas_ui`); texts with the points' names
+            // once the shapes are (see `Draw::labels`).
+            Shape::Image(_) | Shape::Text { .. } => {}
             Shape::Polyline {
                 points,
                 role,
@@ -623,25 +625,6 @@ impl Draw<'_> {
                 } else {
                     self.painter.add(EguiShape::line(points, stroke));
                 }
-            }
-            Shape::Text {
-                at,
-                text,
-                anchor,
-                role,
-            } => {
-                let align = match anchor {
-                    Anchor::Center => Align2::CENTER_CENTER,
-                    Anchor::Left => Align2::LEFT_CENTER,
-                    Anchor::Right => Align2::RIGHT_CENTER,
-                };
-                self.painter.text(
-                    self.screen(*at),
-                    align,
-                    text,
-                    self.font.clone(),
-                    color(self.palette.color(*role)),
-                );
             }
         }
     }
@@ -700,7 +683,8 @@ impl Draw<'_> {
         }
     }
 
-    fn point(&self, at: DVec2, label: Option<&str>, role: Role) {
+    /// A point's dot; its name is drawn with the other labels (see `Draw::labels`).
+    fn point(&self, at: DVec2, role: Role) {
         let zoom = self.canvas.zoom;
         let center = self.screen(at);
         let rgba = self.palette.color(role);
@@ -709,10 +693,48 @@ impl Draw<'_> {
             (zoom * 0.14).clamp(3.0, 7.0) * self.stroke_scale.sqrt(),
             color(rgba),
         );
-        if let Some(label) = label {
-            // To the right, clear of the cell column the point sits in.
-            let offset = (zoom * 0.5 + 4.0).max(9.0);
-            self.label(center + vec2(offset, 0.0), label, Align2::LEFT_CENTER, rgba);
+    }
+
+    /// The points' names and the scene's texts, placed so that none overlaps another or leaves
+    /// the panel (the exports place them the same way).
+    fn labels(&self, scene: &Scene) {
+        let to_screen = |world: DVec2| {
+            let at = self.screen(world);
+            DVec2::new(f64::from(at.x), f64::from(at.y))
+        };
+        let measure = |text: &str| {
+            let size = self
+                .painter
+                .layout_no_wrap(text.to_owned(), self.font.clone(), Color32::WHITE)
+                .size();
+            DVec2::new(f64::from(size.x), f64::from(size.y))
+        };
+        // To the right of a point, clear of the cell column it sits in.
+        let offset = f64::from((self.canvas.zoom * 0.5 + 4.0).max(9.0));
+        let rect = self.rect;
+        let space = stepwise_core::LabelSpace {
+            to_screen: &to_screen,
+            measure: &measure,
+            offset,
+            bounds: (
+                DVec2::new(f64::from(rect.left()), f64::from(rect.top())),
+                DVec2::new(f64::from(rect.right()), f64::from(rect.bottom())),
+            ),
+        };
+        for label in stepwise_core::place_labels(scene, &space) {
+            let at = pos2(label.at.x as f32, label.at.y as f32);
+            let rgba = self.palette.color(label.role);
+            if label.names_point {
+                self.label(at, &label.text, Align2::LEFT_CENTER, rgba);
+            } else {
+                self.painter.text(
+                    at,
+                    Align2::LEFT_CENTER,
+                    &label.text,
+                    self.font.clone(),
+                    color(rgba),
+                );
+            }
         }
     }
 

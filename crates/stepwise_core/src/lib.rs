@@ -57,8 +57,8 @@ pub use link::Link;
 pub use listing::Listing;
 pub use milestones::Milestones;
 pub use scene::{
-    Anchor, Image, Orbit, Palette, Panel, Pixels, Readout, Rgba, Role, SPACE_DIAMETER, Scene,
-    Shape, Shape3, Space, WorldRect, label_interval,
+    Anchor, Image, LabelSpace, Orbit, Palette, Panel, Pixels, PlacedLabel, Readout, Rgba, Role,
+    SPACE_DIAMETER, Scene, Shape, Shape3, Space, WorldRect, label_interval, place_labels,
 };
 pub use step::{Milestone, Plot, Series, StepEvent, StepInfo, Table, Var, VarValue};
 pub use stepper::Stepper;

@@ -190,6 +190,33 @@ impl Layout {
     pub(crate) fn point_label_at(&self, center: DVec2, dot_radius: f64) -> DVec2 {
         center + DVec2::new((self.scale * 0.5 + 4.0).max(dot_radius + 3.0), 0.0)
     }
+
+    /// The scene's labels placed in the picture (above the caption) so that none overlaps
+    /// another; `width` measures a text at the label size.
+    pub(crate) fn labels(
+        &self,
+        scene: &Scene,
+        width: &dyn Fn(&str) -> f64,
+    ) -> Vec<stepwise_core::PlacedLabel> {
+        let font_px = self.font_px;
+        let bottom = if self.caption_lines.is_empty() {
+            f64::from(self.height)
+        } else {
+            self.caption_top - self.caption_font_px()
+        };
+        let dot = dot_px(self.scale);
+        let to_screen = |world: DVec2| self.to_picture(world);
+        let measure = |text: &str| DVec2::new(width(text), font_px * 1.2);
+        stepwise_core::place_labels(
+            scene,
+            &stepwise_core::LabelSpace {
+                to_screen: &to_screen,
+                measure: &measure,
+                offset: self.point_label_at(DVec2::ZERO, dot).x,
+                bounds: (DVec2::ZERO, DVec2::new(f64::from(self.width), bottom)),
+            },
+        )
+    }
 }
 
 /// Greedy word wrap at `width` characters.

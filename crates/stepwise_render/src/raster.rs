@@ -81,6 +81,17 @@ fn render_panel(scene: &Scene, options: &RenderOptions) -> Result<Pixmap, Render
     for shape in &scene.shapes {
         canvas.shape(shape);
     }
+    // Labels last, placed so that none overlaps another.
+    let labels = layout.labels(scene, &|text| canvas.text.width(text, layout.font_px));
+    for label in &labels {
+        canvas.text(
+            &label.text,
+            label.at,
+            Anchor::Left,
+            layout.font_px,
+            label.role,
+        );
+    }
     if !scene.title.is_empty() {
         canvas.text(
             &scene.title,
@@ -194,7 +205,7 @@ impl Canvas<'_> {
                 radii,
                 role,
             } => self.ellipse(*center, *radii, *role),
-            Shape::Point { at, label, role } => self.point(*at, label.as_deref(), *role),
+            Shape::Point { at, role, .. } => self.point(*at, *role),
             Shape::Arrow { from, to, role } => self.arrow(*from, *to, *role),
             Shape::Polygon { points, role } => self.polygon(points, *role),
             Shape::Image(image) => self.image(image),
@@ -215,15 +226,8 @@ impl Canvas<'_> {
                 let width = stroke_px(self.layout.scale);
                 self.stroke_path(builder, self.palette.color(*role), width, *dashed);
             }
-            Shape::Text {
-                at,
-                text,
-                anchor,
-                role,
-            } => {
-                let at = self.layout.to_picture(*at);
-                self.text(text, at, *anchor, self.layout.font_px, *role);
-            }
+            // Drawn with the points' names once the shapes are (see `Layout::labels`).
+            Shape::Text { .. } => {}
         }
     }
 
@@ -315,7 +319,8 @@ impl Canvas<'_> {
         self.stroke_path(builder, self.palette.color(role), width, false);
     }
 
-    fn point(&mut self, at: DVec2, label: Option<&str>, role: Role) {
+    /// A point's dot; its name is drawn with the other labels (see `Layout::labels`).
+    fn point(&mut self, at: DVec2, role: Role) {
         let center = self.layout.to_picture(at);
         let radius = dot_px(self.layout.scale);
         if let Some(dot) = PathBuilder::from_circle(center.x as f32, center.y as f32, radius as f32)
@@ -326,16 +331,6 @@ impl Canvas<'_> {
                 FillRule::Winding,
                 Transform::identity(),
                 None,
-            );
-        }
-        if let Some(label) = label {
-            let offset = self.layout.point_label_at(center, radius) - center;
-            self.text(
-                label,
-                center + offset,
-                Anchor::Left,
-                self.layout.font_px,
-                role,
             );
         }
     }

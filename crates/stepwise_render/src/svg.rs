@@ -78,6 +78,11 @@ fn render_panel(
     for shape in &scene.shapes {
         writer.shape(shape);
     }
+    // Labels last, placed so that none overlaps another. Monospace: 0.6 em per character.
+    let font_px = layout.font_px;
+    for label in layout.labels(scene, &|text| text.chars().count() as f64 * font_px * 0.6) {
+        writer.label(&label);
+    }
     if !scene.title.is_empty() {
         writer.text(
             &scene.title,
@@ -162,7 +167,7 @@ impl SvgWriter<'_> {
                     stroke_px(self.layout.scale)
                 );
             }
-            Shape::Point { at, label, role } => self.point(*at, label.as_deref(), *role),
+            Shape::Point { at, role, .. } => self.point(*at, *role),
             Shape::Arrow { from, to, role } => {
                 self.line(
                     *from,
@@ -203,15 +208,8 @@ impl SvgWriter<'_> {
                     stroke_px(self.layout.scale)
                 );
             }
-            Shape::Text {
-                at,
-                text,
-                anchor,
-                role,
-            } => {
-                let at = self.layout.to_picture(*at);
-                self.text(text, at, *anchor, self.layout.font_px, *role);
-            }
+            // Drawn with the points' names once the shapes are (see `Layout::labels`).
+            Shape::Text { .. } => {}
             Shape::Image(image) => self.image(image),
             Shape::Polyline {
                 points,
@@ -280,7 +278,8 @@ impl SvgWriter<'_> {
         );
     }
 
-    fn point(&mut self, at: DVec2, label: Option<&str>, role: Role) {
+    /// A point's dot; its name is drawn with the other labels (see `Layout::labels`).
+    fn point(&mut self, at: DVec2, role: Role) {
         let c = self.layout.to_picture(at);
         let radius = dot_px(self.layout.scale);
         let _ = writeln!(
@@ -290,21 +289,28 @@ impl SvgWriter<'_> {
             c.y,
             css(self.palette.color(role))
         );
-        if let Some(label) = label {
-            let at = self.layout.point_label_at(c, radius);
-            // Monospace: the advance is 0.6 em per character.
-            let width = label.chars().count() as f64 * self.layout.font_px * 0.6;
-            let height = self.layout.font_px * 1.2;
+    }
+
+    /// A placed label; a point's name on a backing, so that it reads over lines.
+    fn label(&mut self, label: &stepwise_core::PlacedLabel) {
+        if label.names_point {
             let _ = writeln!(
                 self.out,
-                r#"<rect x="{:.2}" y="{:.2}" width="{:.2}" height="{height:.2}" fill="{}" fill-opacity="0.78"/>"#,
-                at.x - 2.0,
-                at.y - height / 2.0,
-                width + 4.0,
+                r#"<rect x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" fill="{}" fill-opacity="0.78"/>"#,
+                label.at.x - 2.0,
+                label.at.y - label.size.y / 2.0,
+                label.size.x + 4.0,
+                label.size.y,
                 css(self.palette.background)
             );
-            self.text(label, at, Anchor::Left, self.layout.font_px, role);
         }
+        self.text(
+            &label.text,
+            label.at,
+            Anchor::Left,
+            self.layout.font_px,
+            label.role,
+        );
     }
 
     fn grid(&mut self, min: [i64; 2], max: [i64; 2]) {

@@ -679,9 +679,11 @@ pub fn label_interval(cell_px: f64, min_gap_px: f64) -> i64 {
 pub type Rgba = [u8; 4];
 
 mod image;
+mod labels;
 mod palette;
 
 pub use image::{Image, Pixels};
+pub use labels::{LabelSpace, PlacedLabel, place_labels};
 pub use palette::Palette;
 
 #[cfg(test)]
