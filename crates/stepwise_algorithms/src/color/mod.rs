@@ -454,15 +454,20 @@ pub(crate) fn swatches(entries: &[(String, [u8; 3])]) -> Panel {
     .titled("colours");
     for (index, (name, rgb)) in entries.iter().enumerate() {
         let left = index as f64 * (SIDE + GAP);
+        let corners = [
+            DVec2::new(left, 0.0),
+            DVec2::new(left + SIDE, 0.0),
+            DVec2::new(left + SIDE, SIDE),
+            DVec2::new(left, SIDE),
+        ];
         panel.push(Shape::Polygon {
-            points: vec![
-                DVec2::new(left, 0.0),
-                DVec2::new(left + SIDE, 0.0),
-                DVec2::new(left + SIDE, SIDE),
-                DVec2::new(left, SIDE),
-            ],
+            points: corners.to_vec(),
             role: Role::Rgb(*rgb),
         });
+        // A thin frame, so that a white (or a black) swatch shows on either theme.
+        for (k, corner) in corners.iter().enumerate() {
+            panel.segment(*corner, corners[(k + 1) % 4], Role::Guide);
+        }
         panel.text(
             DVec2::new(left + SIDE / 2.0, -1.2),
             name.clone(),
