@@ -100,8 +100,14 @@ pub fn place_labels(scene: &Scene, space: &LabelSpace<'_>) -> Vec<PlacedLabel> {
             DVec2::new(center.x - width / 2.0, center.y + beside + height / 2.0),
             DVec2::new(center.x + diagonal, center.y - diagonal - height / 2.0),
             DVec2::new(center.x + diagonal, center.y + diagonal + height / 2.0),
-            DVec2::new(center.x - diagonal - width, center.y - diagonal - height / 2.0),
-            DVec2::new(center.x - diagonal - width, center.y + diagonal + height / 2.0),
+            DVec2::new(
+                center.x - diagonal - width,
+                center.y - diagonal - height / 2.0,
+            ),
+            DVec2::new(
+                center.x - diagonal - width,
+                center.y + diagonal + height / 2.0,
+            ),
         ];
         for row in 1..=4 {
             let down = f64::from(row) * (height + GAP);
