@@ -511,6 +511,30 @@ impl StepwiseApp {
         )
     }
 
+    /// The theme button's label: the theme it switches to.
+    fn theme_label(&self) -> &'static str {
+        if self.settings.dark {
+            "Light theme"
+        } else {
+            "Dark theme"
+        }
+    }
+
+    /// The presenter button's label: whether presenter mode is on.
+    fn presenter_label(&self) -> &'static str {
+        if self.settings.presenter {
+            "Presenter: on"
+        } else {
+            "Presenter: off"
+        }
+    }
+
+    /// Copies the share link of this state and says so in a passing notice.
+    fn copy_link(&mut self, ui: &Ui) {
+        ui.ctx().copy_text(crate::platform::share_url(&self.hash()));
+        self.passing_notice("Link copied.", ui.input(|i| i.time));
+    }
+
     fn top_bar_ui(&mut self, ui: &mut Ui) {
         let meta = self.view().meta();
         ui.horizontal(|ui| {
@@ -523,13 +547,8 @@ impl StepwiseApp {
                 {
                     self.show_help = !self.show_help;
                 }
-                let presenter = if self.settings.presenter {
-                    "Presenter: on"
-                } else {
-                    "Presenter: off"
-                };
                 if ui
-                    .button(presenter)
+                    .button(self.presenter_label())
                     .on_hover_text("Larger, high-contrast display (F)")
                     .clicked()
                 {
@@ -549,12 +568,7 @@ impl StepwiseApp {
                         self.settings.input_locked = !self.settings.input_locked;
                     }
                 }
-                let theme = if self.settings.dark {
-                    "Light theme"
-                } else {
-                    "Dark theme"
-                };
-                if ui.button(theme).clicked() {
+                if ui.button(self.theme_label()).clicked() {
                     self.settings.dark = !self.settings.dark;
                 }
                 if ui
@@ -569,8 +583,7 @@ impl StepwiseApp {
                     .on_hover_text("A link to this algorithm, input and step")
                     .clicked()
                 {
-                    ui.ctx().copy_text(crate::platform::share_url(&self.hash()));
-                    self.passing_notice("Link copied.", ui.input(|i| i.time));
+                    self.copy_link(ui);
                 }
                 let details = ui.toggle_value(&mut self.settings.show_details, "Listing");
                 let algorithms = ui.toggle_value(&mut self.settings.show_algorithms, "Algorithms");

@@ -130,7 +130,7 @@ impl Canvas {
     }
 
     /// The zooms the wheel and pinch may reach, relative to the fitted view.
-    pub fn zoom_bounds(&self) -> (f32, f32) {
+    fn zoom_bounds(&self) -> (f32, f32) {
         let least = (self.fitted_zoom / ZOOM_OUT_FROM_FIT).max(*FIT_RANGE.start());
         let most = (self.fitted_zoom * ZOOM_IN_FROM_FIT).max(ZOOM_IN_POINTS);
         (least.min(self.fitted_zoom), most)

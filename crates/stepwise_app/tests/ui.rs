@@ -6,8 +6,12 @@ use egui_kittest::kittest::Queryable as _;
 use stepwise_app::{Settings, StepwiseApp};
 
 fn harness(hash: Option<&str>) -> Harness<'static, StepwiseApp> {
+    harness_at([1280.0, 800.0], hash)
+}
+
+fn harness_at(size: [f32; 2], hash: Option<&str>) -> Harness<'static, StepwiseApp> {
     let app = StepwiseApp::new(Settings::default(), hash);
-    let mut harness = Harness::builder().with_size([1280.0, 800.0]).build_state(
+    let mut harness = Harness::builder().with_size(size).build_state(
         |ctx, app: &mut StepwiseApp| {
             app.ui(ctx);
         },
@@ -518,15 +522,7 @@ fn a_locked_canvas_in_presenter_mode_edits_nothing_but_keys_still_step() {
 /// fuzz found it on the HSV hexcone at 390 x 768, seed 20261216). Tab still moves the focus.
 #[test]
 fn arrow_keys_never_move_the_focus() {
-    let app = StepwiseApp::new(Settings::default(), Some("#color.hexcone_colors"));
-    let mut harness = Harness::builder().with_size([390.0, 768.0]).build_state(
-        |ctx, app: &mut StepwiseApp| {
-            app.ui(ctx);
-        },
-        app,
-    );
-    stepwise_app::install_fonts(&harness.ctx);
-    harness.run();
+    let mut harness = harness_at([390.0, 768.0], Some("#color.hexcone_colors"));
     let mut focused_some = 0;
     for _ in 0..40 {
         harness.key_press(Key::Tab);

@@ -82,29 +82,18 @@ impl StepwiseApp {
     /// What the wide top bar's buttons do, as a menu.
     fn more_menu_ui(&mut self, ui: &mut Ui) {
         if ui.button("Copy link").clicked() {
-            ui.ctx().copy_text(crate::platform::share_url(&self.hash()));
-            self.passing_notice("Link copied.", ui.input(|i| i.time));
+            self.copy_link(ui);
             ui.close();
         }
         if ui.button("Export").clicked() {
             self.export.open = true;
             ui.close();
         }
-        let theme = if self.settings.dark {
-            "Light theme"
-        } else {
-            "Dark theme"
-        };
-        if ui.button(theme).clicked() {
+        if ui.button(self.theme_label()).clicked() {
             self.settings.dark = !self.settings.dark;
             ui.close();
         }
-        let presenter = if self.settings.presenter {
-            "Presenter: on"
-        } else {
-            "Presenter: off"
-        };
-        if ui.button(presenter).clicked() {
+        if ui.button(self.presenter_label()).clicked() {
             self.toggle_presenter();
             ui.close();
         }
