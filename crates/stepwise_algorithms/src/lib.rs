@@ -21,7 +21,12 @@ pub mod clip;
 pub mod color;
 pub mod hidden;
 pub mod polygon;
+pub mod projection;
 pub mod raster;
+#[cfg(test)]
+pub(crate) mod testing;
+pub mod trace;
+pub mod transform;
 
 use stepwise_core::{Algorithm, Registered};
 
@@ -33,6 +38,16 @@ pub mod chapters {
     pub const COLOUR: Chapter = Chapter {
         number: 2,
         title: "Light and colour",
+    };
+    /// Chapter 3.
+    pub const TRANSFORMATIONS: Chapter = Chapter {
+        number: 3,
+        title: "Geometric transformations",
+    };
+    /// Chapter 4.
+    pub const PROJECTIONS: Chapter = Chapter {
+        number: 4,
+        title: "Projections",
     };
     /// Chapter 5.
     pub const CLIPPING: Chapter = Chapter {
@@ -69,6 +84,13 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<color::rgb_to_yiq::RgbToYiq>::boxed(),
         Registered::<color::xyz_to_lab::XyzToLab>::boxed(),
         Registered::<color::xyz_to_luv::XyzToLuv>::boxed(),
+        Registered::<transform::compose_2d::Compose2d>::boxed(),
+        Registered::<transform::window_viewport::WindowViewport>::boxed(),
+        Registered::<transform::compose_3d::Compose3d>::boxed(),
+        Registered::<transform::flight::Flight>::boxed(),
+        Registered::<transform::quaternion::QuaternionRotate>::boxed(),
+        Registered::<projection::general::General>::boxed(),
+        Registered::<projection::view::View>::boxed(),
         Registered::<clip::cohen_sutherland::CohenSutherland>::boxed(),
         Registered::<clip::cyrus_beck::CyrusBeck>::boxed(),
         Registered::<clip::liang_barsky::LiangBarsky>::boxed(),

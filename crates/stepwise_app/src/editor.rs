@@ -7,8 +7,8 @@
 use egui::{Color32, RichText, Ui};
 use stepwise_core::AnyInput;
 use stepwise_core::edit::{
-    ChoiceOption, Editor, Field, MAX_VERTEX_HANDLES, Number, Place, Polygons, parse_polygons,
-    polygons_text, vertex_name,
+    ChoiceOption, Editor, Field, Lines, MAX_VERTEX_HANDLES, Number, Place, Polygons,
+    parse_polygons, polygons_text, vertex_name,
 };
 
 /// Draws an input's fields into `ui`; `changed` tells whether the user changed any.
@@ -212,6 +212,48 @@ impl Editor for EguiEditor<'_> {
         self.label_shown = *present;
         *present
     }
+
+    fn lines(&mut self, field: &Field, value: &mut dyn Lines) {
+        let hint = format!("one per line: {}", value.syntax());
+        let current = value.lines().join("\n");
+        let reads = self.text_box(field, &hint, current, |text| {
+            // A value pasted from a link has its lines joined by `|`.
+            let lines: Vec<&str> = text.split(['\n', '|']).collect();
+            value.set_lines(&lines)?;
+            Ok(value.lines().join("\n"))
+        });
+        // Order matters in every such list (a product of matrices, a chain of rotations): one click
+        // swaps two neighbours, so the class sees what the order changes.
+        let mut lines = value.lines();
+        if lines.len() < 2 {
+            return;
+        }
+        let mut swap = None;
+        self.ui.horizontal_wrapped(|ui| {
+            // Swapping acts on the list last read, so it waits while typed text does not read.
+            if !reads {
+                ui.disable();
+            }
+            ui.label("swap");
+            for k in 1..lines.len() {
+                if ui
+                    .small_button(format!("{k}-{}", k + 1))
+                    .on_hover_text(format!("swap lines {k} and {}", k + 1))
+                    .clicked()
+                {
+                    swap = Some(k);
+                }
+            }
+        });
+        if let Some(k) = swap {
+            lines.swap(k - 1, k);
+            let lines: Vec<&str> = lines.iter().map(String::as_str).collect();
+            // Lines the list wrote itself always read back.
+            if value.set_lines(&lines).is_ok() {
+                self.changed = true;
+            }
+        }
+    }
 }
 
 impl EguiEditor<'_> {
@@ -249,53 +291,67 @@ impl EguiEditor<'_> {
         self.changed |= changed;
     }
 
-    /// Polygons as text, one per line. The text is kept while it does not parse, with the reason
-    /// shown, so typing never loses work.
+    /// Polygons as text, one per line.
     fn polygon_text(&mut self, field: &Field, polygons: &mut Polygons) {
+        let coordinates = if polygons.dim == 3 { "x,y,z" } else { "x,y" };
+        let hint = format!("one polygon per line: {coordinates}; {coordinates}; ...");
+        let current = polygons_text(polygons, "\n");
+        self.text_box(field, &hint, current, |text| {
+            let parsed = parse_polygons(text, polygons.dim)?;
+            if parsed.polygons.is_empty() {
+                return Err("no polygon".to_owned());
+            }
+            *polygons = parsed;
+            Ok(polygons_text(polygons, "\n"))
+        });
+    }
+
+    /// A text box for a field whose value is written as `current`, with `hint` above it. A changed
+    /// text goes to `apply`, which stores it and returns the value written anew, or says why it
+    /// cannot be read. The typed text is kept while it does not read, with the reason shown, so
+    /// typing never loses work; returns whether the text shown reads (no reason shown).
+    fn text_box(
+        &mut self,
+        field: &Field,
+        hint: &str,
+        current: String,
+        apply: impl FnOnce(&str) -> Result<String, String>,
+    ) -> bool {
         let label_shown = std::mem::take(&mut self.label_shown);
         let ui = &mut *self.ui;
-        let coordinates = if polygons.dim == 3 { "x,y,z" } else { "x,y" };
         if !label_shown {
             ui.label(field.label);
         }
-        ui.label(
-            RichText::new(format!(
-                "one polygon per line: {coordinates}; {coordinates}; ..."
-            ))
-            .small(),
-        );
+        ui.label(RichText::new(hint).small());
         let id = ui.id().with((self.id_salt, field.key));
-        let current = polygons_text(polygons, "\n");
-        let mut text = ui.data_mut(|d| {
-            d.get_temp::<(String, String)>(id)
-                .filter(|(shown_for, _)| *shown_for == current)
-                .map_or_else(|| current.clone(), |(_, text)| text)
-        });
+        let (mut text, mut error) = ui
+            .data_mut(|d| d.get_temp::<(String, String, Option<String>)>(id))
+            .filter(|(shown_for, _, _)| *shown_for == current)
+            .map_or_else(|| (current.clone(), None), |(_, text, error)| (text, error));
         let response = ui.add(
             egui::TextEdit::multiline(&mut text)
                 .code_editor()
                 .desired_rows(4)
                 .desired_width(f32::INFINITY),
         );
-        let mut changed = false;
-        match parse_polygons(&text, polygons.dim) {
-            Ok(parsed) if response.changed() && !parsed.polygons.is_empty() => {
-                *polygons = parsed;
-                changed = true;
-            }
-            Ok(_) => {}
-            Err(message) => {
-                ui.colored_label(ui.visuals().warn_fg_color, message);
+        let mut shown_for = current;
+        if response.changed() {
+            match apply(&text) {
+                Ok(written) => {
+                    self.changed |= written != shown_for;
+                    shown_for = written;
+                    error = None;
+                }
+                Err(message) => error = Some(message),
             }
         }
-        // Remember the text against the polygons it was typed for.
-        let shown_for = if changed {
-            polygons_text(polygons, "\n")
-        } else {
-            current
-        };
-        ui.data_mut(|d| d.insert_temp(id, (shown_for, text)));
-        self.changed |= changed;
+        if let Some(message) = &error {
+            ui.colored_label(ui.visuals().warn_fg_color, message);
+        }
+        let reads = error.is_none();
+        // Remember the text against the value it was typed for.
+        ui.data_mut(|d| d.insert_temp(id, (shown_for, text, error)));
+        reads
     }
 }
 

@@ -722,3 +722,23 @@ fn choosing_in_the_scrolled_list_keeps_it_in_place() {
         "the entry moved from {before:?} to {after:?}"
     );
 }
+
+#[test]
+fn swapping_two_operations_changes_the_order_in_the_input_and_the_link() {
+    let mut harness = harness(Some(
+        "#transform.compose_2d?shape=0,0;1,0;1,1&ops=translate,3,0|rotate,90",
+    ));
+    assert_eq!(harness.state().selected_id(), "transform.compose_2d");
+    let before = harness.state().hash();
+    assert!(before.contains("ops=translate,3,0|rotate,90"), "{before}");
+    harness
+        .get_by_role_and_label(egui::accesskit::Role::Button, "1-2")
+        .click();
+    harness.run();
+    let after = harness.state().hash();
+    assert!(after.contains("ops=rotate,90|translate,3,0"), "{after}");
+    // The run restarted on the new order and steps to its end.
+    harness.key_press(Key::End);
+    harness.run();
+    assert!(shows_counter(&harness, harness.state().total_steps()));
+}

@@ -10,6 +10,10 @@ pub const MAX_SIDE: u32 = 8192;
 /// The smallest longer side, in pixels, of the drawing of a scene without a pixel grid.
 pub const MIN_CONTINUOUS_SIDE: f64 = 560.0;
 
+/// The longest side, in pixels, a picture of continuous geometry is drawn at: a viewport in
+/// device coordinates (hundreds of units) is scaled down to it rather than refused.
+pub const MAX_CONTINUOUS_SIDE: f64 = 1200.0;
+
 /// How to draw a scene.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RenderOptions {
@@ -58,7 +62,8 @@ impl Layout {
     /// Lays out `scene` with `options`, refusing pictures over [`MAX_SIDE`].
     ///
     /// A scene without a pixel grid (clipping, shapes in space) is continuous geometry whose units
-    /// need not be pixels: it is scaled up, if need be, to [`MIN_CONTINUOUS_SIDE`] pixels across.
+    /// need not be pixels: it is scaled up, if need be, to [`MIN_CONTINUOUS_SIDE`] pixels across,
+    /// or down to [`MAX_CONTINUOUS_SIDE`].
     pub fn new(scene: &Scene, options: &RenderOptions) -> Result<Self, RenderError> {
         let mut scale = options.scale.clamp(1.0, 256.0);
         let gridless = !scene
@@ -68,6 +73,9 @@ impl Layout {
         let longest = scene.view.size().max_element();
         if gridless && longest > 0.0 && longest * scale < MIN_CONTINUOUS_SIDE {
             scale = (MIN_CONTINUOUS_SIDE / longest).min(256.0);
+        }
+        if gridless && longest * scale > MAX_CONTINUOUS_SIDE {
+            scale = MAX_CONTINUOUS_SIDE / longest;
         }
         let font_px = (scale * 0.5).clamp(11.0, 18.0);
         let margin_left = font_px * 4.0;

@@ -22,9 +22,9 @@ use stepwise_core::{
     AlgorithmSpec, DVec2, InputError, Listing, Meta, Milestone, Role, Scene, StepInfo, Table,
 };
 
-use super::trace::{Recorder, Snapshot, TraceStepper};
 use super::{CHROMATICITY, chart_field, num, triple};
 use super::{chart_frame, chart_point, check_xy, draw_locus, draw_triangle, maybe};
+use crate::trace::{Recorder, Snapshot, TraceStepper};
 
 /// The registry entry.
 pub struct Calibration;

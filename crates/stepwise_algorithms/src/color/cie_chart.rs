@@ -43,8 +43,8 @@ use super::chromaticity::{
 use super::data::{
     PLANCKIAN_TEMPERATURES, WhitePoint, planckian_locus, standard_white, white_points,
 };
-use super::trace::{Recorder, Snapshot, TraceStepper};
 use super::{CHROMATICITY, chart_field, chart_frame, chart_point, check_xy, draw_triangle, num};
+use crate::trace::{Recorder, Snapshot, TraceStepper};
 
 /// The registry entry.
 pub struct CieChart;

@@ -19,9 +19,9 @@ use stepwise_core::{
     StepInfo, VarValue,
 };
 
-use super::trace::{Recorder, Snapshot, TraceStepper};
 use super::triple;
 use super::{UNIT, check_finite, check_unit, hex_slice, hexcone, hexcone_point, maybe, num};
+use crate::trace::{Recorder, Snapshot, TraceStepper};
 
 /// The registry entry.
 pub struct HsvToRgb;

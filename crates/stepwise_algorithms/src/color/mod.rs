@@ -30,7 +30,6 @@ pub mod rgb_to_cmy;
 pub mod rgb_to_hsv;
 pub mod rgb_to_yiq;
 pub mod spectrum;
-pub mod trace;
 pub mod xyz_space;
 pub mod xyz_to_lab;
 pub mod xyz_to_luv;

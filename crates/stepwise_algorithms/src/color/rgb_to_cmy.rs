@@ -11,8 +11,8 @@ use serde_json::{Value, json};
 use stepwise_core::StepInfo;
 use stepwise_core::{AlgorithmSpec, DVec3, InputError, Listing, Meta, Milestone, Role, Scene};
 
-use super::trace::{Recorder, Snapshot, TraceStepper};
 use super::{RGB_CORNERS, RgbInput, maybe, num, presets, rgb_cube, triple};
+use crate::trace::{Recorder, Snapshot, TraceStepper};
 
 /// The registry entry.
 pub struct RgbToCmy;

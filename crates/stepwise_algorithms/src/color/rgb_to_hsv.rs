@@ -13,8 +13,8 @@
 use serde_json::{Value, json};
 use stepwise_core::{AlgorithmSpec, InputError, Listing, Meta, Milestone, Role, Scene, StepInfo};
 
-use super::trace::{Recorder, Snapshot, TraceStepper};
 use super::{RgbInput, hex_slice, hexcone, hexcone_point, maybe, num, presets, triple};
+use crate::trace::{Recorder, Snapshot, TraceStepper};
 
 /// The registry entry.
 pub struct RgbToHsv;

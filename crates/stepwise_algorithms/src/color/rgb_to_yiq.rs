@@ -14,8 +14,8 @@ use stepwise_core::{
     AlgorithmSpec, DVec3, InputError, Listing, Meta, Milestone, Role, Scene, StepInfo,
 };
 
-use super::trace::{Recorder, Snapshot, TraceStepper};
 use super::{RgbInput, maybe, num, presets, triple};
+use crate::trace::{Recorder, Snapshot, TraceStepper};
 
 /// The registry entry.
 pub struct RgbToYiq;

@@ -45,8 +45,8 @@ use super::data::{
     self, CMF_FIRST_NM, CMF_LAST_NM, K_M, K_M_SCOTOPIC, PLANCKIAN_TEMPERATURES, planck,
     planckian_locus,
 };
-use super::trace::{Recorder, Snapshot, TraceStepper};
 use super::{ChartPlacement, check_finite, compact, compact_triple, maybe, num};
+use crate::trace::{Recorder, Snapshot, TraceStepper};
 
 /// The registry entry.
 pub struct Spectrum;

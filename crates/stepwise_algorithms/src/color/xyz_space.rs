@@ -30,8 +30,8 @@ use stepwise_core::{
 
 use super::chromaticity::{CHART_FIRST_NM, CHART_LAST_NM, purple_line};
 use super::data;
-use super::trace::{Recorder, Snapshot, TraceStepper};
 use super::{CHROMATICITY, check_xy, compact, compact_triple, num, triple};
+use crate::trace::{Recorder, Snapshot, TraceStepper};
 
 /// The registry entry.
 pub struct XyzSpace;

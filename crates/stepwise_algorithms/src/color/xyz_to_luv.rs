@@ -15,8 +15,8 @@
 use serde_json::{Value, json};
 use stepwise_core::{AlgorithmSpec, InputError, Listing, Meta, Milestone, Scene, StepInfo};
 
-use super::trace::{Recorder, Snapshot, TraceStepper};
 use super::{CIE_EPSILON, Formula, XyzInput, lightness, maybe, num, triple};
+use crate::trace::{Recorder, Snapshot, TraceStepper};
 
 /// The registry entry.
 pub struct XyzToLuv;

@@ -4,7 +4,7 @@
 //! and [`Random`] fills every field with a random value, sometimes outside its range (the fuzz
 //! targets feed the results to both decoders, the app's links and the CLI's JSON).
 
-use super::{ChoiceOption, Editor, Field, Number, Polygons};
+use super::{ChoiceOption, Editor, Field, Lines, Number, Polygons};
 
 /// Sets every number to an end of its range: all to the maximum or all to the minimum, or
 /// alternating from field to field (so that a line's two end points lie at opposite corners).
@@ -98,6 +98,9 @@ impl Editor for Extreme {
     fn optional(&mut self, _field: &Field, present: &mut bool) -> bool {
         *present
     }
+
+    /// Records have no range to push to; they stay as they are.
+    fn lines(&mut self, _field: &Field, _value: &mut dyn Lines) {}
 }
 
 /// Moves every number of an input a fraction of the way toward the numbers of another input of
@@ -119,6 +122,7 @@ enum Target {
     Flag(bool),
     Polygons(Polygons),
     Present(bool),
+    Lines(Vec<String>),
 }
 
 impl Blend {
@@ -237,6 +241,16 @@ impl Editor for Blend {
         }
         *present
     }
+
+    fn lines(&mut self, _field: &Field, value: &mut dyn Lines) {
+        if self.recording() {
+            self.targets.push(Target::Lines(value.lines()));
+        } else if let Some(Target::Lines(target)) = self.take() {
+            let lines: Vec<&str> = target.iter().map(String::as_str).collect();
+            // The target's lines were written by the same type, so they read back.
+            let _ = value.set_lines(&lines);
+        }
+    }
 }
 
 /// Maps the polygons' bounding box onto `[min, max]` on every axis they use.
@@ -351,6 +365,34 @@ impl Editor for Random<'_> {
     fn optional(&mut self, _field: &Field, present: &mut bool) -> bool {
         *present = (self.next)().is_multiple_of(2);
         *present
+    }
+
+    /// Up to five lines, each a keyword of the current lines (or garbage) followed by up to four
+    /// random numbers: some read as records, most are refused, as typed text would be.
+    fn lines(&mut self, _field: &Field, value: &mut dyn Lines) {
+        let current = value.lines();
+        let words: Vec<&str> = current
+            .iter()
+            .filter_map(|line| line.split_whitespace().next())
+            .chain(["about", "axis", "%", ""])
+            .collect();
+        let number = Number::range(-1000.0, 1000.0);
+        let count = (self.next)() as usize % 6;
+        let lines: Vec<String> = (0..count)
+            .map(|_| {
+                let word = words[(self.next)() as usize % words.len()];
+                let numbers = (self.next)() as usize % 5;
+                let mut line = word.to_owned();
+                for _ in 0..numbers {
+                    line.push(' ');
+                    line.push_str(&self.value(&number).to_string());
+                }
+                line
+            })
+            .collect();
+        let lines: Vec<&str> = lines.iter().map(String::as_str).collect();
+        // A refused line leaves the records as they were, which is what a fuzz target wants too.
+        let _ = value.set_lines(&lines);
     }
 }
 

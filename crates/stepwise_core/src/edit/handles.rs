@@ -2,7 +2,7 @@
 
 use glam::DVec2;
 
-use super::{Along, ChoiceOption, Edit, Editor, Field, Number, Place, Polygons};
+use super::{Along, ChoiceOption, Edit, Editor, Field, Lines, Number, Place, Polygons};
 
 /// A drag handle on the canvas.
 #[derive(Debug, Clone, PartialEq)]
@@ -165,6 +165,7 @@ macro_rules! handle_editor {
             fn optional(&mut self, _: &Field, present: &mut bool) -> bool {
                 *present
             }
+            fn lines(&mut self, _: &Field, _: &mut dyn Lines) {}
         }
     };
 }
@@ -272,4 +273,5 @@ impl Editor for Click {
         }
         *present
     }
+    fn lines(&mut self, _: &Field, _: &mut dyn Lines) {}
 }

@@ -1,7 +1,7 @@
 //! The share-link editors: an input's fields written as `key=value` parameters and read back.
 
 use super::text::{parse_polygons, parse_reals, polygons_text, reals_text, shorten};
-use super::{ChoiceOption, Edit, Editor, Field, Missing, Number, Polygons};
+use super::{ChoiceOption, Edit, Editor, Field, Lines, Missing, Number, Polygons};
 
 /// Writes an input's share-link parameters, in the order of its fields.
 #[derive(Debug, Default)]
@@ -53,6 +53,17 @@ impl Editor for LinkWriter {
 
     fn optional(&mut self, _: &Field, present: &mut bool) -> bool {
         *present
+    }
+
+    /// Lines joined by `|`, their words by `,`: a link holds no spaces, which would end it where
+    /// it is pasted.
+    fn lines(&mut self, field: &Field, value: &mut dyn Lines) {
+        let lines: Vec<String> = value
+            .lines()
+            .iter()
+            .map(|line| line.split_whitespace().collect::<Vec<_>>().join(","))
+            .collect();
+        self.push(field, lines.join("|"));
     }
 }
 
@@ -227,5 +238,16 @@ impl Editor for LinkReader<'_> {
             self.used.push(field.key);
         }
         *present
+    }
+
+    fn lines(&mut self, field: &Field, value: &mut dyn Lines) {
+        let Some(text) = self.value(field) else {
+            return;
+        };
+        let text = text.replace(',', " ");
+        let lines: Vec<&str> = text.split(['|', '\n']).collect();
+        if let Err(message) = value.set_lines(&lines) {
+            self.error = Some(format!("`{}`: {message}", field.key));
+        }
     }
 }

@@ -370,6 +370,22 @@ impl Polygons {
     }
 }
 
+/// A list of records written one per line (the operations of a composite transform, a list of
+/// rotations): every editor treats it as text, so that one field kind serves every such list.
+/// Links join the lines with `|`, the app shows a text box, `stepwise describe` prints the syntax.
+pub trait Lines {
+    /// How a line is written, for the editor's hint and the schema (`translate tx ty | ...`).
+    fn syntax(&self) -> &'static str;
+    /// The records, one line each.
+    fn lines(&self) -> Vec<String>;
+    /// Replaces the records with those `lines` describe (blank lines skipped); the message names
+    /// the first line that cannot be read, and the records are unchanged then.
+    ///
+    /// # Errors
+    /// A line that is not a record of this kind.
+    fn set_lines(&mut self, lines: &[&str]) -> Result<(), String>;
+}
+
 /// Something that visits an input's fields: reads them, writes them, draws them or describes
 /// them. Each method may change the value it is given.
 pub trait Editor {
@@ -394,6 +410,8 @@ pub trait Editor {
     /// A field that may be absent. The editor may switch `present`; it returns whether the
     /// field's value is to be visited next (with the same `field`).
     fn optional(&mut self, field: &Field, present: &mut bool) -> bool;
+    /// A list of records, one per line.
+    fn lines(&mut self, field: &Field, value: &mut dyn Lines);
 }
 
 impl dyn Editor + '_ {
@@ -452,6 +470,16 @@ impl dyn Editor + '_ {
         self.polygons(field, &mut polygons, number);
         if polygons != before {
             *polygon = polygons.to_2d().into_iter().flatten().collect();
+        }
+    }
+
+    /// One polygon, or a list of points, in space.
+    pub fn polygon_3d(&mut self, field: &Field, polygon: &mut Vec<[f64; 3]>, number: &Number) {
+        let mut polygons = Polygons::from_3d([polygon.as_slice()]);
+        let before = polygons.clone();
+        self.polygons(field, &mut polygons, number);
+        if polygons != before {
+            *polygon = polygons.polygons.into_iter().flatten().collect();
         }
     }
 

@@ -2,7 +2,7 @@
 
 use serde::Serialize;
 
-use super::{ChoiceOption, Edit, Editor, Field, Missing, Number, Place, Polygons};
+use super::{ChoiceOption, Edit, Editor, Field, Lines, Missing, Number, Place, Polygons};
 
 /// The kind of a field, as the schema names it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -36,6 +36,11 @@ pub enum FieldKind {
     Polygons {
         /// Components per vertex.
         dim: usize,
+    },
+    /// A list of records, one per line (`|` between them in links).
+    Lines {
+        /// How a line is written.
+        syntax: &'static str,
     },
 }
 
@@ -149,5 +154,12 @@ impl Editor for Schema {
         *present = true;
         self.optional_next = true;
         true
+    }
+
+    fn lines(&mut self, field: &Field, value: &mut dyn Lines) {
+        let kind = FieldKind::Lines {
+            syntax: value.syntax(),
+        };
+        self.push(field, kind, 1, None);
     }
 }

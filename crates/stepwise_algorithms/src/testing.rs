@@ -1,0 +1,29 @@
+//! What the property tests share: a small deterministic random generator.
+
+/// Xorshift64: the same sequence on every run, so a failing case can be replayed.
+pub struct Rng(pub u64);
+
+impl Rng {
+    /// The next 64 random bits.
+    pub fn bits(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+
+    /// A real in `lo..hi`.
+    pub fn real(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * ((self.bits() >> 11) as f64 / (1_u64 << 53) as f64)
+    }
+
+    /// A vector with components in `-r..r`.
+    pub fn vector(&mut self, r: f64) -> [f64; 3] {
+        self.vector_in(-r, r)
+    }
+
+    /// A vector with components in `lo..hi`.
+    pub fn vector_in(&mut self, lo: f64, hi: f64) -> [f64; 3] {
+        [self.real(lo, hi), self.real(lo, hi), self.real(lo, hi)]
+    }
+}
