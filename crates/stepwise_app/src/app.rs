@@ -676,8 +676,18 @@ impl StepwiseApp {
         let palette = self.settings.palette();
         let stroke_scale = self.settings.stroke_scale();
         let Some(shown) = self.view_mut().shown() else {
+            // Readable from the back row: the reason in the warning colour, large, on the canvas
+            // where the picture would be.
+            let reason = self.view().error().unwrap_or_default().to_owned();
             ui.centered_and_justified(|ui| {
-                ui.label("Fix the input on the right to see the algorithm.")
+                let colour = ui.visuals().warn_fg_color;
+                ui.label(
+                    RichText::new(format!(
+                        "The input cannot run:\n{reason}\n\nFix it on the right to see the algorithm."
+                    ))
+                    .size(20.0)
+                    .color(colour),
+                )
             });
             return;
         };

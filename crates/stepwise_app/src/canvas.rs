@@ -709,8 +709,17 @@ impl Draw<'_> {
                 .size();
             DVec2::new(f64::from(size.x), f64::from(size.y))
         };
-        // To the right of a point, clear of the cell column it sits in.
-        let offset = f64::from((self.canvas.zoom * 0.5 + 4.0).max(9.0));
+        // To the right of a point: on a pixel grid clear of the cell column it sits in, in
+        // continuous geometry just beside its dot, however far the view is zoomed in.
+        let gridless = !scene
+            .shapes
+            .iter()
+            .any(|shape| matches!(shape, Shape::Grid { .. }));
+        let offset = if gridless {
+            12.0
+        } else {
+            f64::from((self.canvas.zoom * 0.5 + 4.0).max(9.0))
+        };
         let rect = self.rect;
         let space = stepwise_core::LabelSpace {
             to_screen: &to_screen,

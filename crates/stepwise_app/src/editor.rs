@@ -322,7 +322,8 @@ impl EguiEditor<'_> {
         if !label_shown {
             ui.label(field.label);
         }
-        ui.label(RichText::new(hint).small());
+        // Full size, so that the syntax reads on a projector too.
+        ui.label(RichText::new(hint).weak());
         let id = ui.id().with((self.id_salt, field.key));
         let (mut text, mut error) = ui
             .data_mut(|d| d.get_temp::<(String, String, Option<String>)>(id))

@@ -56,6 +56,9 @@ pub struct Layout {
     pub caption_top: f64,
     /// Baseline of the panel's heading, when it has one.
     pub title_top: f64,
+    /// Whether the scene is continuous geometry (no pixel grid): its labels sit just beside their
+    /// points rather than beyond a cell's half width.
+    pub gridless: bool,
 }
 
 impl Layout {
@@ -119,6 +122,7 @@ impl Layout {
             caption_top: title_h + margin + view_h + grid_labels_h + caption_font,
             title_top: font_px.max(14.0) * 1.2,
             caption_lines,
+            gridless,
         })
     }
 
@@ -196,7 +200,12 @@ impl Layout {
 
     /// Where a point's label starts: to the right, clear of the cell column the point sits in.
     pub(crate) fn point_label_at(&self, center: DVec2, dot_radius: f64) -> DVec2 {
-        center + DVec2::new((self.scale * 0.5 + 4.0).max(dot_radius + 3.0), 0.0)
+        let clear_of_cell = if self.gridless {
+            0.0
+        } else {
+            self.scale * 0.5 + 4.0
+        };
+        center + DVec2::new(clear_of_cell.max(dot_radius + 8.0), 0.0)
     }
 
     /// The scene's labels placed in the picture (above the caption) so that none overlaps

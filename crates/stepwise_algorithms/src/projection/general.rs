@@ -28,7 +28,7 @@ use super::{
 use crate::color::num;
 use crate::trace::{Recorder, TraceStepper};
 use crate::transform::matrix::{Matrix, clean, homogeneous};
-use crate::transform::{TRANSFORM_BOUND, check_angle, check_points, check_value};
+use crate::transform::{TRANSFORM_BOUND, check_angle, check_points, check_value, counted};
 
 /// The registry entry.
 pub struct General;
@@ -357,7 +357,10 @@ pub fn run(input: &GeneralInput, d: DVec3) -> TraceStepper<GeneralState> {
         if lost == 0 {
             "Done: every point has its image on the plane z = zp.".to_owned()
         } else {
-            format!("Done: {lost} point(s) have no image (W = 0).")
+            format!(
+                "Done: {} no image (W = 0).",
+                counted(lost, "point has", "points have")
+            )
         },
         &st,
         Vec::new(),
@@ -630,7 +633,8 @@ fn cube_steps(rec: &mut Recorder<GeneralState>, st: &mut GeneralState) {
         "No vanishing points: a parallel projection.".to_owned()
     } else {
         format!(
-            "{count} vanishing point(s): a {count}-point perspective. Each edge direction with ez ≠ 0 crosses the plane and has one; turn the cube (cube.turn) and the count changes between 1, 2 and 3."
+            "{}: a {count}-point perspective. Each edge direction with ez ≠ 0 crosses the plane and has one; turn the cube (cube.turn) and the count changes between 1, 2 and 3.",
+            counted(count, "vanishing point", "vanishing points")
         )
     };
     rec.line(Line::Count, narration, st);

@@ -250,7 +250,7 @@ impl Snapshot for FlightState {
                 .collect();
             tables.push(Table {
                 title: "points".to_owned(),
-                columns: vec!["", "object (x_p, y_p, z_p, 1)", "world (x, y, z)"],
+                columns: vec!["", "object", "world"],
                 rows,
                 highlight: self.point,
             });

@@ -187,7 +187,7 @@ impl<const N: usize> PartialProduct<N> {
         self.entries[i][j] = Some(value);
         self.at = Some((i, j));
         let terms = (0..N)
-            .map(|l| format!("{} * {}", term(self.left.0[i][l]), term(self.right.0[l][j])))
+            .map(|l| format!("{}·{}", term(self.left.0[i][l]), term(self.right.0[l][j])))
             .collect::<Vec<_>>()
             .join(" + ");
         format!("{terms} = {}", num(clean(value)))
@@ -259,7 +259,7 @@ mod tests {
         let left = Matrix([[1.0, 0.0, 2.0], [0.0, 1.0, 3.0], [0.0, 0.0, 1.0]]);
         let right = Matrix([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]);
         let mut partial = PartialProduct::new(left, right);
-        assert_eq!(partial.compute(0, 1), "1 * (-1) + 0 * 0 + 2 * 0 = -1");
+        assert_eq!(partial.compute(0, 1), "1·(-1) + 0·0 + 2·0 = -1");
         let table = partial.table("M");
         assert_eq!(table.rows[0], ["x'", ".", "[-1]", "."]);
         assert_eq!(table.highlight, Some(0));

@@ -75,6 +75,15 @@ pub fn check_angle(field: &str, degrees: f64) -> Result<(), InputError> {
     Ok(())
 }
 
+/// `count` and its noun, `one` for a count of one and `many` otherwise: `1 point`, `3 points`.
+pub fn counted(count: usize, one: &str, many: &str) -> String {
+    if count == 1 {
+        format!("1 {one}")
+    } else {
+        format!("{count} {many}")
+    }
+}
+
 /// Checks that the list `field` has 1 to `max` items, called `what` in the message.
 pub fn check_count(field: &str, len: usize, max: usize, what: &str) -> Result<(), InputError> {
     if len == 0 {

@@ -204,6 +204,26 @@ impl Snapshot for WindowViewportState {
         if let Some(m) = self.matrix {
             tables.push(m.table("M_WV = T2 · S · T1"));
         }
+        if !self.mapped.is_empty() {
+            tables.push(Table {
+                title: "mapped points".to_owned(),
+                columns: vec!["", "(x, y)", "(u, v)"],
+                rows: self
+                    .mapped
+                    .iter()
+                    .zip(&self.points)
+                    .enumerate()
+                    .map(|(index, (q, p))| {
+                        vec![
+                            format!("P{}", index + 1),
+                            format!("({}, {})", num(p.x), num(p.y)),
+                            format!("({}, {})", num(q.x), num(q.y)),
+                        ]
+                    })
+                    .collect(),
+                highlight: self.followed.map(|(index, _)| index),
+            });
+        }
         if let Some((index, stages)) = self.followed {
             let p = self.points[index];
             let mut rows = vec![vec!["P".to_owned(), homogeneous([p.x, p.y, 1.0])]];
@@ -457,7 +477,7 @@ impl AlgorithmSpec for WindowViewport {
     fn example_input() -> WindowViewportInput {
         WindowViewportInput {
             window: [2.0, 1.0, 12.0, 6.0],
-            viewport: [100.0, 50.0, 300.0, 100.0],
+            viewport: [100.0, 50.0, 300.0, 150.0],
             points: vec![[7.0, 3.5], [4.0, 5.0], [11.0, 2.0]],
         }
     }

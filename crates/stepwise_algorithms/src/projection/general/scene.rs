@@ -175,7 +175,7 @@ impl Snapshot for GeneralState {
                 .collect();
             tables.push(Table {
                 title: "points".to_owned(),
-                columns: vec!["", "P", "M · (P, 1) = (X, Y, Z, W)", "P_p"],
+                columns: vec!["", "P", "M · (P, 1)", "P_p"],
                 rows,
                 highlight: self.current.filter(|i| *i < self.points.len()),
             });
@@ -198,7 +198,7 @@ impl Snapshot for GeneralState {
                 .collect();
             tables.push(Table {
                 title: "vanishing points".to_owned(),
-                columns: vec!["", "e", "M · (e, 0)", "vanishing point"],
+                columns: vec!["", "e", "M · (e, 0)", "vanishing"],
                 rows,
                 highlight: None,
             });

@@ -5,9 +5,10 @@ use stepwise_core::{DVec2, DVec3, Orbit, Panel, Role, Scene, Shape, StepInfo, Ta
 
 use super::{ViewState, Written};
 use crate::clip::volume::{ViewVolume, Volume, volume_scene};
+use crate::color::num;
 use crate::projection::{point_name, reach, vector_text};
 use crate::trace::Snapshot;
-use crate::transform::matrix::homogeneous;
+use crate::transform::matrix::{clean, homogeneous};
 use crate::transform::plane_scene;
 use crate::transform::space_axes;
 
@@ -184,6 +185,29 @@ impl Snapshot for ViewState {
                     .map(|(s, name)| vec![name.to_owned(), homogeneous(*s)])
                     .collect(),
                 highlight: Some(self.stages.len() - 1),
+            });
+        }
+        if !self.camera_points.is_empty() {
+            tables.push(Table {
+                title: "the points in camera coordinates".to_owned(),
+                columns: vec!["", "P_c = M · P", "(x_p, y_p)"],
+                rows: self
+                    .camera_points
+                    .iter()
+                    .zip(&self.pinholes)
+                    .enumerate()
+                    .map(|(index, (c, image))| {
+                        vec![
+                            point_name(index),
+                            vector_text(*c),
+                            image.map_or_else(
+                                || "behind the eye".to_owned(),
+                                |p| format!("({}, {})", num(clean(p.x)), num(clean(p.y))),
+                            ),
+                        ]
+                    })
+                    .collect(),
+                highlight: self.current,
             });
         }
         let names = ["N_1 = M_LR", "N_2", "N_3"];

@@ -2,7 +2,7 @@
 //! formed, M, the vertices) and its two pictures (the plane, and homogeneous space with the plane
 //! W = 1).
 
-use stepwise_core::{DVec2, DVec3, Orbit, Panel, Role, Scene, Shape3, StepInfo, Table};
+use stepwise_core::{Anchor, DVec2, DVec3, Orbit, Panel, Role, Scene, Shape3, StepInfo, Table};
 
 use super::{ComposeState, Written, compose};
 use crate::color::num;
@@ -186,7 +186,7 @@ impl Snapshot for ComposeState {
                 .collect();
             tables.push(Table {
                 title: "vertices".to_owned(),
-                columns: vec!["", "P = (x, y, W)", "M · P = (X, Y, W)", "P' = (X/W, Y/W)"],
+                columns: vec!["", "P", "M · P", "P'"],
                 rows,
                 highlight: self.vertex,
             });
@@ -207,8 +207,10 @@ impl Snapshot for ComposeState {
                 Role::Series(u8::try_from(count % 8).unwrap_or(0))
             };
             outline(&mut scene, &after, role, !newest, newest.then_some("'"));
-            if !newest && let Some(first) = after.first() {
-                scene.point(*first, format!("after {count}"), role);
+            // Named at its centre, where it does not crowd the vertices' names.
+            if !newest && !after.is_empty() {
+                let centre = after.iter().copied().sum::<DVec2>() / after.len() as f64;
+                scene.text(centre, format!("after {count}"), Anchor::Center, role);
             }
         }
         if let Some(k) = self.composition.k

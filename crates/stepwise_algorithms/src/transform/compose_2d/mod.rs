@@ -138,9 +138,9 @@ pub fn run(input: &Compose2dInput) -> TraceStepper<ComposeState> {
     };
     let mut rec = Recorder::new(
         format!(
-            "Compose {} operations and apply them to a shape of {} vertices.",
-            st.ops.len(),
-            st.shape.len()
+            "Compose {} and apply them to a shape of {}.",
+            super::counted(st.ops.len(), "operation", "operations"),
+            super::counted(st.shape.len(), "vertex", "vertices")
         ),
         &st,
     );

@@ -240,10 +240,10 @@ pub fn run(input: &Compose3dInput) -> TraceStepper<Compose3dState> {
     };
     let mut rec = Recorder::new(
         format!(
-            "Compose {} operations in space and apply them to {} points and {} normals.",
-            st.ops.len(),
-            st.points.len(),
-            st.normals.len()
+            "Compose {} in space and apply them to {} and {}.",
+            super::counted(st.ops.len(), "operation", "operations"),
+            super::counted(st.points.len(), "point", "points"),
+            super::counted(st.normals.len(), "normal", "normals")
         ),
         &st,
     );

@@ -310,7 +310,7 @@ impl Snapshot for Compose3dState {
                 .collect();
             tables.push(Table {
                 title: "points".to_owned(),
-                columns: vec!["", "P = (x, y, z, W)", "M · P = (X, Y, Z, W)"],
+                columns: vec!["", "P", "M · P"],
                 rows,
                 highlight: self.point,
             });
@@ -344,15 +344,7 @@ impl Snapshot for Compose3dState {
                 .collect();
             tables.push(Table {
                 title: "normals".to_owned(),
-                columns: vec![
-                    "",
-                    "n",
-                    "N · n (unit)",
-                    "M · n (unit)",
-                    "moved edge",
-                    "∠ N n",
-                    "∠ M n",
-                ],
+                columns: vec!["", "n", "N · n", "M · n", "moved edge", "∠ N n", "∠ M n"],
                 rows,
                 highlight: self.normal,
             });

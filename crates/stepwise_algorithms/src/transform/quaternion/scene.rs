@@ -77,7 +77,7 @@ fn rotations(scene: &mut Scene, st: &QuaternionState, reach: f64) {
         scene.segment3(v3(scale(-reach, n)), v3(scale(reach, n)), role, false);
         scene.point3(v3(scale(reach, n)), format!("n_{}", index + 1), role);
     }
-    scene.point3(v3(st.point), "P", Role::Candidate);
+    scene.point3(v3(st.point), "P", Role::Label);
     // P after each rotation whose quaternion is known: the arc about its own axis.
     let mut at = st.point;
     for (index, q_i) in st.factors.iter().enumerate() {
@@ -148,7 +148,7 @@ fn path(scene: &mut Scene, st: &QuaternionState, reach: f64) {
             Role::Current,
         );
     }
-    scene.point3(v3(st.point), "P", Role::Candidate);
+    scene.point3(v3(st.point), "P", Role::Label);
     if let (Some(image), Some(last)) = (st.image, st.frames.last()) {
         scene.segment3(v3(last.t), v3(image), Role::Guide, true);
         scene.point3(v3(image), "P' = M(P)", Role::Chosen);
