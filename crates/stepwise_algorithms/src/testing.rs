@@ -27,3 +27,12 @@ impl Rng {
         [self.real(lo, hi), self.real(lo, hi), self.real(lo, hi)]
     }
 }
+
+/// The output of the registered algorithm `id` at the end of its run on `input`.
+pub fn output_at_end(id: &str, input: &impl serde::Serialize) -> serde_json::Value {
+    let algorithm = crate::find(id).expect("registered");
+    let json = serde_json::to_value(input).expect("serializes");
+    let mut run = algorithm.start(&json).expect("valid input");
+    run.seek(run.total_steps());
+    run.output()
+}

@@ -20,7 +20,7 @@
 //! ```
 
 use serde::{Deserialize, Serialize};
-use serde_json::{Value, json};
+use serde_json::Value;
 use stepwise_core::edit::{Editor, Field, Number};
 use stepwise_core::{AlgorithmSpec, DVec2, DVec3, Edit, InputError, Listing, Meta, Milestone};
 
@@ -222,13 +222,7 @@ stepwise_core::listing! {
 }
 
 /// What is written for good.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Written {
-    /// The matrix M.
-    Matrix(Matrix<4>),
-    /// A point in camera coordinates.
-    Point([f64; 3]),
-}
+pub type Written = crate::transform::Written<4, [f64; 3]>;
 
 /// The values known after a line.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -649,19 +643,7 @@ impl AlgorithmSpec for View {
     }
 
     fn output(input: &ViewInput, items: &[Written]) -> Value {
-        let matrix = items.iter().find_map(|item| match item {
-            Written::Matrix(m) => Some(m.to_json()),
-            Written::Point(_) => None,
-        });
-        let points: Vec<[f64; 3]> = items
-            .iter()
-            .filter_map(|item| match item {
-                Written::Point(p) => Some(*p),
-                Written::Matrix(_) => None,
-            })
-            .collect();
-        let points = (points.len() == input.points.len()).then_some(points);
-        json!({ "matrix": matrix, "points": points })
+        Written::output(items, input.points.len(), "points")
     }
 }
 

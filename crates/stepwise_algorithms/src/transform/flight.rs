@@ -20,7 +20,7 @@
 use std::fmt::Write as _;
 
 use serde::{Deserialize, Serialize};
-use serde_json::{Value, json};
+use serde_json::Value;
 use stepwise_core::edit::{Editor, Field, Number};
 use stepwise_core::{
     AlgorithmSpec, DVec3, Edit, InputError, Listing, Meta, Milestone, Orbit, Role, Scene, StepInfo,
@@ -143,13 +143,7 @@ stepwise_core::listing! {
 }
 
 /// What is written for good.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Written {
-    /// The object-to-world matrix.
-    Matrix(Matrix<4>),
-    /// A point in world coordinates.
-    Point([f64; 3]),
-}
+pub type Written = crate::transform::Written<4, [f64; 3]>;
 
 /// The values known after a line.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -519,19 +513,7 @@ impl AlgorithmSpec for Flight {
     }
 
     fn output(input: &FlightInput, items: &[Written]) -> Value {
-        let matrix = items.iter().find_map(|item| match item {
-            Written::Matrix(m) => Some(m.to_json()),
-            Written::Point(_) => None,
-        });
-        let points: Vec<[f64; 3]> = items
-            .iter()
-            .filter_map(|item| match item {
-                Written::Point(p) => Some(*p),
-                Written::Matrix(_) => None,
-            })
-            .collect();
-        let points = (points.len() == input.points.len()).then_some(points);
-        json!({ "matrix": matrix, "points": points })
+        Written::output(items, input.points.len(), "points")
     }
 }
 
@@ -566,13 +548,10 @@ mod tests {
     use super::*;
     use crate::testing::Rng;
     use glam::{DMat3, DMat4, DVec3 as V};
+    use serde_json::json;
 
     fn final_output(input: &FlightInput) -> Value {
-        let algorithm = crate::find("transform.flight").expect("registered");
-        let json = serde_json::to_value(input).expect("serializes");
-        let mut run = algorithm.start(&json).expect("valid input");
-        run.seek(run.total_steps());
-        run.output()
+        crate::testing::output_at_end("transform.flight", input)
     }
 
     fn matrix_of(value: &Value) -> DMat4 {

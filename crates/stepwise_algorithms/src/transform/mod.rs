@@ -30,6 +30,35 @@ pub mod window_viewport;
 
 use stepwise_core::{Anchor, DVec2, DVec3, InputError, Role, Scene, WorldRect};
 
+/// What a transform or projection writes for good: its matrix, then each point it maps.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Written<const N: usize, P> {
+    /// The composite matrix.
+    Matrix(matrix::Matrix<N>),
+    /// A mapped point.
+    Point(P),
+}
+
+impl<const N: usize, P: serde::Serialize + Clone> Written<N, P> {
+    /// The output of `items` for an input of `count` points: `{"matrix": ..., <points_key>:
+    /// [...]}`, each `null` until computed (the points until all are).
+    pub fn output(items: &[Self], count: usize, points_key: &str) -> serde_json::Value {
+        let matrix = items.iter().find_map(|item| match item {
+            Self::Matrix(m) => Some(m.to_json()),
+            Self::Point(_) => None,
+        });
+        let points: Vec<P> = items
+            .iter()
+            .filter_map(|item| match item {
+                Self::Point(p) => Some(p.clone()),
+                Self::Matrix(_) => None,
+            })
+            .collect();
+        let points = (points.len() == count).then_some(points);
+        serde_json::json!({ "matrix": matrix, points_key: points })
+    }
+}
+
 /// The largest absolute coordinate, translation or scale factor accepted: far beyond any picture,
 /// small enough that products of a dozen matrices stay finite and readable.
 pub const TRANSFORM_BOUND: f64 = 1000.0;

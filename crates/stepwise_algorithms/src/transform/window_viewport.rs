@@ -13,7 +13,7 @@
 //! ```
 
 use serde::{Deserialize, Serialize};
-use serde_json::{Value, json};
+use serde_json::Value;
 use stepwise_core::edit::{Editor, Field, Number, Place, RECT};
 use stepwise_core::{
     AlgorithmSpec, DVec2, Edit, InputError, Listing, Meta, Milestone, Panel, Role, Scene, StepInfo,
@@ -125,13 +125,7 @@ stepwise_core::listing! {
 }
 
 /// What is written for good.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Written {
-    /// The matrix M_WV.
-    Matrix(Matrix<3>),
-    /// A mapped point.
-    Point([f64; 2]),
-}
+pub type Written = crate::transform::Written<3, [f64; 2]>;
 
 /// The values known after a line.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -514,19 +508,7 @@ impl AlgorithmSpec for WindowViewport {
     }
 
     fn output(input: &WindowViewportInput, items: &[Written]) -> Value {
-        let matrix = items.iter().find_map(|item| match item {
-            Written::Matrix(m) => Some(m.to_json()),
-            Written::Point(_) => None,
-        });
-        let points: Vec<[f64; 2]> = items
-            .iter()
-            .filter_map(|item| match item {
-                Written::Point(p) => Some(*p),
-                Written::Matrix(_) => None,
-            })
-            .collect();
-        let points = (points.len() == input.points.len()).then_some(points);
-        json!({ "matrix": matrix, "points": points })
+        Written::output(items, input.points.len(), "points")
     }
 }
 
@@ -534,6 +516,7 @@ impl AlgorithmSpec for WindowViewport {
 mod tests {
     #![allow(clippy::float_cmp, reason = "the values compared are exact in binary")]
     use super::*;
+    use serde_json::json;
 
     fn output(text: &str) -> Value {
         let algorithm = crate::find("transform.window_viewport").expect("registered");

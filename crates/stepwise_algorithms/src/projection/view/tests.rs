@@ -6,6 +6,7 @@
 use super::*;
 use crate::testing::Rng;
 use glam::{DMat4, DVec4};
+use serde_json::json;
 
 fn final_output(input: &ViewInput) -> Value {
     let algorithm = crate::find("projection.view").expect("registered");

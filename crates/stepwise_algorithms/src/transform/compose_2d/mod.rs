@@ -20,7 +20,7 @@
 //! ```
 
 use serde::{Deserialize, Serialize};
-use serde_json::{Value, json};
+use serde_json::Value;
 use stepwise_core::edit::{Editor, Field, Number, Place};
 use stepwise_core::{AlgorithmSpec, DVec2, Edit, InputError, Listing, Meta, Milestone};
 
@@ -94,13 +94,7 @@ stepwise_core::listing! {
 }
 
 /// What is written for good: the final matrix, then each moved vertex.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Written {
-    /// The composite matrix.
-    Matrix(Matrix<3>),
-    /// A moved vertex (homogenized).
-    Vertex([f64; 2]),
-}
+pub type Written = crate::transform::Written<3, [f64; 2]>;
 
 /// The values known after a line.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -208,7 +202,7 @@ pub fn run(input: &Compose2dInput) -> TraceStepper<ComposeState> {
                 }
             ),
             &st,
-            vec![Written::Vertex(moved)],
+            vec![Written::Point(moved)],
         );
     }
     st.vertex = None;
@@ -284,19 +278,7 @@ impl AlgorithmSpec for Compose2d {
     }
 
     fn output(input: &Compose2dInput, items: &[Written]) -> Value {
-        let matrix = items.iter().find_map(|item| match item {
-            Written::Matrix(m) => Some(m.to_json()),
-            Written::Vertex(_) => None,
-        });
-        let vertices: Vec<[f64; 2]> = items
-            .iter()
-            .filter_map(|item| match item {
-                Written::Vertex(p) => Some(*p),
-                Written::Matrix(_) => None,
-            })
-            .collect();
-        let shape = (vertices.len() == input.shape.len()).then_some(vertices);
-        json!({ "matrix": matrix, "shape": shape })
+        Written::output(items, input.shape.len(), "shape")
     }
 }
 

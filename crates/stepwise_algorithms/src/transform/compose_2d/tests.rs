@@ -5,6 +5,7 @@
 use super::*;
 use crate::testing::Rng;
 use glam::{DMat3, DVec2 as V};
+use serde_json::json;
 use stepwise_core::Stepper;
 
 impl Rng {
@@ -51,11 +52,7 @@ fn glam_matrix(op: &Op2d) -> DMat3 {
 }
 
 fn final_output(input: &Compose2dInput) -> Value {
-    let algorithm = crate::find("transform.compose_2d").expect("registered");
-    let json = serde_json::to_value(input).expect("serializes");
-    let mut run = algorithm.start(&json).expect("valid input");
-    run.seek(run.total_steps());
-    run.output()
+    crate::testing::output_at_end("transform.compose_2d", input)
 }
 
 #[test]

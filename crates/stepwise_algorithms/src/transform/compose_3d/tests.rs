@@ -81,11 +81,7 @@ fn glam_matrix(op: &Op3d) -> DMat4 {
 }
 
 fn final_output(input: &Compose3dInput) -> Value {
-    let algorithm = crate::find("transform.compose_3d").expect("registered");
-    let json = serde_json::to_value(input).expect("serializes");
-    let mut run = algorithm.start(&json).expect("valid input");
-    run.seek(run.total_steps());
-    run.output()
+    crate::testing::output_at_end("transform.compose_3d", input)
 }
 
 fn triples(value: &Value) -> Vec<V> {
