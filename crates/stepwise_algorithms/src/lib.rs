@@ -20,6 +20,7 @@
 pub mod clip;
 pub mod color;
 pub mod hidden;
+pub mod light;
 pub mod polygon;
 pub mod projection;
 pub mod raster;
@@ -63,6 +64,11 @@ pub mod chapters {
     pub const HIDDEN: Chapter = Chapter {
         number: 7,
         title: "Hidden lines and surfaces",
+    };
+    /// Chapter 8.
+    pub const LIGHTING: Chapter = Chapter {
+        number: 8,
+        title: "Lighting and shading",
     };
 }
 
@@ -114,6 +120,14 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<hidden::bsp::Bsp>::boxed(),
         Registered::<hidden::warnock::Warnock>::boxed(),
         Registered::<hidden::weiler_atherton::WeilerAtherton>::boxed(),
+        Registered::<light::phong::Phong>::boxed(),
+        Registered::<light::shading::Flat>::boxed(),
+        Registered::<light::shading::Gouraud>::boxed(),
+        Registered::<light::shading::PhongShading>::boxed(),
+        Registered::<light::refraction::Refraction>::boxed(),
+        Registered::<light::alpha_blend::AlphaBlend>::boxed(),
+        Registered::<light::shadow::scanline::ShadowScanline>::boxed(),
+        Registered::<light::shadow::volumes::ShadowVolumes>::boxed(),
     ]
 }
 

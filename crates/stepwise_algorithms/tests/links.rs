@@ -109,10 +109,22 @@ fn schemas_name_the_json_fields() {
         assert!(!schema.is_empty(), "{id}");
         let json = input.to_json();
         for field in &schema {
+            // A name is a JSON path: `material.kd`, `lights[1].spot.p`.
             let found = field
                 .name
                 .split('.')
-                .try_fold(&json, |value, part| value.get(part))
+                .try_fold(&json, |value, part| {
+                    let (key, indices) = part.split_once('[').unwrap_or((part, ""));
+                    let mut value = if key.is_empty() {
+                        value
+                    } else {
+                        value.get(key)?
+                    };
+                    for index in indices.split('[').filter(|i| !i.is_empty()) {
+                        value = value.get(index.trim_end_matches(']').parse::<usize>().ok()?)?;
+                    }
+                    Some(value)
+                })
                 .is_some();
             // PolygonInput's `v` is `vertices` or `polygons`; every other name is a JSON path.
             assert!(

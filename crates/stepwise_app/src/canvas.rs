@@ -630,28 +630,28 @@ impl Draw<'_> {
     }
 
     /// A translucent fill and an outline. egui fills only convex paths, so the fill is a mesh of
-    /// triangles from ear clipping (clipped polygons are often concave).
+    /// triangles (`fill::fill_triangles`; clipped polygons are often concave).
     fn polygon(&self, points: &[DVec2], role: Role) {
         let rgba = self.palette.color(role);
         let screen: Vec<Pos2> = points.iter().map(|p| self.screen(*p)).collect();
         let fill = Color32::from_rgba_unmultiplied(rgba[0], rgba[1], rgba[2], role.fill_alpha());
-        let mut triangles: Vec<u32> = Vec::new();
-        earcut::Earcut::new().earcut(screen.iter().map(|p| [p.x, p.y]), &[], &mut triangles);
+        let (vertices, triangles) = crate::fill::fill_triangles(&screen);
         let mut mesh = egui::Mesh::default();
-        for p in &screen {
-            mesh.colored_vertex(*p, fill);
+        for p in vertices {
+            mesh.colored_vertex(p, fill);
         }
         mesh.indices = triangles;
         self.painter.add(EguiShape::mesh(mesh));
         // A polygon seen edge-on (a wall in a top view) has no area: egui's closed path then
-        // draws nothing, so its edges are drawn one by one.
+        // draws nothing. A sliver (a face of a sphere at its silhouette) has corners so sharp that
+        // the path's mitred joins become long spikes. Both have their edges drawn one by one.
         let twice_area: f32 = screen
             .iter()
             .zip(screen.iter().cycle().skip(1))
             .map(|(a, b)| a.x * b.y - b.x * a.y)
             .sum();
         let stroke = self.stroke(role, 2.0);
-        if twice_area.abs() < 2.0 {
+        if twice_area.abs() < 2.0 || has_sharp_corner(&screen) {
             for (a, b) in screen.iter().zip(screen.iter().cycle().skip(1)) {
                 self.painter.line_segment([*a, *b], stroke);
             }
@@ -824,4 +824,17 @@ impl Draw<'_> {
             );
         }
     }
+}
+
+/// Whether a corner of the closed outline `points` is sharper than about 20 degrees, where a
+/// mitred join would stick out far beyond the corner.
+fn has_sharp_corner(points: &[Pos2]) -> bool {
+    let count = points.len();
+    (0..count).any(|i| {
+        let corner = points[i];
+        let before = points[(i + count - 1) % count] - corner;
+        let after = points[(i + 1) % count] - corner;
+        let lengths = before.length() * after.length();
+        lengths > 0.0 && before.dot(after) / lengths > 0.94
+    })
 }

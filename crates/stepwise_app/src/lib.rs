@@ -5,6 +5,7 @@ mod app;
 mod canvas;
 mod editor;
 pub mod export;
+mod fill;
 pub mod panels;
 mod platform;
 mod settings;

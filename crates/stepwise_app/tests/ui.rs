@@ -742,3 +742,65 @@ fn swapping_two_operations_changes_the_order_in_the_input_and_the_link() {
     harness.run();
     assert!(shows_counter(&harness, harness.state().total_steps()));
 }
+
+#[test]
+fn a_click_on_a_shaded_pixel_opens_its_lighting_equation() {
+    let id = "shade.phong";
+    let algorithm = stepwise_algorithms::find(id).expect("registered");
+    let mut example = algorithm.example();
+    let total = algorithm
+        .start(&algorithm.example_input())
+        .expect("the example runs")
+        .total_steps();
+    let mut harness = harness(Some(&format!("#{id}?step={total}")));
+    harness.run();
+    assert_eq!(harness.state().notice(), None);
+    // The screen of the image's world from two handles on it (the sphere's centre and the light).
+    let handles = stepwise_core::edit::Handles::of(&mut *example);
+    let screens = harness.state().handle_screens();
+    let on_image: Vec<(stepwise_core::DVec2, egui::Pos2)> = handles
+        .iter()
+        .enumerate()
+        .filter(|(_, handle)| handle.panel == 0)
+        .filter_map(|(index, handle)| {
+            let screen = screens.iter().find(|(i, _)| *i == index)?.1;
+            Some((handle.at, screen))
+        })
+        .collect();
+    let ((w0, s0), (w1, s1)) = on_image
+        .iter()
+        .flat_map(|a| on_image.iter().map(move |b| (*a, *b)))
+        .find(|((w0, _), (w1, _))| (w1.x - w0.x).abs() > 5.0)
+        .expect("two handles apart on the image");
+    let per_unit = (s1.x - s0.x) / (w1.x - w0.x) as f32;
+    let screen_of = |x: f64, y: f64| {
+        egui::pos2(
+            s0.x + (x - w0.x) as f32 * per_unit,
+            s0.y - (y - w0.y) as f32 * per_unit,
+        )
+    };
+    // Pixel (30, 20) lies on the sphere, away from every handle.
+    assert!(
+        harness
+            .query_by_label_contains("lighting at pixel (30, 20)")
+            .is_none(),
+        "not inspected before the click"
+    );
+    click(&mut harness, screen_of(30.5, 20.5));
+    assert!(
+        harness.state().hash().contains("at=30.5"),
+        "the click set the inspected pixel: {}",
+        harness.state().hash()
+    );
+    assert_eq!(harness.state().step_index(), total, "the run kept its step");
+    // Beside the image (a table panel) and among the step's tables.
+    assert!(
+        harness
+            .query_all_by_label_contains("lighting at pixel (30, 20)")
+            .count()
+            >= 2,
+        "the table of the clicked pixel is shown"
+    );
+    // Its rows are the model's terms with their numbers.
+    assert!(harness.query_all_by_label_contains("N·L").next().is_some());
+}

@@ -39,7 +39,7 @@ fn list_shows_every_algorithm_with_its_title() {
         .map(|line| line.split('\t').next().unwrap_or(""))
         .collect();
     assert_eq!(ids, self::ids());
-    assert_eq!(ids.len(), 42, "the algorithms of chapters 2 to 7");
+    assert_eq!(ids.len(), 50, "the algorithms of chapters 2 to 8");
     assert!(
         text.lines()
             .all(|line| line.split('\t').nth(1).is_some_and(|t| !t.is_empty()))

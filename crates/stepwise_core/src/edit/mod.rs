@@ -112,7 +112,16 @@ impl Number {
     /// `value` snapped and clamped to the range.
     pub fn snapped(&self, value: f64) -> f64 {
         let value = if self.snap > 0.0 {
-            (value / self.snap).round() * self.snap
+            let steps = (value / self.snap).round() * self.snap;
+            // 41 * 0.2 is 8.200000000000001: written with the snap's decimals and read back, the
+            // multiple is the number a person would type, and links stay short.
+            let decimals = (0..=12)
+                .find(|d| {
+                    let scaled = self.snap * 10f64.powi(*d);
+                    (scaled - scaled.round()).abs() < 1e-9
+                })
+                .unwrap_or(12) as usize;
+            format!("{steps:.decimals$}").parse().unwrap_or(steps)
         } else {
             value
         };
@@ -526,3 +535,24 @@ pub use link::{LinkReader, LinkWriter};
 pub use schema::{FieldKind, FieldSchema, Schema};
 pub(crate) use text::shorten;
 pub use text::{parse_polygons, parse_reals, polygons_text, real_text, reals_text};
+
+#[cfg(test)]
+mod tests {
+    use super::Number;
+
+    #[test]
+    fn snapped_values_are_the_multiples_a_person_would_type() {
+        let tenths = Number::range(-100.0, 100.0).snap(0.1);
+        assert_eq!(tenths.snapped(8.2049).to_string(), "8.2");
+        assert_eq!(tenths.snapped(-15.63).to_string(), "-15.6");
+        assert_eq!(tenths.snapped(6.1).to_string(), "6.1");
+        let quarters = Number::range(-100.0, 100.0).snap(0.25);
+        assert_eq!(quarters.snapped(1.3).to_string(), "1.25");
+        let fine = Number::range(0.0, 96.0).snap(0.01);
+        assert_eq!(fine.snapped(13.530_000_000_000_001).to_string(), "13.53");
+        let binary = Number::range(-10.0, 10.0).snap(1.0 / 1024.0);
+        assert_eq!((binary.snapped(0.3) * 1024.0).to_string(), "307");
+        assert_eq!(tenths.snapped(-0.01).to_string(), "0");
+        assert_eq!(tenths.snapped(1e9).to_string(), "100");
+    }
+}
