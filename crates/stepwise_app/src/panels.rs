@@ -67,40 +67,21 @@ impl Panels {
         let shown: Vec<usize> = (usize::from(scene.main_is_empty())..=scene.panels.len()).collect();
         let count = shown.len().max(1);
         let rect = ui.available_rect_before_wrap();
-        let side_by_side = rect.width() / count as f32 >= MIN_PANEL_WIDTH || count == 1;
-        let gap = 6.0;
-        let cell = |index: usize| {
-            let n = count as f32;
-            if side_by_side {
-                let width = (rect.width() - gap * (n - 1.0)) / n;
-                let left = rect.left() + index as f32 * (width + gap);
-                egui::Rect::from_min_size(
-                    egui::pos2(left, rect.top()),
-                    egui::vec2(width, rect.height()),
-                )
-            } else {
-                let height = (rect.height() - gap * (n - 1.0)) / n;
-                let top = rect.top() + index as f32 * (height + gap);
-                egui::Rect::from_min_size(
-                    egui::pos2(rect.left(), top),
-                    egui::vec2(rect.width(), height),
-                )
-            }
-        };
+        let cells = layout(rect, count);
         // The gaps between panels show the scene's background with a thin rule, not the window's.
         let [r, g, b, _] = palette.background;
         ui.painter()
             .rect_filled(rect, 0.0, Color32::from_rgb(r, g, b));
-        for slot in 1..count {
-            let edge = cell(slot);
-            let [r, g, b, _] = palette.grid;
-            let stroke = egui::Stroke::new(1.0, Color32::from_rgb(r, g, b));
-            if side_by_side {
-                let x = edge.left() - gap / 2.0;
-                ui.painter().vline(x, rect.y_range(), stroke);
-            } else {
-                let y = edge.top() - gap / 2.0;
-                ui.painter().hline(rect.x_range(), y, stroke);
+        let [r, g, b, _] = palette.grid;
+        let stroke = egui::Stroke::new(1.0, Color32::from_rgb(r, g, b));
+        for edge in &cells {
+            if edge.left() > rect.left() + 1.0 {
+                ui.painter()
+                    .vline(edge.left() - GAP / 2.0, edge.y_range(), stroke);
+            }
+            if edge.top() > rect.top() + 1.0 {
+                ui.painter()
+                    .hline(edge.x_range(), edge.top() - GAP / 2.0, stroke);
             }
         }
         let mut main = CanvasResponse::default();
@@ -113,7 +94,7 @@ impl Panels {
         };
         for (slot, &index) in shown.iter().enumerate() {
             let builder = egui::UiBuilder::new()
-                .max_rect(cell(slot))
+                .max_rect(cells[slot])
                 .id_salt(("panel", index));
             ui.scope_builder(builder, |ui| {
                 let canvas = &mut self.canvases[index];
@@ -150,6 +131,64 @@ impl Panels {
         ui.allocate_rect(rect, egui::Sense::hover());
         main
     }
+}
+
+/// Points between neighbouring panels.
+const GAP: f32 = 6.0;
+
+/// Where `count` panels go in `rect`: side by side when each is at least [`MIN_PANEL_WIDTH`]
+/// wide; otherwise, in a narrow column, the main panel on top at full width and the others in
+/// two columns below it (three or more panels stacked in one column would each be a flat strip
+/// whose pictures come out small); one column when even two columns would be too narrow.
+fn layout(rect: egui::Rect, count: usize) -> Vec<egui::Rect> {
+    let n = count.max(1);
+    let row = |area: egui::Rect, k: usize| -> Vec<egui::Rect> {
+        let width = (area.width() - GAP * (k as f32 - 1.0)) / k as f32;
+        (0..k)
+            .map(|i| {
+                egui::Rect::from_min_size(
+                    egui::pos2(area.left() + i as f32 * (width + GAP), area.top()),
+                    egui::vec2(width, area.height()),
+                )
+            })
+            .collect()
+    };
+    let column = |area: egui::Rect, k: usize| -> Vec<egui::Rect> {
+        let height = (area.height() - GAP * (k as f32 - 1.0)) / k as f32;
+        (0..k)
+            .map(|i| {
+                egui::Rect::from_min_size(
+                    egui::pos2(area.left(), area.top() + i as f32 * (height + GAP)),
+                    egui::vec2(area.width(), height),
+                )
+            })
+            .collect()
+    };
+    if n == 1 || rect.width() / n as f32 >= MIN_PANEL_WIDTH {
+        return row(rect, n);
+    }
+    if n < 3 || rect.width() / 2.0 < MIN_PANEL_WIDTH * 0.6 {
+        return column(rect, n);
+    }
+    // The main panel on top; the others in rows of two.
+    let rows_below = (n - 1).div_ceil(2);
+    let main_height = (rect.height() - GAP) * if rows_below == 1 { 0.5 } else { 0.4 };
+    let mut cells = vec![egui::Rect::from_min_size(
+        rect.min,
+        egui::vec2(rect.width(), main_height),
+    )];
+    let below_top = rect.top() + main_height + GAP;
+    let row_height =
+        (rect.bottom() - below_top - GAP * (rows_below as f32 - 1.0)) / rows_below as f32;
+    for r in 0..rows_below {
+        let in_row = (n - 1 - 2 * r).min(2);
+        let area = egui::Rect::from_min_size(
+            egui::pos2(rect.left(), below_top + r as f32 * (row_height + GAP)),
+            egui::vec2(rect.width(), row_height),
+        );
+        cells.extend(row(area, in_row));
+    }
+    cells
 }
 
 /// The panel's background in the scene's colour, like the canvases beside it.
@@ -234,4 +273,47 @@ pub fn touch_scroll(area: egui::ScrollArea, ui: &Ui) -> egui::ScrollArea {
         drag: ui.input(egui::InputState::any_touches),
         ..egui::scroll_area::ScrollSource::ALL
     })
+}
+
+#[cfg(test)]
+#[allow(
+    clippy::float_cmp,
+    reason = "the cells' edges are copied from the area's, not computed"
+)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn panels_fill_their_area_without_overlapping() {
+        let wide = egui::Rect::from_min_size(egui::pos2(10.0, 20.0), egui::vec2(1600.0, 700.0));
+        let narrow = egui::Rect::from_min_size(egui::pos2(10.0, 20.0), egui::vec2(490.0, 710.0));
+        let phone = egui::Rect::from_min_size(egui::pos2(0.0, 0.0), egui::vec2(300.0, 500.0));
+        for rect in [wide, narrow, phone] {
+            for count in 1..=5 {
+                let cells = layout(rect, count);
+                assert_eq!(cells.len(), count);
+                for (i, a) in cells.iter().enumerate() {
+                    assert!(
+                        rect.expand(0.01).contains_rect(*a),
+                        "{a:?} outside {rect:?}"
+                    );
+                    assert!(a.width() > 50.0 && a.height() > 50.0, "{a:?}");
+                    for b in &cells[i + 1..] {
+                        assert!(
+                            !a.shrink(0.01).intersects(b.shrink(0.01)),
+                            "{a:?} and {b:?}"
+                        );
+                    }
+                }
+            }
+        }
+        // Wide: a row. A narrow column of three: the main panel on top, two below it.
+        assert!(layout(wide, 3).iter().all(|c| c.top() == wide.top()));
+        let three = layout(narrow, 3);
+        assert_eq!(three[0].width(), narrow.width());
+        assert_eq!(three[1].top(), three[2].top());
+        assert!(three[1].width() < narrow.width() / 2.0);
+        // Too narrow for two columns: one.
+        assert!(layout(phone, 3).iter().all(|c| c.width() == phone.width()));
+    }
 }

@@ -519,12 +519,13 @@ impl ShadeState {
             .iter()
             .map(|m| match m {
                 None => [0; 4],
-                Some(d) if *d >= 0.0 => mix(d / scale, [200.0, 30.0, 30.0]),
-                Some(d) => mix(-d / scale, [30.0, 80.0, 200.0]),
+                // The square root, so that a small difference still shows on a projector.
+                Some(d) if *d >= 0.0 => mix((d / scale).sqrt(), [200.0, 30.0, 30.0]),
+                Some(d) => mix((-d / scale).sqrt(), [30.0, 80.0, 200.0]),
             })
             .collect();
         let mut scene = Scene::new(self.view()).titled(format!(
-            "Gouraud - Phong: red Gouraud brighter, blue Phong (full colour = {})",
+            "Gouraud - Phong: red Gouraud brighter, blue Phong (full colour = {}, square-root scale)",
             num(largest)
         ));
         scene.push(Shape::Image(Image::new(
