@@ -16,7 +16,8 @@ const SHADE: [u8; 4] = [0, 0, 0, 125];
 /// and the light where its (x, y) is near the image (its handle is dragged there).
 pub(super) fn image_panel(scene: &ShadowScene, items: &[ShadowItem], title: &str) -> Scene {
     let (w, h) = (scene.width as f64, scene.height as f64);
-    let mut corners = vec![DVec2::new(-1.5, -4.0), DVec2::new(w + 0.5, h + 0.5)];
+    // Below the image: the axis' numbers, the legend's row, then the readout.
+    let mut corners = vec![DVec2::new(-1.5, -5.6), DVec2::new(w + 0.5, h + 0.5)];
     let light = scene.light.truncate();
     let near = light.x >= -w && light.x <= 2.0 * w && light.y >= -h && light.y <= 2.0 * h;
     if near {
@@ -49,9 +50,9 @@ pub(super) fn image_panel(scene: &ShadowScene, items: &[ShadowItem], title: &str
     panel
 }
 
-/// Text under the image, left of the legend's row (a counter, a verdict).
+/// Text under the legend's row (a counter, a verdict), clear of the axis' numbers.
 pub(super) fn readout(panel: &mut Scene, text: impl Into<String>, role: Role) {
-    panel.text(DVec2::new(-1.0, -1.9), text, Anchor::Left, role);
+    panel.text(DVec2::new(-1.0, -4.7), text, Anchor::Left, role);
 }
 
 /// The scene in space: the polygons translucent in their colours and the light.
