@@ -36,3 +36,27 @@ pub fn output_at_end(id: &str, input: &impl serde::Serialize) -> serde_json::Val
     run.seek(run.total_steps());
     run.output()
 }
+
+/// `base` with the value at the JSON `path` (object keys and array indices, `["lights", "1",
+/// "position"]`) replaced by `new`: one bad field in an otherwise valid input.
+pub fn with_value(
+    base: &serde_json::Value,
+    path: &[&str],
+    new: serde_json::Value,
+) -> serde_json::Value {
+    fn set(value: &mut serde_json::Value, path: &[&str], new: serde_json::Value) {
+        match path.split_first() {
+            None => *value = new,
+            Some((key, rest)) => {
+                let next = match key.parse::<usize>() {
+                    Ok(index) => &mut value[index],
+                    Err(_) => &mut value[*key],
+                };
+                set(next, rest, new);
+            }
+        }
+    }
+    let mut value = base.clone();
+    set(&mut value, path, new);
+    value
+}

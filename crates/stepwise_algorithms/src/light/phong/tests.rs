@@ -522,22 +522,7 @@ fn every_preset_draws_finite_scenes_at_every_step() {
 fn bad_input_names_the_field() {
     let algorithm = crate::find(ID).expect("registered");
     let base = serde_json::to_value(presets::two_lights()).expect("serializes");
-    let with = |path: &[&str], value: Value| {
-        let mut input = base.clone();
-        let mut at = &mut input;
-        for key in &path[..path.len() - 1] {
-            at = match key.parse::<usize>() {
-                Ok(i) => &mut at[i],
-                Err(_) => &mut at[*key],
-            };
-        }
-        let last = path[path.len() - 1];
-        match last.parse::<usize>() {
-            Ok(i) => at[i] = value,
-            Err(_) => at[last] = value,
-        }
-        input
-    };
+    let with = |path: &[&str], value: Value| crate::testing::with_value(&base, path, value);
     let cases = [
         (with(&["normal"], json!([0, 0, 0])), "normal"),
         (with(&["viewer"], json!([-0.3, 0.5, 0.8])), "viewer"),

@@ -478,27 +478,11 @@ fn base() -> Value {
 }
 
 /// Sets the value at `path` (keys, or indices written as numbers).
-fn set(value: &mut Value, path: &[&str], new: Value) {
-    match path.split_first() {
-        None => *value = new,
-        Some((key, rest)) => {
-            let next = match key.parse::<usize>() {
-                Ok(index) => &mut value[index],
-                Err(_) => &mut value[*key],
-            };
-            set(next, rest, new);
-        }
-    }
-}
-
 #[test]
 #[allow(clippy::too_many_lines, reason = "one case per line")]
 fn bad_input_names_the_field() {
-    let with = |path: &[&str], value: Value| {
-        let mut input = base();
-        set(&mut input, path, value);
-        input
-    };
+    let valid = base();
+    let with = |path: &[&str], value: Value| crate::testing::with_value(&valid, path, value);
     let many_vertices: Vec<[f64; 3]> = (0..301)
         .map(|i| [f64::from(i % 20), f64::from(i / 20), 0.0])
         .collect();

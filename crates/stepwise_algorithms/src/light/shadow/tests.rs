@@ -484,22 +484,7 @@ fn outputs_are_null_until_the_end() {
 #[test]
 fn bad_input_names_the_field() {
     let good = serde_json::to_value(presets::cards()).expect("json");
-    let with = |path: &[&str], value: Value| {
-        let mut json = good.clone();
-        let mut at = &mut json;
-        for key in &path[..path.len() - 1] {
-            at = match key.parse::<usize>() {
-                Ok(i) => &mut at[i],
-                Err(_) => &mut at[*key],
-            };
-        }
-        let last = path[path.len() - 1];
-        match last.parse::<usize>() {
-            Ok(i) => at[i] = value,
-            Err(_) => at[last] = value,
-        }
-        json
-    };
+    let with = |path: &[&str], value: Value| crate::testing::with_value(&good, path, value);
     let cases = [
         (with(&["light"], serde_json::json!([1e9, 0, 0])), "`light`"),
         // In the wall's plane z = 20, inside it.
