@@ -18,7 +18,11 @@ use write_fonts::read::{FontRef, TableProvider as _};
 use write_fonts::tables::name::{Name, NameRecord};
 use write_fonts::{FontBuilder, OffsetMarker};
 
-/// The Unicode ranges kept in both fonts: whatever each font has of them.
+/// The Unicode ranges kept in both fonts: whatever each font has of them. Whole blocks for letters
+/// and punctuation; of the symbol blocks (arrows, operators, technical and geometric shapes: 410
+/// glyphs and 34 KB of Hack) only the signs a lecture on graphics writes, which keeps the web module
+/// about 14 KB (gzip) smaller. A sign missing here fails the fonts test that reads every
+/// algorithm's text and the sources; add it then.
 const KEPT: &[(u32, u32, &str)] = &[
     (0x0020, 0x007e, "Basic Latin"),
     (
@@ -37,11 +41,67 @@ const KEPT: &[(u32, u32, &str)] = &[
     (0x2070, 0x209f, "superscripts and subscripts"),
     (0x20ac, 0x20ac, "the euro sign"),
     (0x2100, 0x214f, "letterlike symbols"),
-    (0x2190, 0x21ff, "arrows"),
-    (0x2200, 0x22ff, "mathematical operators"),
-    (0x2300, 0x23ff, "miscellaneous technical"),
-    (0x25a0, 0x25ff, "geometric shapes"),
+    (
+        0x2190,
+        0x2199,
+        "the eight arrows and the two double-headed ones",
+    ),
+    (0x21a6, 0x21a6, "maps to"),
+    (0x21a9, 0x21aa, "hooked arrows"),
+    (0x21c4, 0x21ca, "paired arrows"),
+    (0x21d0, 0x21d5, "double arrows (implies, iff)"),
+    (0x21e4, 0x21e5, "arrows to a bar"),
+    (
+        0x2200,
+        0x2209,
+        "for all, partial, exists, empty set, increment, nabla, element of",
+    ),
+    (
+        0x220f,
+        0x221e,
+        "product, sum, minus, slash, ring, bullet, roots, proportional, infinity",
+    ),
+    (
+        0x2220,
+        0x222e,
+        "angles, divides, parallel, and, or, intersection, union, integrals",
+    ),
+    (0x2234, 0x2237, "therefore, because, ratio"),
+    (0x223c, 0x223d, "tilde operators"),
+    (0x2243, 0x2248, "asymptotically equal, approximately equal"),
+    (
+        0x2260,
+        0x2265,
+        "not equal, identical, less or equal, greater or equal",
+    ),
+    (0x226a, 0x226b, "much less, much greater"),
+    (0x2282, 0x2287, "subsets and supersets"),
+    (
+        0x2295,
+        0x2299,
+        "circled operators (convolution, direct sum)",
+    ),
+    (0x22a4, 0x22a5, "down and up tacks (perpendicular)"),
+    (
+        0x22c0,
+        0x22c5,
+        "n-ary and, or, intersection, union; diamond, dot operator",
+    ),
+    (0x22ef, 0x22ef, "midline ellipsis"),
+    (0x2300, 0x2300, "diameter"),
+    (0x2308, 0x230b, "ceiling and floor"),
+    (0x23ce, 0x23ce, "return symbol"),
+    (0x25a0, 0x25a1, "squares"),
+    (0x25b2, 0x25b3, "up triangles"),
+    (0x25b6, 0x25b7, "right triangles (play)"),
+    (0x25bc, 0x25bd, "down triangles"),
+    (0x25c0, 0x25c1, "left triangles"),
+    (0x25c6, 0x25c7, "diamonds"),
+    (0x25cb, 0x25cb, "circle"),
+    (0x25ce, 0x25cf, "bullseye, black circle"),
+    (0x25ef, 0x25ef, "large circle"),
     (0x2713, 0x2717, "check and cross marks"),
+    (0x27e8, 0x27e9, "angle brackets"),
     (0xfffd, 0xfffd, "replacement character"),
 ];
 

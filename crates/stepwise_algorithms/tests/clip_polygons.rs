@@ -220,9 +220,9 @@ fn the_registered_runs_end_with_the_result_and_show_nothing_before() {
         ("lb", enclosing_example()),
     ] {
         let mut run: Box<dyn Run> = if id == "sh" {
-            Box::new(Registered::<SutherlandHodgman>::run(input).expect("valid"))
+            Registered::<SutherlandHodgman>::run(input).expect("valid")
         } else {
-            Box::new(Registered::<LiangBarskyPolygon>::run(input).expect("valid"))
+            Registered::<LiangBarskyPolygon>::run(input).expect("valid")
         };
         let total = run.total_steps();
         run.seek(total);

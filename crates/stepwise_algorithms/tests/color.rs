@@ -1427,7 +1427,7 @@ fn the_plane_points_are_the_charts_chromaticities() {
 #[test]
 fn the_spectrum_plots_its_curves_on_a_panel() {
     use stepwise_algorithms::color::spectrum::Spectrum;
-    use stepwise_core::{AlgorithmSpec, Panel, Registered, Run};
+    use stepwise_core::{AlgorithmSpec, Panel, Registered};
     let mut run = Registered::<Spectrum>::run(Spectrum::example_input()).expect("valid");
     run.seek(run.total_steps() / 2);
     let scene = run.scene();

@@ -15,7 +15,7 @@ use stepwise_algorithms::hidden::weiler_atherton::{
     Piece, WaItem, WeilerAtherton, WeilerAthertonStepper, presets,
 };
 use stepwise_algorithms::hidden::{Face, PolygonSpec, SceneInput};
-use stepwise_core::{AlgorithmSpec, Registered, Run, Stepper, VarValue};
+use stepwise_core::{AlgorithmSpec, Registered, Stepper, VarValue};
 
 fn scene(polygons: Vec<Vec<[f64; 3]>>, width: u32, height: u32) -> SceneInput {
     SceneInput {
@@ -323,7 +323,7 @@ fn the_timeline_and_the_panels() {
         run.seek(step);
         let info = run.info();
         assert_eq!(info.narration, stepper.info().narration, "step {step}");
-        let tables = run.timeline().stepper().tables();
+        let tables = info.tables.clone();
         let var = |name: &str| {
             info.vars
                 .iter()
@@ -343,13 +343,7 @@ fn the_timeline_and_the_panels() {
         assert!(scene.space.is_none(), "a flat scene");
         assert!(!scene.shapes.is_empty());
     }
-    assert!(
-        run.timeline()
-            .stepper()
-            .info()
-            .narration
-            .contains("5 visible pieces")
-    );
+    assert!(run.info().narration.contains("5 visible pieces"));
 }
 
 #[test]

@@ -22,7 +22,7 @@ use stepwise_algorithms::hidden::zbuffer::{
     ZBuffer, ZBufferItem, ZBufferStepper, presets as zpresets,
 };
 use stepwise_algorithms::hidden::{Face, Plane, PolygonSpec, SceneInput};
-use stepwise_core::{AlgorithmSpec, DVec2, DVec3, Milestone, Registered, Run, Stepper};
+use stepwise_core::{AlgorithmSpec, DVec2, DVec3, Milestone, Registered, Stepper};
 
 const WIDTH: u32 = 32;
 const HEIGHT: u32 = 24;
@@ -668,12 +668,11 @@ fn runs_through_the_timeline_and_seek_back() {
     for (name, run) in [
         (
             "zbuffer",
-            Box::new(Registered::<ZBuffer>::run(ZBuffer::example_input()).expect("valid"))
-                as Box<dyn Run>,
+            Registered::<ZBuffer>::run(ZBuffer::example_input()).expect("valid"),
         ),
         (
             "depth sort",
-            Box::new(Registered::<DepthSort>::run(DepthSort::example_input()).expect("valid")),
+            Registered::<DepthSort>::run(DepthSort::example_input()).expect("valid"),
         ),
     ] {
         let mut run = run;

@@ -634,7 +634,9 @@ impl StepwiseApp {
                 .labelled_by(label.id);
         });
         ui.separator();
-        let filter = self.filter.to_lowercase();
+        // ASCII case folding: the titles' letters are ASCII, and the web module then needs no Unicode
+        // case tables.
+        let filter = self.filter.to_ascii_lowercase();
         let mut chapter = None;
         let mut choose = None;
         crate::panels::touch_scroll(egui::ScrollArea::vertical(), ui).show(ui, |ui| {
@@ -642,7 +644,7 @@ impl StepwiseApp {
                 let meta = view.meta();
                 let text = format!("{} {}", meta.section, meta.title);
                 if !filter.is_empty()
-                    && !text.to_lowercase().contains(&filter)
+                    && !text.to_ascii_lowercase().contains(&filter)
                     && !meta.id.contains(&filter)
                 {
                     continue;

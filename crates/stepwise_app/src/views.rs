@@ -9,7 +9,7 @@ use std::rc::Rc;
 use std::time::Duration;
 
 use egui::Ui;
-use stepwise_core::edit::{Click, Drag, Handle, Handles};
+use stepwise_core::edit::{Click, Drag, Fingerprint, Handle, Handles};
 use stepwise_core::{Algorithm, AnyInput, DVec2, InputError, Link, Meta, Run, Scene, StepInfo};
 use web_time::Instant;
 
@@ -26,8 +26,8 @@ pub const BUILD_PER_FRAME: Duration = Duration::from_millis(8);
 pub struct View {
     algorithm: Box<dyn Algorithm>,
     input: Box<dyn AnyInput>,
-    /// The input as JSON, to tell whether an edit changed it.
-    input_json: serde_json::Value,
+    /// The input's values, to tell whether an edit changed it.
+    fingerprint: Fingerprint,
     /// The run, started when the view is first shown (`None` before): opening the page starts
     /// one run, not one per algorithm.
     run: Option<Result<Box<dyn Run>, String>>,
@@ -81,9 +81,9 @@ pub struct Shown {
 impl View {
     /// The view of `algorithm` with its example input, at step 0.
     pub fn new(algorithm: Box<dyn Algorithm>) -> Self {
-        let input = algorithm.example();
+        let mut input = algorithm.example();
         Self {
-            input_json: input.to_json(),
+            fingerprint: Fingerprint::of(&mut *input),
             run: None,
             input,
             algorithm,
@@ -209,13 +209,13 @@ impl View {
             // A bare `#id` opens the algorithm with the input it has.
             return self.started().as_ref().map(|_| ()).map_err(Clone::clone);
         }
-        let input = self
+        let mut input = self
             .algorithm
             .input_from_link(link)
             .map_err(|e| e.to_string())?;
         // Validate before replacing, so a bad link leaves the view as it was.
         let run = begin(&*input)?;
-        self.input_json = input.to_json();
+        self.fingerprint = Fingerprint::of(&mut *input);
         self.input = input;
         self.run = Some(Ok(run));
         self.shown = None;
@@ -225,15 +225,15 @@ impl View {
 
     /// Replaces the input and reruns, keeping the current step where the new run is long enough.
     /// Returns whether the input changed.
-    fn set_input(&mut self, input: Box<dyn AnyInput>) -> bool {
-        let json = input.to_json();
-        if json == self.input_json && !matches!(self.run, Some(Err(_))) {
+    fn set_input(&mut self, mut input: Box<dyn AnyInput>) -> bool {
+        let fingerprint = Fingerprint::of(&mut *input);
+        if fingerprint == self.fingerprint && !matches!(self.run, Some(Err(_))) {
             return false;
         }
         let step = self.run().map_or(0, Run::step_index);
         self.run = Some(begin(&*input));
         self.input = input;
-        self.input_json = json;
+        self.fingerprint = fingerprint;
         self.shown = None;
         self.pending_step = None;
         self.seek_when_built(step);
@@ -301,11 +301,11 @@ mod tests {
         let parsed = Link::parse(&link.to_hash())
             .expect("parses")
             .expect("a link");
-        let before = view.input_json.clone();
+        let before = view.input.to_json();
         view.reset_input();
         view.apply_link(&parsed)
             .unwrap_or_else(|e| panic!("{} {what}: {e}", view.meta().id));
-        assert_eq!(view.input_json, before, "{} {what}", view.meta().id);
+        assert_eq!(view.input.to_json(), before, "{} {what}", view.meta().id);
         assert_eq!(view.link(Some(2)), link, "{} {what}", view.meta().id);
     }
 

@@ -7,9 +7,13 @@ use serde::de::DeserializeOwned;
 
 use crate::edit::{Edit, Editor, FieldSchema, LinkReader, Schema};
 use crate::link::Link;
+use crate::stepper::DynStepper;
+#[cfg(feature = "json")]
+use crate::stepper::ItemLog;
+use crate::timeline::AnyTimeline;
 use crate::{
     DEFAULT_KEYFRAME_INTERVAL, DEFAULT_MAX_STEPS, InputError, Listing, Milestones, Scene,
-    StepEvent, StepInfo, Stepper, Timeline, VarValue,
+    StepEvent, StepInfo, Stepper,
 };
 
 /// A chapter of the lecture script: the sidebar groups algorithms by it.
@@ -82,6 +86,7 @@ pub trait AlgorithmSpec: Send + Sync + 'static {
 }
 
 /// One step of a run as the CLI's `--events` prints it.
+#[cfg(feature = "json")]
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EventRecord {
     /// The step's index (1-based: the state after this many steps).
@@ -99,17 +104,53 @@ pub struct EventRecord {
 }
 
 /// An algorithm's input behind a trait object: it can be edited by any [`Editor`], written as
-/// JSON and started.
+/// JSON and started ([`AnyInput::start`]).
 pub trait AnyInput: Edit {
+    /// Identity of the algorithm.
+    fn meta(&self) -> Meta;
     /// The input as JSON.
+    #[cfg(feature = "json")]
     fn to_json(&self) -> serde_json::Value;
-    /// Validates the input and runs it.
-    fn start(&self) -> Result<Box<dyn Run>, InputError>;
-    /// Validates the input and begins its run at step 0, to be built a slice at a time with
-    /// [`Run::build`] (the app does, so that a long run never freezes it).
-    fn start_building(&self) -> Result<Box<dyn Run>, InputError>;
+    /// The pseudocode for this input.
+    fn listing(&self) -> Listing;
+    /// Validates the input (naming the field at fault) and builds the stepper at step 0.
+    fn stepper(&self) -> Result<Box<dyn DynStepper>, InputError>;
+    /// The result as of the first `items_len` items of `items`, the log of a run of this input.
+    #[cfg(feature = "json")]
+    fn output(&self, items: &dyn ItemLog, items_len: usize) -> serde_json::Value;
     /// A copy.
     fn boxed_clone(&self) -> Box<dyn AnyInput>;
+}
+
+/// Starting runs: written once here rather than as provided trait methods, which would be
+/// compiled once per algorithm.
+impl dyn AnyInput + '_ {
+    /// Validates the input and runs it.
+    pub fn start(&self) -> Result<Box<dyn Run>, InputError> {
+        let timeline = AnyTimeline::with_limits(
+            self.stepper()?,
+            DEFAULT_KEYFRAME_INTERVAL,
+            DEFAULT_MAX_STEPS,
+        )?;
+        Ok(Box::new(AnyRun {
+            input: self.boxed_clone(),
+            timeline,
+        }))
+    }
+
+    /// Validates the input and begins its run at step 0, to be built a slice at a time with
+    /// [`Run::build`] (the app does, so that a long run never freezes it).
+    pub fn start_building(&self) -> Result<Box<dyn Run>, InputError> {
+        let timeline = AnyTimeline::start(
+            self.stepper()?,
+            DEFAULT_KEYFRAME_INTERVAL,
+            DEFAULT_MAX_STEPS,
+        );
+        Ok(Box::new(AnyRun {
+            input: self.boxed_clone(),
+            timeline,
+        }))
+    }
 }
 
 impl Clone for Box<dyn AnyInput> {
@@ -128,16 +169,30 @@ impl<T: AlgorithmSpec> Edit for TypedInput<T> {
 }
 
 impl<T: AlgorithmSpec> AnyInput for TypedInput<T> {
+    fn meta(&self) -> Meta {
+        T::META
+    }
+
+    #[cfg(feature = "json")]
     fn to_json(&self) -> serde_json::Value {
         serde_json::to_value(&self.0).unwrap_or_default()
     }
 
-    fn start(&self) -> Result<Box<dyn Run>, InputError> {
-        Ok(Box::new(Registered::<T>::run(self.0.clone())?))
+    fn listing(&self) -> Listing {
+        T::listing(&self.0)
     }
 
-    fn start_building(&self) -> Result<Box<dyn Run>, InputError> {
-        Ok(Box::new(Registered::<T>::start_building(self.0.clone())?))
+    fn stepper(&self) -> Result<Box<dyn DynStepper>, InputError> {
+        Ok(Box::new(T::stepper(&self.0)?))
+    }
+
+    #[cfg(feature = "json")]
+    fn output(&self, items: &dyn ItemLog, items_len: usize) -> serde_json::Value {
+        let items: &[<T::Stepper as Stepper>::Item] = items
+            .as_any()
+            .downcast_ref::<Vec<_>>()
+            .map_or(&[], |items| &items[..items_len.min(items.len())]);
+        T::output(&self.0, items)
     }
 
     fn boxed_clone(&self) -> Box<dyn AnyInput> {
@@ -153,36 +208,46 @@ pub trait Algorithm: Send + Sync {
     fn listing(&self) -> Listing;
     /// The example input.
     fn example(&self) -> Box<dyn AnyInput>;
-    /// The example input as JSON.
-    fn example_input(&self) -> serde_json::Value {
-        self.example().to_json()
-    }
     /// The presets, each with its name.
     fn presets(&self) -> Vec<(&'static str, Box<dyn AnyInput>)>;
     /// Reads an input from JSON, which must be an object of the algorithm's input fields (the
     /// fields are checked; the values are validated when the input starts).
-    #[cfg(feature = "json-input")]
+    #[cfg(feature = "json")]
     fn input(&self, json: &serde_json::Value) -> Result<Box<dyn AnyInput>, InputError>;
+}
+
+/// What every algorithm does the same way: written once here rather than as provided trait
+/// methods, which would be compiled once per algorithm.
+impl dyn Algorithm + '_ {
+    /// The example input as JSON.
+    #[cfg(feature = "json")]
+    pub fn example_input(&self) -> serde_json::Value {
+        self.example().to_json()
+    }
+
     /// Reads an input from a share link's parameters: the example input with the link's fields.
-    fn input_from_link(&self, link: &Link) -> Result<Box<dyn AnyInput>, InputError> {
+    pub fn input_from_link(&self, link: &Link) -> Result<Box<dyn AnyInput>, InputError> {
         let mut input = self.example();
         LinkReader::read(&link.params, &mut *input).map_err(InputError::Link)?;
         Ok(input)
     }
+
     /// The input's fields, with their kinds and ranges.
-    fn schema(&self) -> Vec<FieldSchema> {
+    pub fn schema(&self) -> Vec<FieldSchema> {
         Schema::of(&mut *self.example())
     }
+
     /// Parses JSON text and starts a run.
-    #[cfg(feature = "json-input")]
-    fn start_text(&self, text: &str) -> Result<Box<dyn Run>, InputError> {
+    #[cfg(feature = "json")]
+    pub fn start_text(&self, text: &str) -> Result<Box<dyn Run>, InputError> {
         let value: serde_json::Value =
             serde_json::from_str(text).map_err(|error| InputError::Syntax(error.to_string()))?;
         self.start(&value)
     }
+
     /// Starts a run from a JSON value, which must be an object of the algorithm's input fields.
-    #[cfg(feature = "json-input")]
-    fn start(&self, input: &serde_json::Value) -> Result<Box<dyn Run>, InputError> {
+    #[cfg(feature = "json")]
+    pub fn start(&self, input: &serde_json::Value) -> Result<Box<dyn Run>, InputError> {
         self.input(input)?.start()
     }
 }
@@ -194,6 +259,7 @@ pub trait Run {
     /// The pseudocode.
     fn listing(&self) -> Listing;
     /// The validated input, as JSON.
+    #[cfg(feature = "json")]
     fn input(&self) -> serde_json::Value;
     /// Steps in the whole run (in the part built so far while it is being built).
     fn total_steps(&self) -> usize;
@@ -227,6 +293,7 @@ pub trait Run {
         scene
     }
     /// The result as of the current step.
+    #[cfg(feature = "json")]
     fn output(&self) -> serde_json::Value;
     /// Milestone steps of the whole run.
     fn milestones(&self) -> &Milestones;
@@ -235,11 +302,13 @@ pub trait Run {
     /// The last milestone before the current step, or 0.
     fn previous_milestone(&self) -> usize;
     /// Every step of the run, described (from a fresh replay; the cursor does not move).
+    #[cfg(feature = "json")]
     fn events(&self) -> Vec<EventRecord> {
         self.events_through(usize::MAX)
     }
     /// The records of steps `1..=last_step` (of the whole run when it is shorter): the work is
     /// proportional to the steps asked for.
+    #[cfg(feature = "json")]
     fn events_through(&self, last_step: usize) -> Vec<EventRecord>;
 }
 
@@ -252,22 +321,9 @@ impl<T: AlgorithmSpec> Registered<T> {
         Box::new(Self(PhantomData))
     }
 
-    /// Starts a typed run, validating the input.
-    pub fn run(input: T::Input) -> Result<TypedRun<T>, InputError> {
-        let stepper = T::stepper(&input)?;
-        Ok(TypedRun {
-            timeline: Timeline::new(stepper)?,
-            input,
-        })
-    }
-
-    /// Validates the input and begins its run at step 0, to be built with [`Run::build`].
-    pub fn start_building(input: T::Input) -> Result<TypedRun<T>, InputError> {
-        let stepper = T::stepper(&input)?;
-        Ok(TypedRun {
-            timeline: Timeline::start(stepper, DEFAULT_KEYFRAME_INTERVAL, DEFAULT_MAX_STEPS),
-            input,
-        })
+    /// Validates a typed input and runs it.
+    pub fn run(input: T::Input) -> Result<Box<dyn Run>, InputError> {
+        (&TypedInput::<T>(input) as &dyn AnyInput).start()
     }
 }
 
@@ -291,7 +347,7 @@ impl<T: AlgorithmSpec> Algorithm for Registered<T> {
             .collect()
     }
 
-    #[cfg(feature = "json-input")]
+    #[cfg(feature = "json")]
     fn input(&self, input: &serde_json::Value) -> Result<Box<dyn AnyInput>, InputError> {
         if !input.is_object() {
             return Err(InputError::field(
@@ -305,7 +361,7 @@ impl<T: AlgorithmSpec> Algorithm for Registered<T> {
 }
 
 /// Maps a serde error with its path to an [`InputError`] that names the field.
-#[cfg(feature = "json-input")]
+#[cfg(feature = "json")]
 fn input_error(error: serde_path_to_error::Error<serde_json::Error>) -> InputError {
     let path = error.path().to_string();
     let inner = error.into_inner();
@@ -333,40 +389,24 @@ fn input_error(error: serde_path_to_error::Error<serde_json::Error>) -> InputErr
     InputError::field(parent.unwrap_or_else(|| "input".to_owned()), problem)
 }
 
-/// A typed run: the input and the timeline of its stepper.
-pub struct TypedRun<T: AlgorithmSpec> {
-    input: T::Input,
-    timeline: Timeline<T::Stepper>,
+/// A run: the input and the timeline of its stepper, one body for every algorithm.
+struct AnyRun {
+    input: Box<dyn AnyInput>,
+    timeline: AnyTimeline,
 }
 
-impl<T: AlgorithmSpec> TypedRun<T> {
-    /// The timeline, for code that knows the algorithm's types.
-    pub fn timeline(&self) -> &Timeline<T::Stepper> {
-        &self.timeline
-    }
-
-    /// The timeline, mutable.
-    pub fn timeline_mut(&mut self) -> &mut Timeline<T::Stepper> {
-        &mut self.timeline
-    }
-
-    /// The typed input.
-    pub fn typed_input(&self) -> &T::Input {
-        &self.input
-    }
-}
-
-impl<T: AlgorithmSpec> Run for TypedRun<T> {
+impl Run for AnyRun {
     fn meta(&self) -> Meta {
-        T::META
+        self.input.meta()
     }
 
     fn listing(&self) -> Listing {
-        T::listing(&self.input)
+        self.input.listing()
     }
 
+    #[cfg(feature = "json")]
     fn input(&self) -> serde_json::Value {
-        serde_json::to_value(&self.input).unwrap_or_default()
+        self.input.to_json()
     }
 
     fn total_steps(&self) -> usize {
@@ -416,8 +456,10 @@ impl<T: AlgorithmSpec> Run for TypedRun<T> {
         (scene, info)
     }
 
+    #[cfg(feature = "json")]
     fn output(&self) -> serde_json::Value {
-        T::output(&self.input, self.timeline.items())
+        self.input
+            .output(self.timeline.item_log(), self.timeline.items_len())
     }
 
     fn milestones(&self) -> &Milestones {
@@ -432,17 +474,21 @@ impl<T: AlgorithmSpec> Run for TypedRun<T> {
         self.timeline.previous_milestone()
     }
 
+    #[cfg(feature = "json")]
     fn events_through(&self, last_step: usize) -> Vec<EventRecord> {
-        let mut stepper = self.timeline.initial().clone();
-        let mut before = stepper.info();
-        let mut scratch = Vec::new();
+        let Some(initial) = self.timeline.initial() else {
+            return Vec::new();
+        };
+        let mut stepper = initial.boxed_clone();
+        let mut before = stepper.info_dyn();
+        let mut scratch = stepper.new_log();
         let last = last_step.min(self.timeline.total_steps());
         let mut records = Vec::with_capacity(last);
         while records.len() < last
-            && let Some(event) = stepper.step(&mut scratch)
+            && let Some(event) = stepper.step_dyn(scratch.as_any_mut())
         {
             scratch.clear();
-            let mut info = stepper.info();
+            let mut info = stepper.info_dyn();
             info.mark_changed_since(&before);
             records.push(EventRecord {
                 step: records.len() + 1,
@@ -467,6 +513,7 @@ impl<T: AlgorithmSpec> Run for TypedRun<T> {
     }
 }
 
-fn var_json(value: &VarValue) -> serde_json::Value {
+#[cfg(feature = "json")]
+fn var_json(value: &crate::VarValue) -> serde_json::Value {
     serde_json::to_value(value).unwrap_or_default()
 }

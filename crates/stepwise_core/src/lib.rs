@@ -44,13 +44,14 @@ mod listing;
 mod milestones;
 mod panels;
 mod scene;
+mod sort;
 mod step;
 mod stepper;
 mod timeline;
 
-pub use algorithm::{
-    Algorithm, AlgorithmSpec, AnyInput, Chapter, EventRecord, Meta, Registered, Run, TypedRun,
-};
+#[cfg(feature = "json")]
+pub use algorithm::EventRecord;
+pub use algorithm::{Algorithm, AlgorithmSpec, AnyInput, Chapter, Meta, Registered, Run};
 pub use edit::Edit;
 pub use error::InputError;
 pub use link::Link;
@@ -60,9 +61,10 @@ pub use scene::{
     Anchor, Image, LabelSpace, Orbit, Palette, Panel, Pixels, PlacedLabel, Readout, Rgba, Role,
     SPACE_DIAMETER, Scene, Shape, Shape3, Space, WorldRect, label_interval, place_labels,
 };
+pub use sort::sort_by_number;
 pub use step::{Milestone, Plot, Series, StepEvent, StepInfo, Table, Var, VarValue};
-pub use stepper::Stepper;
-pub use timeline::{DEFAULT_KEYFRAME_INTERVAL, DEFAULT_MAX_STEPS, Timeline};
+pub use stepper::{DynStepper, ItemLog, Stepper};
+pub use timeline::{AnyTimeline, DEFAULT_KEYFRAME_INTERVAL, DEFAULT_MAX_STEPS, Timeline};
 
 /// Re-exported so that algorithm crates build scenes with the same vector type.
 pub use glam::{DVec2, DVec3};

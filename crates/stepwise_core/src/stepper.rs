@@ -1,6 +1,8 @@
 //! The state-machine trait every algorithm implements.
 
-use crate::{Milestone, Scene, StepEvent, StepInfo};
+use std::any::Any;
+
+use crate::{Milestone, Milestones, Scene, StepEvent, StepInfo, Table};
 
 /// A deterministic state machine that executes one pseudocode line per [`Stepper::step`].
 ///
@@ -24,7 +26,7 @@ pub trait Stepper: Clone {
     /// Data tables of the current state (an edge table, an outcode table); none by default. Kept
     /// apart from [`Stepper::info`] because the timeline computes the previous state's info too
     /// (to mark changed variables) and tables can be costly.
-    fn tables(&self) -> Vec<crate::Table> {
+    fn tables(&self) -> Vec<Table> {
         Vec::new()
     }
 
@@ -66,5 +68,141 @@ pub trait Stepper: Clone {
     /// A hint of how many items a run will write, so the log can be allocated once.
     fn items_hint(&self) -> usize {
         0
+    }
+}
+
+/// A run's log of items with its item type erased, so that one [`crate::Timeline`] body serves
+/// every algorithm instead of one copy per stepper type in the web module.
+pub trait ItemLog: Any {
+    /// Items written so far.
+    fn len(&self) -> usize;
+    /// Whether nothing was written.
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// Forgets the items, keeping the allocation.
+    fn clear(&mut self);
+    /// Bytes of the allocation.
+    fn capacity_bytes(&self) -> usize;
+    /// The log, for a downcast to its `Vec` by code that knows the item type.
+    fn as_any(&self) -> &dyn Any;
+    /// The log, for the stepper's downcast to its `Vec`.
+    fn as_any_mut(&mut self) -> &mut dyn Any;
+}
+
+impl<T: Clone + 'static> ItemLog for Vec<T> {
+    fn len(&self) -> usize {
+        Vec::len(self)
+    }
+
+    fn clear(&mut self) {
+        Vec::clear(self);
+    }
+
+    fn capacity_bytes(&self) -> usize {
+        self.capacity() * size_of::<T>()
+    }
+
+    fn as_any(&self) -> &dyn Any {
+        self
+    }
+
+    fn as_any_mut(&mut self) -> &mut dyn Any {
+        self
+    }
+}
+
+/// A [`Stepper`] behind a trait object: what a [`crate::Timeline`] needs of it. Every
+/// `Stepper + 'static` is one; the methods take the item log erased and find their `Vec` by a
+/// downcast (an item log of another type counts as a finished run: no step runs, no item shows).
+pub trait DynStepper: Any {
+    /// [`Stepper::step`].
+    fn step_dyn(&mut self, out: &mut dyn Any) -> Option<StepEvent>;
+    /// [`Stepper::run`], marking step `first + k` with the `k`-th step's milestone level.
+    fn run_dyn(
+        &mut self,
+        out: &mut dyn Any,
+        max_steps: usize,
+        milestones: &mut Milestones,
+        first: usize,
+    ) -> usize;
+    /// [`Stepper::info`].
+    fn info_dyn(&self) -> StepInfo;
+    /// [`Stepper::tables`].
+    fn tables_dyn(&self) -> Vec<Table>;
+    /// [`Stepper::scene`] of the first `items_len` items of `items`.
+    fn scene_dyn(&self, items: &dyn ItemLog, items_len: usize) -> Scene;
+    /// [`Stepper::state_bytes`].
+    fn state_bytes_dyn(&self) -> usize;
+    /// A clone.
+    fn boxed_clone(&self) -> Box<dyn DynStepper>;
+    /// Becomes a copy of `source`, reusing allocations where the stepper's `clone_from` does (a
+    /// large state's buffers); a source of another type leaves it as it is.
+    fn clone_from_dyn(&mut self, source: &dyn DynStepper);
+    /// An empty item log of the stepper's item type, sized by [`Stepper::items_hint`].
+    fn new_log(&self) -> Box<dyn ItemLog>;
+    /// The stepper, for a downcast by code that knows its type.
+    fn as_any(&self) -> &dyn Any;
+}
+
+impl<S: Stepper + 'static> DynStepper for S {
+    fn step_dyn(&mut self, out: &mut dyn Any) -> Option<StepEvent> {
+        self.step(out.downcast_mut()?)
+    }
+
+    fn run_dyn(
+        &mut self,
+        out: &mut dyn Any,
+        max_steps: usize,
+        milestones: &mut Milestones,
+        first: usize,
+    ) -> usize {
+        let Some(out) = out.downcast_mut() else {
+            return 0;
+        };
+        // Steps are counted in a local, which the optimizer keeps in a register.
+        let mut counted = 0;
+        self.run(out, max_steps, &mut |level| {
+            counted += 1;
+            milestones.mark(first + counted, level);
+        })
+    }
+
+    fn info_dyn(&self) -> StepInfo {
+        self.info()
+    }
+
+    fn tables_dyn(&self) -> Vec<Table> {
+        self.tables()
+    }
+
+    fn scene_dyn(&self, items: &dyn ItemLog, items_len: usize) -> Scene {
+        let items: &[S::Item] = items
+            .as_any()
+            .downcast_ref::<Vec<S::Item>>()
+            .map_or(&[], |items| &items[..items_len.min(items.len())]);
+        self.scene(items)
+    }
+
+    fn state_bytes_dyn(&self) -> usize {
+        self.state_bytes()
+    }
+
+    fn boxed_clone(&self) -> Box<dyn DynStepper> {
+        Box::new(self.clone())
+    }
+
+    fn clone_from_dyn(&mut self, source: &dyn DynStepper) {
+        if let Some(source) = source.as_any().downcast_ref::<S>() {
+            self.clone_from(source);
+        }
+    }
+
+    fn new_log(&self) -> Box<dyn ItemLog> {
+        Box::new(Vec::<S::Item>::with_capacity(self.items_hint()))
+    }
+
+    fn as_any(&self) -> &dyn Any {
+        self
     }
 }

@@ -1,7 +1,13 @@
 //! A stepper's whole run, with random access to every step.
+//!
+//! The run's logic lives once, in [`AnyTimeline`], over a stepper behind [`DynStepper`]; the typed
+//! [`Timeline`] wraps it for code that knows the stepper's type. (One copy of the logic per
+//! algorithm cost the web module about 120 KB.)
 
 use std::collections::VecDeque;
+use std::marker::PhantomData;
 
+use crate::stepper::{DynStepper, ItemLog};
 use crate::{InputError, Milestones, StepEvent, StepInfo, Stepper};
 
 /// Steps between two keyframes unless a timeline is built with another interval.
@@ -25,10 +31,9 @@ const BACK_BUDGET_BYTES: usize = 1 << 20;
 const MAX_BACK_STATES: usize = 64;
 
 /// The stepper's state at a step.
-#[derive(Clone)]
-struct Keyframe<S> {
+struct Keyframe {
     step: usize,
-    stepper: S,
+    stepper: Box<dyn DynStepper>,
     items_len: usize,
 }
 
@@ -42,27 +47,27 @@ struct Keyframe<S> {
 /// before the cursor are kept, so that stepping back one step at a time replays nothing.
 ///
 /// Step `0` is the state before anything ran; step `k` is the state after `k` calls to
-/// [`Stepper::step`]. [`Timeline::total_steps`] is the last valid step.
-pub struct Timeline<S: Stepper> {
-    keyframes: Vec<Keyframe<S>>,
-    items: Vec<S::Item>,
+/// [`Stepper::step`]. [`AnyTimeline::total_steps`] is the last valid step.
+pub struct AnyTimeline {
+    keyframes: Vec<Keyframe>,
+    items: Box<dyn ItemLog>,
     /// Which steps (1-based: the step that produced state `k`) are milestones.
     milestones: Milestones,
     total_steps: usize,
-    cursor: Cursor<S>,
+    cursor: Cursor,
     /// The states of the steps just before the cursor's, oldest first and without gaps: the last
     /// one is the cursor's previous state (to mark changed variables), and stepping back pops it.
-    back: VecDeque<Cursor<S>>,
-    /// The run still being built ([`Timeline::start`]), or `None` once it is complete.
-    building: Option<Building<S>>,
-    /// Whether building was stopped before the run's end ([`Timeline::stop_building`]).
+    back: VecDeque<Cursor>,
+    /// The run still being built ([`AnyTimeline::start`]), or `None` once it is complete.
+    building: Option<Building>,
+    /// Whether building was stopped before the run's end ([`AnyTimeline::stop_building`]).
     cut: bool,
 }
 
 /// What building the rest of a run needs.
-struct Building<S> {
+struct Building {
     /// The stepper at the last step built.
-    running: S,
+    running: Box<dyn DynStepper>,
     /// Steps between keyframes (doubled each time the keyframes outgrow their budget).
     keyframe_interval: usize,
     /// Bytes the keyframes hold ([`Stepper::state_bytes`] summed).
@@ -75,17 +80,17 @@ struct Building<S> {
 }
 
 /// The state at the timeline's current step.
-struct Cursor<S> {
-    stepper: S,
+struct Cursor {
+    stepper: Box<dyn DynStepper>,
     step_index: usize,
     items_len: usize,
     event: Option<StepEvent>,
 }
 
-impl<S: Clone> Clone for Cursor<S> {
+impl Clone for Cursor {
     fn clone(&self) -> Self {
         Self {
-            stepper: self.stepper.clone(),
+            stepper: self.stepper.boxed_clone(),
             step_index: self.step_index,
             items_len: self.items_len,
             event: self.event,
@@ -94,23 +99,18 @@ impl<S: Clone> Clone for Cursor<S> {
 
     /// Reuses the stepper's allocations where its `clone_from` does (a large state's buffers).
     fn clone_from(&mut self, source: &Self) {
-        self.stepper.clone_from(&source.stepper);
+        self.stepper.clone_from_dyn(&*source.stepper);
         self.step_index = source.step_index;
         self.items_len = source.items_len;
         self.event = source.event;
     }
 }
 
-impl<S: Stepper> Timeline<S> {
-    /// Runs `stepper` to the end with the default keyframe interval and step limit.
-    pub fn new(stepper: S) -> Result<Self, InputError> {
-        Self::with_limits(stepper, DEFAULT_KEYFRAME_INTERVAL, DEFAULT_MAX_STEPS)
-    }
-
+impl AnyTimeline {
     /// Runs `stepper` to the end, keeping a keyframe every `keyframe_interval` steps (at least 1), and
     /// refuses runs longer than `max_steps`.
     pub fn with_limits(
-        stepper: S,
+        stepper: Box<dyn DynStepper>,
         keyframe_interval: usize,
         max_steps: usize,
     ) -> Result<Self, InputError> {
@@ -119,23 +119,23 @@ impl<S: Stepper> Timeline<S> {
         Ok(timeline)
     }
 
-    /// A timeline of step 0 only, to be built a slice at a time with [`Timeline::build`] (the
+    /// A timeline of step 0 only, to be built a slice at a time with [`AnyTimeline::build`] (the
     /// app builds a few milliseconds per frame, so that a long run never freezes the page). The
     /// cursor can move over the steps built so far.
-    pub fn start(stepper: S, keyframe_interval: usize, max_steps: usize) -> Self {
-        let items = Vec::with_capacity(stepper.items_hint());
-        let keyframe_bytes = stepper.state_bytes();
+    pub fn start(stepper: Box<dyn DynStepper>, keyframe_interval: usize, max_steps: usize) -> Self {
+        let items = stepper.new_log();
+        let keyframe_bytes = stepper.state_bytes_dyn();
         Self {
             keyframes: vec![Keyframe {
                 step: 0,
-                stepper: stepper.clone(),
+                stepper: stepper.boxed_clone(),
                 items_len: 0,
             }],
             items,
             milestones: Milestones::default(),
             total_steps: 0,
             building: Some(Building {
-                running: stepper.clone(),
+                running: stepper.boxed_clone(),
                 keyframe_interval: keyframe_interval.max(1),
                 keyframe_bytes,
                 keyframe_budget: KEYFRAME_BUDGET_BYTES,
@@ -178,14 +178,9 @@ impl<S: Stepper> Timeline<S> {
                 .min(left)
                 .min(state.max_steps + 1 - *total_steps);
             milestones.reserve_through(*total_steps + budget);
-            // Steps are counted in a local, which the optimizer keeps in a register, and added
-            // to the total once per slice.
-            let first = *total_steps;
-            let mut counted = 0;
-            let ran = state.running.run(items, budget, &mut |level| {
-                counted += 1;
-                milestones.mark(first + counted, level);
-            });
+            let ran = state
+                .running
+                .run_dyn(items.as_any_mut(), budget, milestones, *total_steps);
             *total_steps += ran;
             if *total_steps > state.max_steps {
                 let limit = state.max_steps;
@@ -205,11 +200,11 @@ impl<S: Stepper> Timeline<S> {
             if state.since_keyframe >= interval {
                 keyframes.push(Keyframe {
                     step: *total_steps,
-                    stepper: state.running.clone(),
+                    stepper: state.running.boxed_clone(),
                     items_len: items.len(),
                 });
                 state.since_keyframe = 0;
-                state.keyframe_bytes += state.running.state_bytes();
+                state.keyframe_bytes += state.running.state_bytes_dyn();
                 if state.keyframe_bytes > state.keyframe_budget && keyframes.len() > 2 {
                     thin(keyframes, state, *total_steps);
                 }
@@ -268,7 +263,7 @@ impl<S: Stepper> Timeline<S> {
             return;
         };
         if target == 0 {
-            self.cursor.stepper.clone_from(&first.stepper);
+            self.cursor.stepper.clone_from_dyn(&*first.stepper);
             self.cursor.step_index = 0;
             self.cursor.items_len = 0;
             self.cursor.event = None;
@@ -286,7 +281,7 @@ impl<S: Stepper> Timeline<S> {
         };
         let replay_from_cursor = keyframe.step <= here && here < target;
         if !replay_from_cursor {
-            self.cursor.stepper.clone_from(&keyframe.stepper);
+            self.cursor.stepper.clone_from_dyn(&*keyframe.stepper);
             self.cursor.step_index = keyframe.step;
             self.cursor.items_len = keyframe.items_len;
             self.cursor.event = None;
@@ -294,9 +289,9 @@ impl<S: Stepper> Timeline<S> {
         }
         // The states kept behind the target: as many as the budget allows for this state's size,
         // and at least the previous one.
-        let keep = (BACK_BUDGET_BYTES / self.cursor.stepper.state_bytes().max(1))
+        let keep = (BACK_BUDGET_BYTES / self.cursor.stepper.state_bytes_dyn().max(1))
             .clamp(1, MAX_BACK_STATES);
-        let mut scratch = Vec::new();
+        let mut scratch = self.cursor.stepper.new_log();
         while self.cursor.step_index < target {
             if self.cursor.step_index + keep >= target {
                 while self.back.len() > keep {
@@ -318,7 +313,7 @@ impl<S: Stepper> Timeline<S> {
                 self.back.clear();
             }
             scratch.clear();
-            let Some(event) = self.cursor.stepper.step(&mut scratch) else {
+            let Some(event) = self.cursor.stepper.step_dyn(scratch.as_any_mut()) else {
                 break;
             };
             self.cursor.step_index += 1;
@@ -376,45 +371,46 @@ impl<S: Stepper> Timeline<S> {
         self.cursor.event
     }
 
-    /// The stepper at step 0.
-    pub fn initial(&self) -> &S {
-        // The first keyframe is pushed before the run and never removed.
-        &self.keyframes[0].stepper
+    /// The stepper at step 0 (the first keyframe, pushed before the run and never removed).
+    pub fn initial(&self) -> Option<&dyn DynStepper> {
+        self.keyframes.first().map(|keyframe| &*keyframe.stepper)
     }
 
     /// The stepper in its current state.
-    pub fn stepper(&self) -> &S {
-        &self.cursor.stepper
+    pub fn stepper(&self) -> &dyn DynStepper {
+        &*self.cursor.stepper
     }
 
     /// Narration, variables and tables of the current state, with the variables the last step
     /// changed marked.
     pub fn info(&self) -> StepInfo {
-        let mut info = self.cursor.stepper.info();
+        let mut info = self.cursor.stepper.info_dyn();
         if let Some(previous) = self
             .back
             .back()
             .filter(|kept| kept.step_index + 1 == self.cursor.step_index)
         {
-            info.mark_changed_since(&previous.stepper.info());
+            info.mark_changed_since(&previous.stepper.info_dyn());
         }
-        info.tables = self.cursor.stepper.tables();
+        info.tables = self.cursor.stepper.tables_dyn();
         info
     }
 
-    /// Items written up to the current step, in order.
-    pub fn items(&self) -> &[S::Item] {
-        &self.items[..self.cursor.items_len]
+    /// The log of items written by the whole run.
+    pub fn item_log(&self) -> &dyn ItemLog {
+        &*self.items
     }
 
-    /// Items written by the whole run.
-    pub fn all_items(&self) -> &[S::Item] {
-        &self.items
+    /// How many items were written up to the current step.
+    pub fn items_len(&self) -> usize {
+        self.cursor.items_len
     }
 
     /// The scene at the current step.
     pub fn scene(&self) -> crate::Scene {
-        self.cursor.stepper.scene(self.items())
+        self.cursor
+            .stepper
+            .scene_dyn(&*self.items, self.cursor.items_len)
     }
 
     /// The milestone steps of the whole run.
@@ -440,25 +436,108 @@ impl<S: Stepper> Timeline<S> {
     }
 
     /// Bytes held by the keyframes, the item log and the milestone list (not counting heap data
-    /// owned by a stepper), for memory budgets.
+    /// owned by a stepper, nor the steppers of the keyframes), for memory budgets.
     pub fn approximate_bytes(&self) -> usize {
-        self.keyframes.capacity() * size_of::<Keyframe<S>>()
-            + self.items.capacity() * size_of::<S::Item>()
+        self.keyframes.capacity() * size_of::<Keyframe>()
+            + self
+                .keyframes
+                .iter()
+                .map(|keyframe| size_of_val(keyframe.stepper.as_any()))
+                .sum::<usize>()
+            + self.items.capacity_bytes()
             + self.milestones.heap_bytes()
     }
 }
 
 /// Drops every other keyframe (keeping step 0's) and doubles the interval, when the keyframes
 /// outgrow their budget.
-fn thin<S: Stepper>(keyframes: &mut Vec<Keyframe<S>>, state: &mut Building<S>, built: usize) {
+fn thin(keyframes: &mut Vec<Keyframe>, state: &mut Building, built: usize) {
     let mut index = 0;
     keyframes.retain(|_| {
         index += 1;
         index % 2 == 1
     });
-    state.keyframe_bytes = keyframes.iter().map(|k| k.stepper.state_bytes()).sum();
+    state.keyframe_bytes = keyframes.iter().map(|k| k.stepper.state_bytes_dyn()).sum();
     state.keyframe_interval = state.keyframe_interval.saturating_mul(2);
     state.since_keyframe = keyframes.last().map_or(built, |k| built - k.step);
+}
+
+/// An [`AnyTimeline`] of a stepper whose type the caller knows: the stepper and its items typed.
+pub struct Timeline<S> {
+    run: AnyTimeline,
+    stepper: PhantomData<fn() -> S>,
+}
+
+impl<S: Stepper + 'static> Timeline<S> {
+    /// Runs `stepper` to the end with the default keyframe interval and step limit.
+    pub fn new(stepper: S) -> Result<Self, InputError> {
+        Self::with_limits(stepper, DEFAULT_KEYFRAME_INTERVAL, DEFAULT_MAX_STEPS)
+    }
+
+    /// [`AnyTimeline::with_limits`].
+    pub fn with_limits(
+        stepper: S,
+        keyframe_interval: usize,
+        max_steps: usize,
+    ) -> Result<Self, InputError> {
+        AnyTimeline::with_limits(Box::new(stepper), keyframe_interval, max_steps).map(Self::typed)
+    }
+
+    /// [`AnyTimeline::start`].
+    pub fn start(stepper: S, keyframe_interval: usize, max_steps: usize) -> Self {
+        Self::typed(AnyTimeline::start(
+            Box::new(stepper),
+            keyframe_interval,
+            max_steps,
+        ))
+    }
+
+    fn typed(run: AnyTimeline) -> Self {
+        Self {
+            run,
+            stepper: PhantomData,
+        }
+    }
+
+    /// The stepper at step 0.
+    pub fn initial(&self) -> Option<&S> {
+        self.run.initial()?.as_any().downcast_ref()
+    }
+
+    /// The stepper in its current state.
+    pub fn stepper(&self) -> Option<&S> {
+        self.run.stepper().as_any().downcast_ref()
+    }
+
+    /// Items written up to the current step, in order.
+    pub fn items(&self) -> &[S::Item] {
+        let all = self.all_items();
+        &all[..self.run.items_len().min(all.len())]
+    }
+
+    /// Items written by the whole run.
+    pub fn all_items(&self) -> &[S::Item] {
+        self.run
+            .item_log()
+            .as_any()
+            .downcast_ref::<Vec<S::Item>>()
+            .map_or(&[], Vec::as_slice)
+    }
+}
+
+/// The run's steps, cursor and pictures, which need no types.
+impl<S> std::ops::Deref for Timeline<S> {
+    type Target = AnyTimeline;
+
+    fn deref(&self) -> &AnyTimeline {
+        &self.run
+    }
+}
+
+impl<S> std::ops::DerefMut for Timeline<S> {
+    fn deref_mut(&mut self) -> &mut AnyTimeline {
+        &mut self.run
+    }
 }
 
 #[cfg(test)]
@@ -508,7 +587,7 @@ mod tests {
                 t.seek(target);
                 let expected = target.min(40);
                 assert_eq!(t.step_index(), expected);
-                assert_eq!(t.stepper().at, expected);
+                assert_eq!(t.stepper().expect("a counter").at, expected);
                 assert_eq!(t.items().len(), expected / 3);
                 assert_eq!(t.event().is_some(), expected > 0);
                 if expected > 0 {
@@ -555,7 +634,7 @@ mod tests {
                 );
                 in_slices.seek(usize::MAX);
                 assert_eq!(in_slices.step_index(), built);
-                assert_eq!(in_slices.stepper().at, built);
+                assert_eq!(in_slices.stepper().expect("a counter").at, built);
             }
             assert!(in_slices.is_complete() && !in_slices.was_cut());
             assert_eq!(in_slices.total_steps(), whole.total_steps());
@@ -568,7 +647,7 @@ mod tests {
             }
             for target in [0, 100, 37, 36, 99, 1, 50] {
                 in_slices.seek(target);
-                assert_eq!(in_slices.stepper().at, target);
+                assert_eq!(in_slices.stepper().expect("a counter").at, target);
                 assert_eq!(in_slices.items().len(), target / 3);
             }
         }
@@ -630,7 +709,7 @@ mod tests {
             }
             // The same state, items, event and changed marks as a fresh replay.
             let at = t.step_index();
-            assert_eq!(t.stepper().counter.at, at);
+            assert_eq!(t.stepper().expect("a counter").counter.at, at);
             assert_eq!(t.items().len(), at / 3);
             assert_eq!(t.event().is_some(), at > 0);
             if at > 0 {
@@ -650,10 +729,10 @@ mod tests {
             assert!(t.step_back());
         }
         assert_eq!(calls.get(), before, "stepping back after stepping forward");
-        assert_eq!(t.stepper().counter.at, 490);
+        assert_eq!(t.stepper().expect("a counter").counter.at, 490);
         // A jump back beyond the kept states replays from a keyframe.
         t.seek(100);
-        assert_eq!(t.stepper().counter.at, 100);
+        assert_eq!(t.stepper().expect("a counter").counter.at, 100);
         assert!(t.info().vars[0].changed);
     }
 
@@ -677,7 +756,7 @@ mod tests {
             assert_eq!(t.keyframes[0].step, 0);
             for target in [5000, 0, 4999, 2500, 1, 3333, 17] {
                 t.seek(target);
-                assert_eq!(t.stepper().at, target);
+                assert_eq!(t.stepper().expect("a counter").at, target);
                 assert_eq!(t.items().len(), target / 3);
             }
         }

@@ -355,7 +355,7 @@ impl Stepper for CohenSutherlandStepper {
                 let at = self.intersection.unwrap_or_default();
                 format!(
                     "The highest bit set is {}: the segment meets the {} edge's line at {}, whose code is {}.",
-                    self.edge.map_or("?", Self::edge_name).to_uppercase(),
+                    self.edge.map_or("?", Self::edge_name).to_ascii_uppercase(),
                     self.edge.map_or("?", Self::edge_name),
                     point_text(at),
                     code_words(outcode(&self.fixed.rect, at))

@@ -339,7 +339,7 @@ impl Stepper for LiangBarsky3dStepper {
                 marks.push((self.t_leave, "tL".to_owned(), Role::Chosen));
             }
         }
-        marks.sort_by(|a, b| a.0.total_cmp(&b.0));
+        stepwise_core::sort_by_number(&mut marks, |mark| mark.0);
         let mut merged: Vec<(f64, String, Role)> = Vec::new();
         for (t, label, role) in marks {
             match merged.last_mut() {

@@ -628,7 +628,7 @@ pub(crate) fn parameter_axis(
     let row = (area.size().y * 0.07).max(width * 0.035);
     let x_of = |t: f64| area.min.x + width * (0.2 + 0.6 * t.clamp(-0.1, 1.1));
     let mut order: Vec<&AxisMark> = marks.iter().collect();
-    order.sort_by(|a, b| a.t.total_cmp(&b.t));
+    stepwise_core::sort_by_number(&mut order, |mark| mark.t);
     // Labels go to the lowest row where they clear the previous label; a character is taken as
     // 1/70 of the width, about right for the app's canvas and the exports.
     let char_width = width / 70.0;

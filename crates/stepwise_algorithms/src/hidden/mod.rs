@@ -487,7 +487,7 @@ pub fn covered_pixels(points: &[DVec2], width: usize, height: usize) -> Vec<[usi
                 crossings.push(low.x + (yf - low.y) * (high.x - low.x) / (high.y - low.y));
             }
         }
-        crossings.sort_by(f64::total_cmp);
+        stepwise_core::sort_by_number(&mut crossings, |&x| x);
         for pair in crossings.chunks_exact(2) {
             let start = pair[0].ceil().max(0.0);
             let end = pair[1].ceil().min(width as f64);

@@ -573,7 +573,9 @@ fn fragments(
             .iter()
             .map(|&n| (direction.dot(points[n] - points[a]), n))
             .collect();
-        along.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+        // By distance along the edge, then by point (two stable sorts, the last by the first key).
+        stepwise_core::sort_by_number(&mut along, |&(_, point)| point as f64);
+        stepwise_core::sort_by_number(&mut along, |&(distance, _)| distance);
         let mut previous = a;
         for (_, node) in along.into_iter().chain(std::iter::once((0.0, b))) {
             if node != previous {

@@ -9,8 +9,6 @@
 //! passes through a face (no solid penetrates another or itself). Vertices are identified by their
 //! exact coordinates.
 
-use std::collections::BTreeMap;
-
 use serde::{Deserialize, Serialize};
 use stepwise_core::{DVec3, InputError};
 
@@ -322,7 +320,8 @@ impl Mesh {
             ));
         }
         let mut faces = Vec::with_capacity(polygons.len());
-        let mut ids: BTreeMap<[u64; 3], usize> = BTreeMap::new();
+        // Distinct points by their exact coordinates, sorted for a binary search.
+        let mut ids: Vec<([u64; 3], usize)> = Vec::new();
         let mut points = Vec::new();
         let mut corners = Vec::with_capacity(polygons.len());
         for (index, polygon) in polygons.iter().enumerate() {
@@ -330,10 +329,15 @@ impl Mesh {
             faces.push(Face::new(&name, index, &polygon.vertices)?);
             let mut face_corners = Vec::with_capacity(polygon.vertices.len());
             for vertex in &polygon.vertices {
-                let id = *ids.entry(point_key(*vertex)).or_insert_with(|| {
-                    points.push(DVec3::from_array(*vertex));
-                    points.len() - 1
-                });
+                let key = point_key(*vertex);
+                let id = match ids.binary_search_by(|(known, _)| known.cmp(&key)) {
+                    Ok(at) => ids[at].1,
+                    Err(at) => {
+                        points.push(DVec3::from_array(*vertex));
+                        ids.insert(at, (key, points.len() - 1));
+                        points.len() - 1
+                    }
+                };
                 if face_corners.contains(&id) {
                     return Err(InputError::field(
                         format!("{name}.vertices"),
@@ -349,12 +353,17 @@ impl Mesh {
         for edge in &edges {
             join(&mut parent, edge.faces[0], edge.faces[1]);
         }
-        let mut solid_number: BTreeMap<usize, usize> = BTreeMap::new();
+        // Solids numbered in the order of their first face.
+        let mut solid_number: Vec<Option<usize>> = vec![None; faces.len()];
+        let mut solids = 0;
         let mut solid_of_face = Vec::with_capacity(faces.len());
         for face in 0..faces.len() {
             let r = root(&mut parent, face);
-            let next = solid_number.len();
-            solid_of_face.push(*solid_number.entry(r).or_insert(next));
+            let number = *solid_number[r].get_or_insert_with(|| {
+                solids += 1;
+                solids - 1
+            });
+            solid_of_face.push(number);
         }
         let mesh = Self {
             faces,
@@ -362,7 +371,7 @@ impl Mesh {
             corners,
             edges,
             solid_of_face,
-            solids: solid_number.len(),
+            solids,
         };
         mesh.check_orientation(field)?;
         mesh.check_penetration(field)?;
@@ -375,18 +384,27 @@ impl Mesh {
         corners: &[Vec<usize>],
         points: &[DVec3],
     ) -> Result<Vec<MeshEdge>, InputError> {
-        // (low, high) -> the faces running it from low to high and from high to low.
-        let mut uses: BTreeMap<(usize, usize), Uses> = BTreeMap::new();
+        // Per edge (low, high), in the order first met: the faces running it from low to high and
+        // from high to low; `edge_of[low]` lists (high, edge index).
+        let mut uses: Vec<Uses> = Vec::new();
         let mut order = Vec::new();
+        let mut edge_of: Vec<Vec<(usize, usize)>> = vec![Vec::new(); points.len()];
         let text = |i: usize| crate::clip::point3_text(points[i]);
         for (face, ring) in corners.iter().enumerate() {
             for i in 0..ring.len() {
                 let (a, b) = (ring[i], ring[(i + 1) % ring.len()]);
                 let key = (a.min(b), a.max(b));
-                let entry = uses.entry(key).or_insert_with(|| {
+                let known = edge_of[key.0]
+                    .iter()
+                    .find(|(high, _)| *high == key.1)
+                    .map(|&(_, edge)| edge);
+                let edge = known.unwrap_or_else(|| {
+                    edge_of[key.0].push((key.1, order.len()));
                     order.push(key);
-                    Uses::default()
+                    uses.push(Uses::default());
+                    order.len() - 1
                 });
+                let entry = &mut uses[edge];
                 let slot = if a < b {
                     &mut entry.up
                 } else {
@@ -407,8 +425,7 @@ impl Mesh {
             }
         }
         let mut edges = Vec::with_capacity(order.len());
-        for key in order {
-            let Uses { up, down } = uses[&key];
+        for (key, &Uses { up, down }) in order.into_iter().zip(&uses) {
             match (up, down) {
                 (Some(first), Some(second)) => {
                     // faces[0] runs ends[0] -> ends[1]: take the face that used the edge first.

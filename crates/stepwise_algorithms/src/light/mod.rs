@@ -18,3 +18,15 @@ pub mod phong;
 pub mod refraction;
 pub mod shading;
 pub mod shadow;
+
+/// `text` with its first letter upper case. ASCII only, on purpose: a variable such as θ at the
+/// start of a sentence keeps its case, and the web module needs no Unicode case tables.
+pub(crate) fn capitalized(text: &str) -> String {
+    let mut chars = text.chars();
+    chars.next().map_or_else(String::new, |first| {
+        let mut capitalized = String::with_capacity(text.len());
+        capitalized.push(first.to_ascii_uppercase());
+        capitalized.push_str(chars.as_str());
+        capitalized
+    })
+}

@@ -386,14 +386,12 @@ pub(crate) fn world(p: [i64; 2]) -> DVec2 {
 pub(crate) fn pairs_by_polygon<T: Copy>(
     items: impl IntoIterator<Item = (usize, T)>,
 ) -> Vec<(T, T)> {
-    let mut by_polygon: std::collections::BTreeMap<usize, Vec<T>> =
-        std::collections::BTreeMap::new();
-    for (polygon, item) in items {
-        by_polygon.entry(polygon).or_default().push(item);
-    }
-    by_polygon
-        .values()
-        .flat_map(|mine| mine.chunks_exact(2).map(|pair| (pair[0], pair[1])))
+    // A stable sort by polygon keeps each polygon's items in x order.
+    let mut items: Vec<(usize, T)> = items.into_iter().collect();
+    stepwise_core::sort_by_number(&mut items, |&(polygon, _)| polygon as f64);
+    items
+        .chunk_by(|a, b| a.0 == b.0)
+        .flat_map(|mine| mine.chunks_exact(2).map(|pair| (pair[0].1, pair[1].1)))
         .collect()
 }
 

@@ -523,12 +523,14 @@ pub trait Edit {
     fn edit(&mut self, editor: &mut dyn Editor);
 }
 
+mod fingerprint;
 mod generate;
 mod handles;
 mod link;
 mod schema;
 mod text;
 
+pub use fingerprint::Fingerprint;
 pub use generate::{Blend, Extreme, Random};
 pub use handles::{Click, Drag, Handle, Handles, MAX_VERTEX_HANDLES, vertex_name};
 pub use link::{LinkReader, LinkWriter};

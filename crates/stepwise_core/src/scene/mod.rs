@@ -459,7 +459,7 @@ impl Scene {
             }
         }
         // Larger depth is farther away: draw those first.
-        faces.sort_by(|a, b| b.0.total_cmp(&a.0));
+        crate::sort_by_number(&mut faces, |face| -face.0);
         let half = SPACE_DIAMETER / 2.0 + 1.0;
         let mut flat = Self::new(WorldRect::from_corners(
             DVec2::splat(-half),

@@ -45,7 +45,7 @@ fn direction_text(axis: &str, d: f64, beyond: bool, first: f64, last: f64) -> St
 
 /// How an exit parameter came about, with the special values of `d = 0`.
 fn exit_text(axis: &str, d: f64, t: f64) -> String {
-    let upper = axis.to_uppercase();
+    let upper = axis.to_ascii_uppercase();
     if d != 0.0 {
         format!("tOut{upper} = {}", t_text(t))
     } else if t > 0.0 {

@@ -19,7 +19,7 @@ impl AppelStepper {
             .filter(|&f| fixed.front[f])
             .map(|f| (mesh.centroid(f).z, f))
             .collect();
-        faces.sort_by(|a, b| b.0.total_cmp(&a.0));
+        stepwise_core::sort_by_number(&mut faces, |face| -face.0);
         for (_, face) in faces {
             scene.push(Shape::Polygon {
                 points: mesh.faces[face].projected(),

@@ -116,7 +116,7 @@ impl Fixed {
                 .iter()
                 .filter_map(|&c| crossing(&mesh, &front, edge, c))
                 .collect();
-            list.sort_by(|a, b| a.t.total_cmp(&b.t));
+            stepwise_core::sort_by_number(&mut list, |crossing| crossing.t);
             in_front[edge] = (0..list.len()).filter(|&i| list[i].in_front()).collect();
             crossings[edge] = list;
         }

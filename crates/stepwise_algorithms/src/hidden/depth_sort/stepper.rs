@@ -405,8 +405,7 @@ impl Stepper for DepthSortStepper {
             Next::Done => return None,
             Next::Sort => {
                 // Farthest first; a stable sort keeps input order among equal zmax.
-                self.list
-                    .sort_by(|a, b| b.piece.hi.z.total_cmp(&a.piece.hi.z));
+                stepwise_core::sort_by_number(&mut self.list, |entry| -entry.piece.hi.z);
                 self.last = Last::Sorted;
                 self.next = Next::Pick;
                 (Line::Sort, Milestone::Phase)

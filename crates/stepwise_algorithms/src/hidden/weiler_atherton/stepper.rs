@@ -201,13 +201,9 @@ impl WeilerAthertonStepper {
             .map(|f| f.id)
             .filter(|id| !edge_on.contains(id))
             .collect();
-        sorted.sort_by(|a, b| {
-            faces[*a]
-                .z_range()
-                .0
-                .total_cmp(&faces[*b].z_range().0)
-                .then(a.cmp(b))
-        });
+        // By nearest depth, then by face (two stable sorts, the last by the first key).
+        stepwise_core::sort_by_number(&mut sorted, |&face| face as f64);
+        stepwise_core::sort_by_number(&mut sorted, |&face| faces[face].z_range().0);
         let image = WorldRect::from_corners(
             DVec2::splat(-0.5),
             DVec2::new(width as f64 - 0.5, height as f64 - 0.5),

@@ -482,7 +482,7 @@ fn one_light(rec: &mut Recorder<PhongState>, st: &mut PhongState, index: usize) 
         Line::ToLight,
         format!(
             "{}: P_i - P = {}, d_L = {}, L = {}: the unit vector towards the light.",
-            capitalized(&name),
+            crate::light::capitalized(&name),
             text(offset),
             num(t.distance),
             text(t.l)
@@ -538,13 +538,13 @@ fn one_light(rec: &mut Recorder<PhongState>, st: &mut PhongState, index: usize) 
     let narration = if t.behind() {
         format!(
             "{} adds nothing: I_i = {}.",
-            capitalized(&name),
+            crate::light::capitalized(&name),
             triple(t.total)
         )
     } else {
         format!(
             "{} adds I_i = diffuse + specular = {} + {} = {}.",
-            capitalized(&name),
+            crate::light::capitalized(&name),
             triple(t.diffuse),
             triple(t.specular),
             triple(t.total)
@@ -736,13 +736,6 @@ fn attenuation_text(c: &[f64; 3], t: &LightTerms) -> String {
             num((t.f_att * 1000.0).round() / 10.0)
         )
     }
-}
-
-fn capitalized(text: &str) -> String {
-    let mut chars = text.chars();
-    chars.next().map_or_else(String::new, |first| {
-        first.to_uppercase().chain(chars).collect()
-    })
 }
 
 fn sum(rec: &mut Recorder<PhongState>, st: &mut PhongState) {

@@ -167,19 +167,12 @@ fn intro(fixed: &Fixed) -> String {
     };
     format!(
         "{} shading of {mesh} on a {} x {} image; the light is at {}, the viewer at {}.",
-        capitalized(fixed.mode.name()),
+        crate::light::capitalized(fixed.mode.name()),
         input.width,
         input.height,
         v3(input.light.position),
         v3(input.viewer)
     )
-}
-
-fn capitalized(word: &str) -> String {
-    let mut chars = word.chars();
-    chars.next().map_or_else(String::new, |first| {
-        first.to_uppercase().chain(chars).collect()
-    })
 }
 
 /// Records the whole run.
@@ -566,7 +559,7 @@ impl ScanVisitor for Recording<'_> {
             num(c.x),
             values_text(mode, c.values)
         );
-        narration = capitalized(&narration);
+        narration = crate::light::capitalized(&narration);
         if which == 1 {
             let (xl, xr) = (crossings[0].x, crossings[1].x);
             if span.is_empty() {

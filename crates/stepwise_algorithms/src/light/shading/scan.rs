@@ -139,12 +139,9 @@ impl TriangleScan {
             let (low, high) = if p.y < q.y { (p, q) } else { (q, p) };
             et.push(EdgeEntry { low, high });
         }
-        et.sort_by(|a, b| {
-            a.low
-                .y
-                .total_cmp(&b.low.y)
-                .then(a.low.x.total_cmp(&b.low.x))
-        });
+        // By the lower end's y, then its x (two stable sorts, the last by the first key).
+        stepwise_core::sort_by_number(&mut et, |edge| edge.low.x);
+        stepwise_core::sort_by_number(&mut et, |edge| edge.low.y);
         let y_min = corners.iter().map(|c| c.y).fold(f64::INFINITY, f64::min);
         let y_max = corners
             .iter()

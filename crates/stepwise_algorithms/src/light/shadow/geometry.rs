@@ -130,7 +130,7 @@ pub fn row_spans(points: &[DVec2], y: f64) -> Vec<(f64, f64)> {
             crossings.push(low.x + (y - low.y) * (high.x - low.x) / (high.y - low.y));
         }
     }
-    crossings.sort_by(f64::total_cmp);
+    stepwise_core::sort_by_number(&mut crossings, |&x| x);
     crossings
         .chunks_exact(2)
         .map(|pair| (pair[0], pair[1]))

@@ -730,20 +730,13 @@ fn slab_narration(p: &Projection, index: usize, pairs: usize) -> String {
             } else {
                 format!(
                     " {}; {} vertices remain.",
-                    capitalised(&cuts.join("; ")),
+                    crate::light::capitalized(&cuts.join("; ")),
                     p.kept.len()
                 )
             }
         }
     };
     format!("{head}{verdict}")
-}
-
-fn capitalised(text: &str) -> String {
-    let mut chars = text.chars();
-    chars.next().map_or_else(String::new, |first| {
-        first.to_uppercase().collect::<String>() + chars.as_str()
-    })
 }
 
 fn project_narration(p: &Projection, light: DVec3) -> String {

@@ -380,7 +380,7 @@ impl Volumes {
                 })
             })
             .collect();
-        hits.sort_by(|a, b| a.crossing.t.total_cmp(&b.crossing.t));
+        stepwise_core::sort_by_number(&mut hits, |hit| hit.crossing.t);
         hits
     }
 
