@@ -24,6 +24,7 @@ pub mod light;
 pub mod polygon;
 pub mod projection;
 pub mod raster;
+pub mod ray;
 #[cfg(test)]
 pub(crate) mod testing;
 pub mod trace;
@@ -69,6 +70,11 @@ pub mod chapters {
     pub const LIGHTING: Chapter = Chapter {
         number: 8,
         title: "Lighting and shading",
+    };
+    /// Chapter 10.
+    pub const RAY_TRACING: Chapter = Chapter {
+        number: 10,
+        title: "Ray tracing",
     };
 }
 
@@ -128,6 +134,8 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<light::alpha_blend::AlphaBlend>::boxed(),
         Registered::<light::shadow::scanline::ShadowScanline>::boxed(),
         Registered::<light::shadow::volumes::ShadowVolumes>::boxed(),
+        Registered::<ray::sphere::RaySphere>::boxed(),
+        Registered::<ray::slab::RayBox>::boxed(),
     ]
 }
 

@@ -39,7 +39,7 @@ fn list_shows_every_algorithm_with_its_title() {
         .map(|line| line.split('\t').next().unwrap_or(""))
         .collect();
     assert_eq!(ids, self::ids());
-    assert_eq!(ids.len(), 50, "the algorithms of chapters 2 to 8");
+    assert_eq!(ids.len(), 52, "the algorithms of chapters 2 to 8 and 10");
     assert!(
         text.lines()
             .all(|line| line.split('\t').nth(1).is_some_and(|t| !t.is_empty()))
@@ -455,8 +455,88 @@ fn circle_output_is_distinct_pixels() {
     );
 }
 
+#[test]
+fn ray_intersections_speak_the_documented_contract() {
+    let run =
+        |id: &str, input: &str| json(&stepwise(&["run", id, "--input", input]))["output"].clone();
+    // Through the box: x enters at t = 1, y leaves at t = 5/3 (t in lengths of the direction).
+    let output = run(
+        "ray.box",
+        r#"{"origin": [-1, 0.5, 1.5], "direction": [2, 1.5, 0.2], "box": {"min": [1, 1, 1], "max": [4, 3, 2]}}"#,
+    );
+    assert_eq!(
+        output,
+        serde_json::json!({"hit": true, "t": [1.0, 5.0 / 3.0]})
+    );
+    // From inside, t_near < 0; parallel to y on the plane y = 3 counts as inside.
+    let output = run(
+        "ray.box",
+        r#"{"origin": [2, 3, 1.5], "direction": [-1, 0, 0], "box": {"min": [1, 1, 1], "max": [4, 3, 2]}}"#,
+    );
+    assert_eq!(output, serde_json::json!({"hit": true, "t": [-2.0, 1.0]}));
+    let output = run(
+        "ray.box",
+        r#"{"origin": [6, 2, 1.5], "direction": [1, 0, 0], "box": {"min": [1, 1, 1], "max": [4, 3, 2]}}"#,
+    );
+    assert_eq!(
+        output,
+        serde_json::json!({"hit": false, "t": null}),
+        "behind"
+    );
+    let output = run(
+        "ray.sphere",
+        r#"{"origin": [0, 0, -5], "direction": [0, 0, 2], "center": [0, 0, 0], "radius": 1}"#,
+    );
+    assert_eq!(output, serde_json::json!({"hit": true, "t": [2.0, 3.0]}));
+    let output = run(
+        "ray.sphere",
+        r#"{"origin": [0, 0, 0.5], "direction": [0, 0, 1], "center": [0, 0, 0], "radius": 1}"#,
+    );
+    assert_eq!(
+        output,
+        serde_json::json!({"hit": true, "t": [-1.5, 0.5]}),
+        "from inside"
+    );
+    let output = run(
+        "ray.sphere",
+        r#"{"origin": [0, 0, 5], "direction": [0, 0, 1], "center": [0, 0, 0], "radius": 1}"#,
+    );
+    assert_eq!(
+        output,
+        serde_json::json!({"hit": false, "t": null}),
+        "behind"
+    );
+}
+
 /// Bad command lines and a word the message must contain.
 const BAD_INPUTS: &[(&[&str], &str)] = &[
+    (
+        &[
+            "run",
+            "ray.box",
+            "--input",
+            r#"{"origin": [0, 0, 0], "direction": [0, 0, 0], "box": {"min": [1, 1, 1], "max": [2, 2, 2]}}"#,
+        ],
+        "`direction`",
+    ),
+    (
+        &[
+            "run",
+            "ray.box",
+            "--input",
+            r#"{"origin": [0, 0, 0], "direction": [1, 0, 0], "box": {"min": [1, 3, 1], "max": [2, 2, 2]}}"#,
+        ],
+        "`box.max[1]`",
+    ),
+    (
+        &[
+            "run",
+            "ray.sphere",
+            "--input",
+            r#"{"origin": [0, 0, 0], "direction": [1, 0, 0], "center": [5, 0, 0], "radius": -1}"#,
+        ],
+        "`radius`",
+    ),
     (
         &[
             "run",

@@ -429,8 +429,10 @@ fn share_links() {
         }
     }
     println!("fuzz links: {total} inputs, {accepted} accepted by the app, 0 failures");
+    // Measured: 9.9 % to 11.2 % of the links are accepted, depending on the registry's mix; the
+    // bound catches a fuzzer that stops reaching the algorithms, with room for that mix.
     assert!(
-        accepted > total / 10,
+        accepted > total / 14,
         "only {accepted} of {total} links were accepted"
     );
 }
@@ -468,8 +470,9 @@ fn json_inputs() {
         }
     }
     println!("fuzz json: {total} inputs, {accepted} accepted by the CLI, 0 failures");
+    // Measured: 5.0 % to 5.6 % accepted, depending on the registry's mix (see `share_links`).
     assert!(
-        accepted > total / 20,
+        accepted > total / 28,
         "only {accepted} of {total} inputs were accepted"
     );
 }

@@ -1,0 +1,70 @@
+//! Chapter 10: ray tracing. The intersections a ray tracer spends its time in, each stepped like
+//! the clippers of chapter 5: the slab test of a ray against an axis-aligned box (10.3.5) and the
+//! quadratic of a ray against a sphere.
+//!
+//! Both take the ray as `R(t) = origin + t · direction` with the direction as given, not
+//! normalized, so that `t` counts lengths of the direction vector; `t < 0` lies behind the origin.
+
+#![allow(
+    clippy::doc_markdown,
+    reason = "the docs write the script's formulas (t_near, x_l), which are not code"
+)]
+#![allow(
+    clippy::many_single_char_names,
+    reason = "the quadratic's a, b, c, L and q and the ray's o, d, l, h are the script's names"
+)]
+#![allow(
+    clippy::float_cmp,
+    reason = "the tests are exact on purpose: a ray on a slab's plane, a zero component, Δ = 0"
+)]
+
+mod draw;
+pub mod slab;
+pub mod sphere;
+#[cfg(test)]
+mod tests;
+
+use stepwise_core::InputError;
+
+use crate::transform::check_components;
+use crate::transform::vector::length;
+
+/// The smallest size of a direction component other than 0: below it (the subnormal numbers) a
+/// plane's parameter `(l - o) / d` could overflow to infinity.
+pub const MIN_COMPONENT: f64 = 1e-300;
+
+/// Checks a ray's origin and direction (finite, within the coordinate bounds, a direction that is
+/// not zero and has no subnormal component), naming the fields `origin` and `direction`.
+pub(crate) fn check_ray(origin: [f64; 3], direction: [f64; 3]) -> Result<(), InputError> {
+    check_components("origin", &origin)?;
+    check_components("direction", &direction)?;
+    if length(direction) == 0.0 {
+        return Err(InputError::field(
+            "direction",
+            "(0, 0, 0) is no direction: the ray would stay at its origin",
+        ));
+    }
+    for (index, component) in direction.iter().enumerate() {
+        if *component != 0.0 && component.abs() < MIN_COMPONENT {
+            return Err(InputError::field(
+                format!("direction[{index}]"),
+                format!(
+                    "{component:e} is too small: give 0 or a component of at least \
+                     {MIN_COMPONENT:e} in size"
+                ),
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// A parameter value as the narration shows it: `-∞`, `+∞` or the number.
+pub(crate) fn t_text(t: f64) -> String {
+    if t == f64::INFINITY {
+        "+∞".to_owned()
+    } else if t == f64::NEG_INFINITY {
+        "-∞".to_owned()
+    } else {
+        crate::color::num(t)
+    }
+}
