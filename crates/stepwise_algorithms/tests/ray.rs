@@ -39,9 +39,10 @@ impl Q {
     }
 }
 
-/// The slab test in exact arithmetic: the interval of t ≥ ... where o + t d lies in the box, as
-/// rationals, or None. The conventions of the CLI contract: a ray parallel to a slab with its
-/// origin on a plane is inside; a box met only at t < 0 is no hit.
+/// The slab test in exact arithmetic: the interval of all t where o + t d lies in the box (`t_near`
+/// may be below 0), as rationals, or None when it is empty or ends before t = 0. The conventions
+/// of the CLI contract: a ray parallel to a slab with its origin on a plane is inside; a box met
+/// only at t < 0 is no hit.
 fn reference(o: [i64; 3], d: [i64; 3], min: [i64; 3], max: [i64; 3]) -> Option<(Q, Q)> {
     let mut near: Option<Q> = None;
     let mut far: Option<Q> = None;

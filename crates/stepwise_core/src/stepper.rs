@@ -139,8 +139,11 @@ pub trait DynStepper: Any {
     /// Becomes a copy of `source`, reusing allocations where the stepper's `clone_from` does (a
     /// large state's buffers); a source of another type leaves it as it is.
     fn clone_from_dyn(&mut self, source: &dyn DynStepper);
-    /// An empty item log of the stepper's item type, sized by [`Stepper::items_hint`].
+    /// An empty item log of the stepper's item type, allocating nothing yet (a replay's scratch).
     fn new_log(&self) -> Box<dyn ItemLog>;
+    /// An empty item log of the stepper's item type, sized by [`Stepper::items_hint`] (a whole
+    /// run's log).
+    fn new_run_log(&self) -> Box<dyn ItemLog>;
     /// The stepper, for a downcast by code that knows its type.
     fn as_any(&self) -> &dyn Any;
 }
@@ -199,6 +202,10 @@ impl<S: Stepper + 'static> DynStepper for S {
     }
 
     fn new_log(&self) -> Box<dyn ItemLog> {
+        Box::new(Vec::<S::Item>::new())
+    }
+
+    fn new_run_log(&self) -> Box<dyn ItemLog> {
         Box::new(Vec::<S::Item>::with_capacity(self.items_hint()))
     }
 

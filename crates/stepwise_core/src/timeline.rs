@@ -123,7 +123,7 @@ impl AnyTimeline {
     /// app builds a few milliseconds per frame, so that a long run never freezes the page). The
     /// cursor can move over the steps built so far.
     pub fn start(stepper: Box<dyn DynStepper>, keyframe_interval: usize, max_steps: usize) -> Self {
-        let items = stepper.new_log();
+        let items = stepper.new_run_log();
         let keyframe_bytes = stepper.state_bytes_dyn();
         Self {
             keyframes: vec![Keyframe {
@@ -435,8 +435,8 @@ impl AnyTimeline {
         self.keyframes.len()
     }
 
-    /// Bytes held by the keyframes, the item log and the milestone list (not counting heap data
-    /// owned by a stepper, nor the steppers of the keyframes), for memory budgets.
+    /// Bytes held by the keyframes (their steppers' own sizes, not the heap data a stepper owns),
+    /// the item log and the milestone list, for memory budgets.
     pub fn approximate_bytes(&self) -> usize {
         self.keyframes.capacity() * size_of::<Keyframe>()
             + self
@@ -525,7 +525,8 @@ impl<S: Stepper + 'static> Timeline<S> {
     }
 }
 
-/// The run's steps, cursor and pictures, which need no types.
+/// The run's steps, cursor and pictures, which need no types. (Read-only: moving the cursor goes
+/// through the typed methods, so that no `AnyTimeline` of another stepper type can be swapped in.)
 impl<S> std::ops::Deref for Timeline<S> {
     type Target = AnyTimeline;
 
@@ -534,9 +535,30 @@ impl<S> std::ops::Deref for Timeline<S> {
     }
 }
 
-impl<S> std::ops::DerefMut for Timeline<S> {
-    fn deref_mut(&mut self) -> &mut AnyTimeline {
-        &mut self.run
+impl<S> Timeline<S> {
+    /// [`AnyTimeline::build`].
+    pub fn build(&mut self, steps: usize) -> Result<bool, InputError> {
+        self.run.build(steps)
+    }
+
+    /// [`AnyTimeline::stop_building`].
+    pub fn stop_building(&mut self) {
+        self.run.stop_building();
+    }
+
+    /// [`AnyTimeline::seek`].
+    pub fn seek(&mut self, step_index: usize) {
+        self.run.seek(step_index);
+    }
+
+    /// [`AnyTimeline::step_forward`].
+    pub fn step_forward(&mut self) -> bool {
+        self.run.step_forward()
+    }
+
+    /// [`AnyTimeline::step_back`].
+    pub fn step_back(&mut self) -> bool {
+        self.run.step_back()
     }
 }
 
@@ -741,7 +763,7 @@ mod tests {
         let state = size_of::<Counter>();
         for budget_states in [3, 4, 10] {
             let mut t = Timeline::start(Counter { at: 0, n: 5000 }, 4, 10_000);
-            if let Some(building) = t.building.as_mut() {
+            if let Some(building) = t.run.building.as_mut() {
                 building.keyframe_budget = budget_states * state;
             }
             while !t.build(37).expect("small run") {

@@ -27,18 +27,19 @@ mod tests;
 use stepwise_core::InputError;
 
 use crate::transform::check_components;
-use crate::transform::vector::length;
 
-/// The smallest size of a direction component other than 0: below it (the subnormal numbers) a
-/// plane's parameter `(l - o) / d` could overflow to infinity.
-pub const MIN_COMPONENT: f64 = 1e-300;
+/// The smallest size of a direction component other than 0. Squared it stays a normal number
+/// (1e-300), so the sphere's a = R_d · R_d keeps its precision, and a plane's parameter
+/// (l - o) / d stays finite.
+pub const MIN_COMPONENT: f64 = 1e-150;
 
 /// Checks a ray's origin and direction (finite, within the coordinate bounds, a direction that is
-/// not zero and has no subnormal component), naming the fields `origin` and `direction`.
+/// not zero and has no component closer to 0 than [`MIN_COMPONENT`]), naming the fields `origin`
+/// and `direction`.
 pub(crate) fn check_ray(origin: [f64; 3], direction: [f64; 3]) -> Result<(), InputError> {
     check_components("origin", &origin)?;
     check_components("direction", &direction)?;
-    if length(direction) == 0.0 {
+    if direction.iter().all(|component| *component == 0.0) {
         return Err(InputError::field(
             "direction",
             "(0, 0, 0) is no direction: the ray would stay at its origin",
@@ -56,6 +57,29 @@ pub(crate) fn check_ray(origin: [f64; 3], direction: [f64; 3]) -> Result<(), Inp
         }
     }
     Ok(())
+}
+
+/// What both intersections return: the parameters where the ray enters and leaves, or no hit.
+pub type Interval = Option<[f64; 2]>;
+
+/// The CLI's `{"hit": bool, "t": [enter, leave] | null}` for the result written last.
+pub(crate) fn hit_output(items: &[Interval]) -> serde_json::Value {
+    match items.last() {
+        // + 0.0 writes -0 (a ray leaving through a plane at its origin) as 0.
+        Some(Some([enter, leave])) => {
+            serde_json::json!({"hit": true, "t": [enter + 0.0, leave + 0.0]})
+        }
+        _ => serde_json::json!({"hit": false, "t": null}),
+    }
+}
+
+/// A result as the variables show it: `-` before it is known, `no hit`, or `hit, [t, t]`.
+pub(crate) fn result_text(result: Option<Interval>) -> String {
+    match result {
+        None => "-".to_owned(),
+        Some(None) => "no hit".to_owned(),
+        Some(Some([enter, leave])) => format!("hit, [{}, {}]", t_text(enter), t_text(leave)),
+    }
 }
 
 /// A parameter value as the narration shows it: `-∞`, `+∞` or the number.

@@ -16,7 +16,7 @@
 //! ```
 
 use serde::{Deserialize, Serialize};
-use serde_json::{Value, json};
+use serde_json::Value;
 use stepwise_core::edit::{Editor, Field, Number};
 use stepwise_core::{AlgorithmSpec, Edit, InputError, Listing, Meta, Milestone, Scene, StepInfo};
 use stepwise_core::{Table, VarValue};
@@ -123,8 +123,13 @@ pub fn slab_test(input: &BoxInput) -> Option<[f64; 2]> {
         if t1 > t2 {
             std::mem::swap(&mut t1, &mut t2);
         }
-        t_near = t_near.max(t1);
-        t_far = t_far.min(t2);
+        // The listing's comparisons (f64::max may pick either of -0 and +0).
+        if t1 > t_near {
+            t_near = t1;
+        }
+        if t2 < t_far {
+            t_far = t2;
+        }
         if t_near > t_far || t_far < 0.0 {
             return None;
         }
@@ -212,7 +217,7 @@ pub struct SlabState {
 }
 
 /// The result, written once at the end.
-pub type Written = Option<[f64; 2]>;
+pub type Written = super::Interval;
 
 /// The names of the axes.
 pub(crate) const AXES: [&str; 3] = ["x", "y", "z"];
@@ -240,11 +245,6 @@ impl Snapshot for SlabState {
             Some(SlabInterval::Planes { t1, t2, .. }) => (t_text(t1), t_text(t2)),
             _ => ("-".to_owned(), "-".to_owned()),
         };
-        let result = match self.result {
-            None => "-".to_owned(),
-            Some(None) => "no hit".to_owned(),
-            Some(Some([near, far])) => format!("hit, [{}, {}]", t_text(near), t_text(far)),
-        };
         info.var("R_0", text(self.input.origin))
             .var("R_d", text(self.input.direction))
             .var("slab", axis)
@@ -252,7 +252,7 @@ impl Snapshot for SlabState {
             .var("t2", t2)
             .var("t_near", t_text(self.t_near))
             .var("t_far", t_text(self.t_far))
-            .var("result", VarValue::Text(result))
+            .var("result", VarValue::Text(super::result_text(self.result)))
     }
 
     fn tables(&self) -> Vec<Table> {
@@ -453,8 +453,8 @@ pub fn run(input: &BoxInput) -> TraceStepper<SlabState> {
             )
         } else {
             format!(
-                "t1 = {} ≤ t_near = {}: the ray entered this slab before it entered the \
-                 others; t_near stays.",
+                "t1 = {} ≤ t_near = {}: the ray enters this slab no later than the others; \
+                 t_near stays.",
                 t_text(enter),
                 t_text(st.t_near)
             )
@@ -471,7 +471,8 @@ pub fn run(input: &BoxInput) -> TraceStepper<SlabState> {
             )
         } else {
             format!(
-                "t2 = {} ≥ t_far = {}: the ray leaves another slab first; t_far stays.",
+                "t2 = {} ≥ t_far = {}: the ray leaves another slab no later than this one; \
+                 t_far stays.",
                 t_text(leave),
                 t_text(st.t_far)
             )
@@ -545,8 +546,8 @@ pub fn run(input: &BoxInput) -> TraceStepper<SlabState> {
         Line::Hit,
         Milestone::Write,
         format!(
-            "Every slab passed: the ray is in the box for t in [{}, {}], from R(t_near) = {} to \
-             R(t_far) = {}.{inside}",
+            "Every slab passed: the line through the ray is in the box for t in [{}, {}], from \
+             R(t_near) = {} to R(t_far) = {}.{inside}",
             t_text(hit[0]),
             t_text(hit[1]),
             text(point_at(input, hit[0])),
@@ -592,10 +593,7 @@ impl AlgorithmSpec for RayBox {
     }
 
     fn output(_input: &BoxInput, items: &[Written]) -> Value {
-        match items.last() {
-            Some(Some([near, far])) => json!({"hit": true, "t": [near, far]}),
-            _ => json!({"hit": false, "t": null}),
-        }
+        super::hit_output(items)
     }
 }
 

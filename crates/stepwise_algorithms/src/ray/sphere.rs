@@ -16,7 +16,7 @@
 //! ```
 
 use serde::{Deserialize, Serialize};
-use serde_json::{Value, json};
+use serde_json::Value;
 use stepwise_core::edit::{Editor, Field, Number};
 use stepwise_core::{
     AlgorithmSpec, DVec2, Edit, InputError, Listing, Meta, Milestone, Panel, Plot, Role, Scene,
@@ -35,6 +35,9 @@ pub struct RaySphere;
 
 /// The largest radius accepted.
 pub const MAX_RADIUS: f64 = 1000.0;
+
+/// The smallest radius accepted.
+pub const MIN_RADIUS: f64 = 1e-6;
 
 /// A ray and a sphere.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -124,7 +127,7 @@ fn coefficients(input: &SphereInput) -> ([f64; 3], f64, f64, f64, f64) {
 fn roots(a: f64, b: f64, c: f64, disc: f64) -> ([f64; 2], f64) {
     let q = -0.5 * (b + b.signum() * disc.sqrt());
     if q == 0.0 {
-        // b = 0 and Δ = 0: c = 0 too, a double root at 0.
+        // b = 0 and Δ = 0: the double root -b / 2a = 0 (c / q would divide by zero).
         return ([0.0, 0.0], q);
     }
     let (first, second) = (q / a, c / q);
@@ -164,7 +167,7 @@ stepwise_core::listing! {
         /// No real root.
         Miss => "if Δ < 0: return no hit           -- the line passes the sphere by",
         /// The roots.
-        Roots => "q = -(b + sign(b) √Δ) / 2;  t0, t1 = q / a, c / q in order  -- no cancellation",
+        Roots => "q = -(b + sign(b) √Δ) / 2  (sign(0) = +1);  t0, t1 = q / a, c / q in order",
         /// Both behind.
         Behind => "if t1 < 0: return no hit          -- the sphere is behind the origin",
         /// The result.
@@ -190,7 +193,7 @@ pub struct SphereState {
 }
 
 /// The result, written once at the end.
-pub type Written = Option<[f64; 2]>;
+pub type Written = super::Interval;
 
 fn opt(value: Option<f64>) -> String {
     value.map_or_else(|| "-".to_owned(), num)
@@ -200,11 +203,6 @@ impl Snapshot for SphereState {
     type Item = Written;
 
     fn vars(&self, info: StepInfo) -> StepInfo {
-        let result = match self.result {
-            None => "-".to_owned(),
-            Some(None) => "no hit".to_owned(),
-            Some(Some([t0, t1])) => format!("hit, [{}, {}]", t_text(t0), t_text(t1)),
-        };
         let (t0, t1) = self.roots.map_or_else(
             || ("-".to_owned(), "-".to_owned()),
             |(_, [t0, t1])| (t_text(t0), t_text(t1)),
@@ -221,7 +219,7 @@ impl Snapshot for SphereState {
             .var("q", opt(self.roots.map(|(q, _)| q)))
             .var("t0", t0)
             .var("t1", t1)
-            .var("result", VarValue::Text(result))
+            .var("result", VarValue::Text(super::result_text(self.result)))
     }
 
     fn scene(&self, _items: &[Written]) -> Scene {
@@ -355,8 +353,9 @@ pub fn run(input: &SphereInput) -> TraceStepper<SphereState> {
         Line::Roots,
         format!(
             "q = -(b + sign(b) √Δ) / 2 = {}; the roots q / a and c / q, in order: t0 = {}, t1 = \
-             {}. (-b ± √Δ) / 2a gives the same numbers but loses digits when b² far above 4ac: one of \
-             them subtracts nearly equal values.",
+             {}. The textbook (-b ± √Δ) / 2a gives the same roots, but when b² is far above 4ac \
+             one of them subtracts nearly equal numbers and loses digits; q adds numbers of one \
+             sign and never does.",
             num(q),
             t_text(ordered[0]),
             t_text(ordered[1])
@@ -397,7 +396,8 @@ pub fn run(input: &SphereInput) -> TraceStepper<SphereState> {
         Line::Hit,
         Milestone::Write,
         format!(
-            "Hit: the ray enters at R(t0) = {} and leaves at R(t1) = {}.{inside}",
+            "Hit: the line through the ray enters the sphere at R(t0) = {} and leaves it at \
+             R(t1) = {}.{inside}",
             at(ordered[0]),
             at(ordered[1])
         ),
@@ -584,10 +584,7 @@ impl AlgorithmSpec for RaySphere {
     }
 
     fn output(_input: &SphereInput, items: &[Written]) -> Value {
-        match items.last() {
-            Some(Some([t0, t1])) => json!({"hit": true, "t": [t0, t1]}),
-            _ => json!({"hit": false, "t": null}),
-        }
+        super::hit_output(items)
     }
 }
 

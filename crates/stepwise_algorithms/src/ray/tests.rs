@@ -121,7 +121,8 @@ fn the_sphere_presets_give_the_worked_out_roots() {
     let inside = got[3].expect("a hit from inside");
     assert!(inside[0] < 0.0 && inside[1] > 0.0);
     assert_eq!(got[4], None, "behind");
-    // Just off the surface: the small root is c / q with all its digits, about 1.25e-6.
+    // Just off the surface: the small root is c / q, about 1.25e-3, and both points lie on the
+    // sphere to rounding.
     let off = got[5].expect("a hit");
     let input = &presets[5].1;
     let at = |t: f64| -> f64 {
@@ -190,6 +191,8 @@ fn bad_rays_boxes_and_spheres_are_refused_naming_the_field() {
     for (path, value, field) in [
         (&["direction"][..], json!([0, 0, 0]), "direction"),
         (&["direction", "1"][..], json!(1e-310), "direction[1]"),
+        // Not zero, only small: named as too small, not as no direction.
+        (&["direction"][..], json!([1e-200, 0, 0]), "direction[0]"),
         (&["origin", "2"][..], json!(1e9), "origin[2]"),
         (&["box", "max", "1"][..], json!(0.5), "box.max[1]"),
     ] {
@@ -214,4 +217,19 @@ fn bad_rays_boxes_and_spheres_are_refused_naming_the_field() {
             .start(&flat)
             .is_ok()
     );
+}
+
+#[test]
+fn a_plane_met_at_the_origin_gives_zero_not_minus_zero() {
+    // Leaving through x = l_x = 1 at the origin, with d_x < 0: (1 - 1) / -1 = -0.
+    let input = BoxInput {
+        origin: [1.0, 2.0, 1.5],
+        direction: [-1.0, 0.0, 0.0],
+        bounds: super::slab::Extent {
+            min: [1.0, 1.0, 1.0],
+            max: [4.0, 3.0, 2.0],
+        },
+    };
+    let output = output_at_end("ray.box", &input);
+    assert_eq!(output["t"].to_string(), "[-3.0,0.0]");
 }
