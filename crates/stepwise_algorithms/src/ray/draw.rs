@@ -184,7 +184,8 @@ pub(crate) fn box_scene(state: &SlabState) -> Scene {
         if let SlabInterval::Planes { t1, t2, .. } = state.slabs[axis] {
             for (t, name) in [(t1, "t1"), (t2, "t2")] {
                 if t.is_finite() {
-                    scene.point3(DVec3::from_array(point_at(input, t)), name, Role::Candidate);
+                    // A dark label: the slab planes behind it are pale.
+                    scene.point3(DVec3::from_array(point_at(input, t)), name, Role::Current);
                 }
             }
         }
@@ -229,7 +230,8 @@ pub(crate) fn box_scene(state: &SlabState) -> Scene {
             },
         })
         .collect();
-    let interval = if state.t_near > state.t_far {
+    let missed = matches!(state.result, Some(None));
+    let interval = if state.t_near > state.t_far || missed {
         Span::Nothing
     } else if state.t_near.is_finite() || state.t_far.is_finite() {
         Span::Between(state.t_near, state.t_far)
@@ -239,10 +241,10 @@ pub(crate) fn box_scene(state: &SlabState) -> Scene {
     rows.push(Row {
         label: "[t_near, t_far]".to_owned(),
         span: interval,
-        role: Role::Chosen,
+        role: if missed { Role::Negative } else { Role::Chosen },
     });
     scene.add_panel(Panel::Scene(Box::new(t_axis(
-        "t along the ray: each slab's interval and their intersection",
+        "t along the ray: the slabs and their overlap",
         &rows,
     ))));
     scene

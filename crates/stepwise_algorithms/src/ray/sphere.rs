@@ -434,7 +434,7 @@ impl SphereState {
             DVec2::new(-reach * 0.35, -r * 0.6 - 1.0),
             DVec2::new(reach, height + r * 1.3 + 1.0),
         );
-        let mut scene = Scene::new(view).titled("the plane of the ray and the centre");
+        let mut scene = Scene::new(view).titled("the ray's plane through C");
         let circle: Vec<DVec2> = (0..=72)
             .map(|k| {
                 let angle = f64::from(k) * std::f64::consts::TAU / 72.0;
@@ -462,11 +462,12 @@ impl SphereState {
             // The distance from the centre to the line decides the discriminant's sign.
             let foot = DVec2::new(center.x, 0.0);
             scene.dashed(center, foot, Role::Candidate);
+            // Left of the circle, in the label colour, where no line runs through it.
             scene.text(
-                center + DVec2::new(0.0, r * 0.35),
+                center - DVec2::new(r * 1.15, 0.0),
                 format!("distance to the line {}", num(height)),
-                stepwise_core::Anchor::Center,
-                Role::Candidate,
+                stepwise_core::Anchor::Right,
+                Role::Label,
             );
         }
         if let Some((_, [t0, t1])) = self.roots {
@@ -479,7 +480,13 @@ impl SphereState {
                 DVec2::new(t0 * d_length, 0.0),
                 DVec2::new(t1 * d_length, 0.0),
             );
-            scene.segment(a, b, role);
+            // The part of the chord behind the origin is the line's, not the ray's: dashed.
+            if t0 < 0.0 && t1 > 0.0 {
+                scene.dashed(a, DVec2::ZERO, role);
+                scene.segment(DVec2::ZERO, b, role);
+            } else {
+                scene.segment(a, b, role);
+            }
             scene.point(a, "t0", role);
             scene.point(b, "t1", role);
         }
@@ -490,7 +497,7 @@ impl SphereState {
             _ => Span::Unknown,
         };
         scene.add_panel(Panel::Scene(Box::new(t_axis(
-            "t along the ray: where it is inside the sphere",
+            "t along the ray: inside the sphere",
             &[Row {
                 label: "[t0, t1]".to_owned(),
                 span,
@@ -507,7 +514,7 @@ impl SphereState {
     /// f(t) = a t² + b t + c over the t of interest, with f = 0 marked.
     fn quadratic_plot(&self) -> Plot {
         let mut plot = Plot {
-            title: "f(t) = a t² + b t + c: the sphere where f ≤ 0".to_owned(),
+            title: "f(t) = a t² + b t + c (inside: f ≤ 0)".to_owned(),
             x_label: "t".to_owned(),
             y_label: "f(t)".to_owned(),
             series: Vec::new(),
@@ -515,13 +522,16 @@ impl SphereState {
         let (Some(a), Some(b), Some(c)) = (self.abc[0], self.abc[1], self.abc[2]) else {
             return plot;
         };
-        // Around the vertex, wide enough for the roots and t = 0.
+        // Around the roots (or the vertex when there are none), so that the dip below f = 0
+        // fills the plot instead of a corner of it.
         let vertex = -b / (2.0 * a);
-        let half = self
-            .roots
-            .map_or(0.0, |(_, [t0, t1])| (t1 - t0) * 0.5)
-            .max((vertex.abs()).max(1.0));
-        let (from, to) = ((vertex - half * 1.6).min(-0.1), vertex + half * 1.6);
+        let (from, to) = if let Some((_, [t0, t1])) = self.roots {
+            let margin = ((t1 - t0) * 0.6).max(0.5);
+            ((t0 - margin).min(-0.1), t1 + margin)
+        } else {
+            let margin = vertex.abs().max(1.0) * 0.6;
+            ((vertex - margin).min(-0.1), vertex + margin)
+        };
         let points: Vec<[f64; 2]> = (0..=120)
             .map(|k| {
                 let t = from + (to - from) * f64::from(k) / 120.0;
