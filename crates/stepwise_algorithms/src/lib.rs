@@ -134,6 +134,8 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<light::alpha_blend::AlphaBlend>::boxed(),
         Registered::<light::shadow::scanline::ShadowScanline>::boxed(),
         Registered::<light::shadow::volumes::ShadowVolumes>::boxed(),
+        Registered::<ray::cast::RayCast>::boxed(),
+        Registered::<ray::tree::RayTrace>::boxed(),
         Registered::<ray::sphere::RaySphere>::boxed(),
         Registered::<ray::slab::RayBox>::boxed(),
     ]

@@ -259,7 +259,13 @@ impl View {
         if !Click::apply(&mut *input, world) || input.start_building().is_err() {
             return false;
         }
-        self.set_input(input)
+        let changed = self.set_input(input);
+        // A click that picks a pixel of a ray caster opens the run at that pixel's ray, also when
+        // the same pixel is clicked again.
+        if let Some(step) = self.input.focus_step() {
+            self.seek_when_built(step);
+        }
+        changed
     }
 
     /// The preset row and the input's fields; returns whether the input changed.

@@ -39,7 +39,7 @@ fn list_shows_every_algorithm_with_its_title() {
         .map(|line| line.split('\t').next().unwrap_or(""))
         .collect();
     assert_eq!(ids, self::ids());
-    assert_eq!(ids.len(), 52, "the algorithms of chapters 2 to 8 and 10");
+    assert_eq!(ids.len(), 54, "the algorithms of chapters 2 to 8 and 10");
     assert!(
         text.lines()
             .all(|line| line.split('\t').nth(1).is_some_and(|t| !t.is_empty()))
@@ -508,8 +508,81 @@ fn ray_intersections_speak_the_documented_contract() {
     );
 }
 
+/// A small scene: one sphere straight ahead of the eye, a light behind the eye.
+const ONE_SPHERE: &str = r#"{"camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 40},
+    "ambient": [0.2, 0.2, 0.2], "background": [0, 0, 0.5],
+    "lights": [{"position": [0, 0, 10], "intensity": [1, 1, 1], "attenuation": [1, 0, 0]}],
+    "objects": [{"shape": {"kind": "sphere", "center": [0, 0, 0], "radius": 1},
+                 "material": {"ka": 0.5, "kd": 0.5, "ks": 0.5, "n": 10, "od": [1, 0, 0]}}]}"#;
+
+#[test]
+fn ray_casting_and_tracing_speak_the_documented_contract() {
+    let run =
+        |id: &str, input: &str| json(&stepwise(&["run", id, "--input", input]))["output"].clone();
+    // A 3 x 3 image: the centre pixel looks straight at the sphere, the corners miss it.
+    let output = run(
+        "ray.cast",
+        &format!(r#"{{"scene": {ONE_SPHERE}, "width": 3, "height": 3}}"#),
+    );
+    assert_eq!(output["hits"][1], serde_json::json!([null, 0, null]));
+    assert_eq!(output["image"][0][0], serde_json::json!([0.0, 0.0, 0.5]));
+    // N = L = V at the sphere's front: I = 0.5 · 0.2 + 0.5 · 1 + 0.5 · 1 for red, clamped.
+    assert_eq!(output["image"][1][1], serde_json::json!([1.0, 0.5, 0.5]));
+    // The tree of the centre pixel to depth 1: the eye ray, its reflection back at the eye
+    // (which leaves the scene) and one shadow ray.
+    let output = run(
+        "ray.trace",
+        &format!(
+            r#"{{"scene": {ONE_SPHERE}, "pixel": [1, 1], "max_depth": 1, "threshold": 0, "width": 3, "height": 3}}"#
+        ),
+    );
+    let types: Vec<&str> = output["tree"]
+        .as_array()
+        .expect("nodes")
+        .iter()
+        .map(|node| node["type"].as_str().unwrap_or(""))
+        .collect();
+    assert_eq!(types, ["v", "r", "s"]);
+    assert_eq!(
+        output["tree"][0]["point"],
+        serde_json::json!([0.0, 0.0, 1.0])
+    );
+    assert_eq!(output["tree"][1]["parent"], 0);
+    assert_eq!(output["tree"][1]["weight"], 0.5);
+    assert_eq!(output["tree"][1]["object"], Value::Null);
+    // The local (1.1, 0.5, 0.5) plus k_s = 0.5 times the background (0, 0, 0.5) that R brings back.
+    assert_eq!(output["color"], serde_json::json!([1.0, 0.5, 0.75]));
+}
+
 /// Bad command lines and a word the message must contain.
 const BAD_INPUTS: &[(&[&str], &str)] = &[
+    (
+        &[
+            "run",
+            "ray.cast",
+            "--input",
+            r#"{"scene": {"camera": {"eye": [0, 0, 5], "look_at": [0, 0, 5], "up": [0, 1, 0], "fov": 40}, "ambient": [0, 0, 0], "background": [0, 0, 0], "lights": [{"position": [0, 0, 10], "intensity": [1, 1, 1], "attenuation": [1, 0, 0]}], "objects": [{"shape": {"kind": "sphere", "center": [0, 0, 0], "radius": 1}}]}, "width": 3, "height": 3}"#,
+        ],
+        "`scene.camera.look_at`",
+    ),
+    (
+        &[
+            "run",
+            "ray.trace",
+            "--input",
+            r#"{"scene": {"camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 40}, "ambient": [0, 0, 0], "background": [0, 0, 0], "lights": [{"position": [0, 0, 10], "intensity": [1, 1, 1], "attenuation": [1, 0, 0]}], "objects": [{"shape": {"kind": "sphere", "center": [0, 0, 0], "radius": 1}, "material": {"kt": 2}}]}, "pixel": [1, 1], "max_depth": 2, "threshold": 0}"#,
+        ],
+        "`scene.objects[0].material.kt`",
+    ),
+    (
+        &[
+            "run",
+            "ray.trace",
+            "--input",
+            r#"{"scene": {"camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 40}, "ambient": [0, 0, 0], "background": [0, 0, 0], "lights": [{"position": [0, 0, 10], "intensity": [1, 1, 1], "attenuation": [1, 0, 0]}], "objects": [{"shape": {"kind": "sphere", "center": [0, 0, 0], "radius": 1}}]}, "pixel": [40, 1], "max_depth": 2, "threshold": 0}"#,
+        ],
+        "`pixel`",
+    ),
     (
         &[
             "run",

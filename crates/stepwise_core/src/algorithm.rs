@@ -83,6 +83,12 @@ pub trait AlgorithmSpec: Send + Sync + 'static {
     /// prefixes of the final output.
     fn output(input: &Self::Input, items: &[<Self::Stepper as Stepper>::Item])
     -> serde_json::Value;
+
+    /// The step the input asks to be shown first, if any: a ray caster's pixel clicked on its
+    /// image opens the run at that pixel's ray.
+    fn focus_step(_input: &Self::Input) -> Option<usize> {
+        None
+    }
 }
 
 /// One step of a run as the CLI's `--events` prints it.
@@ -120,6 +126,8 @@ pub trait AnyInput: Edit {
     fn output(&self, items: &dyn ItemLog, items_len: usize) -> serde_json::Value;
     /// A copy.
     fn boxed_clone(&self) -> Box<dyn AnyInput>;
+    /// [`AlgorithmSpec::focus_step`].
+    fn focus_step(&self) -> Option<usize>;
 }
 
 /// Starting runs: written once here rather than as provided trait methods, which would be
@@ -197,6 +205,10 @@ impl<T: AlgorithmSpec> AnyInput for TypedInput<T> {
 
     fn boxed_clone(&self) -> Box<dyn AnyInput> {
         Box::new(Self(self.0.clone()))
+    }
+
+    fn focus_step(&self) -> Option<usize> {
+        T::focus_step(&self.0)
     }
 }
 

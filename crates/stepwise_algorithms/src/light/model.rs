@@ -166,15 +166,15 @@ pub const SINGLE_LIGHT: LightFields = LightFields {
 };
 
 macro_rules! light_fields {
-    ($i:literal, $label:literal) => {
+    ($prefix:literal, $i:literal, $label:literal) => {
         LightFields {
-            whole: concat!("lights[", $i, "]"),
-            position: concat!("lights[", $i, "].position"),
-            intensity: concat!("lights[", $i, "].intensity"),
-            attenuation: concat!("lights[", $i, "].attenuation"),
-            spot: concat!("lights[", $i, "].spot"),
-            spot_direction: concat!("lights[", $i, "].spot.direction"),
-            spot_p: concat!("lights[", $i, "].spot.p"),
+            whole: concat!($prefix, "lights[", $i, "]"),
+            position: concat!($prefix, "lights[", $i, "].position"),
+            intensity: concat!($prefix, "lights[", $i, "].intensity"),
+            attenuation: concat!($prefix, "lights[", $i, "].attenuation"),
+            spot: concat!($prefix, "lights[", $i, "].spot"),
+            spot_direction: concat!($prefix, "lights[", $i, "].spot.direction"),
+            spot_p: concat!($prefix, "lights[", $i, "].spot.p"),
             keys: [
                 concat!("l", $i, "p"),
                 concat!("l", $i, "i"),
@@ -190,10 +190,18 @@ macro_rules! light_fields {
 
 /// The fields of `lights[0]` to `lights[3]`.
 pub const LIST_LIGHTS: [LightFields; MAX_LIGHTS] = [
-    light_fields!(0, "light 1"),
-    light_fields!(1, "light 2"),
-    light_fields!(2, "light 3"),
-    light_fields!(3, "light 4"),
+    light_fields!("", 0, "light 1"),
+    light_fields!("", 1, "light 2"),
+    light_fields!("", 2, "light 3"),
+    light_fields!("", 3, "light 4"),
+];
+
+/// The fields of `scene.lights[0]` to `scene.lights[3]` (a ray-traced scene's lights).
+pub const SCENE_LIGHTS: [LightFields; MAX_LIGHTS] = [
+    light_fields!("scene.", 0, "light 1"),
+    light_fields!("scene.", 1, "light 2"),
+    light_fields!("scene.", 2, "light 3"),
+    light_fields!("scene.", 3, "light 4"),
 ];
 
 /// Edits one light; `handle` places a drag handle on its position (on the panel `panel`).
@@ -249,17 +257,19 @@ pub fn edit_light(
     );
 }
 
-/// Edits a list of one to [`MAX_LIGHTS`] lights: the first always there, the others switched on
-/// and off. `handle(i)` places light i's drag handle.
+/// Edits a list of one to [`MAX_LIGHTS`] lights named by `fields` ([`LIST_LIGHTS`] or
+/// [`SCENE_LIGHTS`]): the first always there, the others switched on and off. `handle(i)` places
+/// light i's drag handle.
 pub fn edit_lights(
     e: &mut dyn Editor,
+    fields: &[LightFields; MAX_LIGHTS],
     lights: &mut Vec<PointLight>,
     handle: impl Fn(usize) -> Option<(Place, usize)>,
 ) {
     let mut slots: Vec<Option<PointLight>> =
         (0..MAX_LIGHTS).map(|i| lights.get(i).copied()).collect();
     let before = slots.clone();
-    for (i, (slot, names)) in slots.iter_mut().zip(LIST_LIGHTS.iter()).enumerate() {
+    for (i, (slot, names)) in slots.iter_mut().zip(fields.iter()).enumerate() {
         if i == 0 {
             let mut first = slot.unwrap_or_else(|| PointLight::white([0.0, 10.0, -10.0]));
             edit_light(e, names, &mut first, handle(0));

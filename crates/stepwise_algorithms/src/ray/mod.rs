@@ -1,6 +1,8 @@
-//! Chapter 10: ray tracing. The intersections a ray tracer spends its time in, each stepped like
-//! the clippers of chapter 5: the slab test of a ray against an axis-aligned box (10.3.5) and the
-//! quadratic of a ray against a sphere.
+//! Chapter 10: ray tracing. Ray casting (10.1) and the recursive ray tree with its stack and
+//! adaptive depth (10.3), over one scene model (`world`) and its shapes (`geometry`); and the
+//! intersections a ray tracer spends its time in, each stepped like the clippers of chapter 5:
+//! the slab test of a ray against an axis-aligned box (10.3.5) and the quadratic of a ray against
+//! a sphere.
 //!
 //! Both take the ray as `R(t) = origin + t · direction` with the direction as given, not
 //! normalized, so that `t` counts lengths of the direction vector; `t < 0` lies behind the origin.
@@ -18,11 +20,17 @@
     reason = "the tests are exact on purpose: a ray on a slab's plane, a zero component, Δ = 0"
 )]
 
+pub mod cast;
 mod draw;
+pub mod geometry;
 pub mod slab;
+mod space;
 pub mod sphere;
 #[cfg(test)]
 mod tests;
+pub mod tree;
+mod tree_steps;
+pub mod world;
 
 use stepwise_core::InputError;
 

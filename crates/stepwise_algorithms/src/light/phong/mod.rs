@@ -116,7 +116,7 @@ impl Edit for PhongInput {
         );
         model::edit_material(e, &mut self.material);
         // Only the first light gets a handle: each light's position field is labelled alike.
-        model::edit_lights(e, &mut self.lights, |i| {
+        model::edit_lights(e, &model::LIST_LIGHTS, &mut self.lights, |i| {
             (i == 0).then_some((TOP_VIEW, TOP_VIEW_PANEL))
         });
         e.choose(
