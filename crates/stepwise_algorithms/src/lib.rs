@@ -135,8 +135,8 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<light::shadow::scanline::ShadowScanline>::boxed(),
         Registered::<light::shadow::volumes::ShadowVolumes>::boxed(),
         Registered::<ray::cast::RayCast>::boxed(),
-        Registered::<ray::tree::RayTrace>::boxed(),
         Registered::<ray::sphere::RaySphere>::boxed(),
+        Registered::<ray::tree::RayTrace>::boxed(),
         Registered::<ray::slab::RayBox>::boxed(),
     ]
 }

@@ -19,8 +19,9 @@
 use glam::DVec3;
 use serde_json::{Value, json};
 use stepwise_algorithms::find;
-use stepwise_algorithms::ray::tree::{Event, Kind, TraceInput, build, pixel_tree};
+use stepwise_algorithms::ray::tree::{Event, Kind, TraceInput, build, pixel_tree, stepper};
 use stepwise_algorithms::ray::world::{World, scenes};
+use stepwise_core::Stepper as _;
 
 /// A xorshift generator: the tests' random scenes, the same on every run.
 struct Rng(u64);
@@ -373,14 +374,18 @@ fn the_stack_grows_with_the_depth_and_every_pushed_ray_is_popped_after_its_child
     ] {
         let mut input: TraceInput =
             serde_json::from_value(preset("ray.trace", name)).expect("the preset");
+        let mut deepest_of_all = 0;
         for pixel in [[0, 0], [16, 12], [31, 23], [6, 12], [20, 5]] {
             input.pixel = [f64::from(pixel[0]), f64::from(pixel[1])];
             let tree = pixel_tree(&input, pixel);
-            let deepest = tree.events.iter().map(|(_, stack)| stack.len()).max();
-            assert!(
-                deepest <= Some(input.max_depth as usize + 1),
-                "{name} {pixel:?}"
-            );
+            let deepest = tree
+                .events
+                .iter()
+                .map(|(_, stack)| stack.len())
+                .max()
+                .expect("events");
+            assert!(deepest <= input.max_depth as usize + 1, "{name} {pixel:?}");
+            deepest_of_all = deepest_of_all.max(deepest);
             for (id, ray) in tree.rays.iter().enumerate() {
                 let pushes = tree
                     .events
@@ -405,10 +410,56 @@ fn the_stack_grows_with_the_depth_and_every_pushed_ray_is_popped_after_its_child
                         .expect("the parent is popped");
                     assert!(*pop < parent_pop);
                 }
-                assert!(ray.depth <= input.max_depth);
+            }
+        }
+        // Without a cut-off the mirrors keep every level busy: the stack reaches d + 1 rays.
+        if name == "a mirror room, depth 5" {
+            assert_eq!(deepest_of_all, input.max_depth as usize + 1);
+        }
+    }
+}
+
+/// A step shows only what the walk has found by then: a child is marked dropped, with its
+/// estimate, only from its Cut step on, and a ray's I only from its Pop step on.
+#[test]
+fn a_step_shows_nothing_the_walk_has_not_reached() {
+    let mut input: TraceInput =
+        serde_json::from_value(preset("ray.trace", "the mirror room with the cut-off"))
+            .expect("the preset");
+    let mut checked_cuts = 0;
+    for pixel in [[6, 12], [16, 12], [28, 20]] {
+        input.pixel = [f64::from(pixel[0]), f64::from(pixel[1])];
+        let tree = pixel_tree(&input, pixel);
+        let mut stepper = stepper(&input, pixel);
+        let event_of = |wanted: &dyn Fn(&Event) -> bool| {
+            tree.events.iter().position(|(event, _)| wanted(event))
+        };
+        let mut out = Vec::new();
+        for done in 1..=tree.events.len() {
+            stepper.step(&mut out).expect("a step");
+            let tables = stepper.tables();
+            for row in &tables[1].rows {
+                let id = tree
+                    .rays
+                    .iter()
+                    .position(|ray| ray.name() == row[0])
+                    .expect("a ray of the tree");
+                let cut_at = event_of(&|e| *e == Event::Cut(id));
+                let pop_at = event_of(&|e| *e == Event::Pop(id));
+                if row[5] == "dropped" {
+                    assert!(cut_at.is_some_and(|at| at < done), "{} at {done}", row[0]);
+                    checked_cuts += 1;
+                } else if row[5] != "…" {
+                    assert!(pop_at.is_some_and(|at| at < done), "{} at {done}", row[0]);
+                }
+                if row[4] != "-" {
+                    let decided = event_of(&|e| *e == Event::Cut(id) || *e == Event::Push(id));
+                    assert!(decided.is_some_and(|at| at < done), "{} at {done}", row[0]);
+                }
             }
         }
     }
+    assert!(checked_cuts > 0, "the preset drops rays");
 }
 
 #[test]

@@ -702,8 +702,10 @@ impl StepwiseApp {
         if let Some((index, world)) = response.dragged {
             self.view_mut().drag_handle(index, world);
         }
-        if let Some(world) = response.clicked.filter(|_| !locked) {
-            self.view_mut().click(world);
+        if let Some(world) = response.clicked.filter(|_| !locked)
+            && self.view_mut().click(world)
+        {
+            self.panels.refit_beside_main();
         }
     }
 

@@ -25,6 +25,15 @@ impl Panels {
         }
     }
 
+    /// Every panel but the main one refits at the next frame: a click on the main picture changed
+    /// the input (a pixel picked), so the panels beside it (a ray tree) may have grown, while the
+    /// picture clicked keeps the zoom the user chose.
+    pub fn refit_beside_main(&mut self) {
+        for canvas in self.canvases.iter_mut().skip(1) {
+            canvas.needs_fit = true;
+        }
+    }
+
     /// Refits and turns scenes in space back to their own orbit.
     pub fn reset(&mut self) {
         self.canvases.clear();

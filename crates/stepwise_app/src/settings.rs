@@ -39,8 +39,10 @@ impl Default for Settings {
     }
 }
 
-/// Slowest and fastest playback, in steps per second.
-pub const SPEED_RANGE: std::ops::RangeInclusive<f64> = 0.5..=60.0;
+/// Slowest and fastest playback, in steps per second: from one decision every two seconds to a
+/// ray caster filling thousands of pixels a second (about eight steps a pixel); a frame seeks
+/// ahead by the steps due, so a fast speed costs one seek per frame, not one per step.
+pub const SPEED_RANGE: std::ops::RangeInclusive<f64> = 0.5..=20_000.0;
 
 /// The UI scale in presenter mode.
 pub const PRESENTER_ZOOM: f32 = 1.75;

@@ -369,6 +369,7 @@ mod tests {
             Place::Point { scale, .. } => {
                 DVec2::new(snap(world.x / scale) * scale, snap(world.y / scale) * scale)
             }
+            Place::Plan { .. } => DVec2::new(snap(world.x), -snap(-world.y)),
             Place::Length { along, .. } => match along {
                 Along::X => DVec2::new(at.x + snap(delta.x), at.y),
                 Along::Y => DVec2::new(at.x, at.y + snap(delta.y)),

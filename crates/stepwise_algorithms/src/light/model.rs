@@ -28,7 +28,7 @@ use serde::{Deserialize, Serialize};
 use stepwise_core::InputError;
 use stepwise_core::edit::{Choice, Editor, Field, Number, Place};
 
-use crate::transform::vector::{add, dot, length, normalized, scale};
+use crate::transform::vector::{add, dot, length, normalized, scale, sub};
 use crate::transform::{check_components, check_value};
 
 /// The most lights a lighting input may have.
@@ -504,10 +504,6 @@ impl Lighting {
 /// The componentwise product of two colours.
 pub fn modulate(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     [a[0] * b[0], a[1] * b[1], a[2] * b[2]]
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 /// f_att = min(1 / (c1 + c2 d + c3 d²), 1) with its denominator (8.6); 1 when the denominator

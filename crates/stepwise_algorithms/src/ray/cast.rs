@@ -29,13 +29,18 @@ use stepwise_core::{
 };
 
 use super::geometry::Hit;
-use super::space::{ray_end, world_scene};
-use super::world::{LocalModel, World, bytes, clamped, edit_world, object_name, scenes};
+use super::space::{clipped, plan_scene, world_scene};
+use super::world::{
+    LocalModel, World, bytes, clamped, edit_world, object_name, scenes, short_num, short_text,
+};
 use crate::color::num;
 use crate::transform::vector::{add, scale, text};
 
 /// The registry entry.
 pub struct RayCast;
+
+/// The panel of the plan with the scene's drag handles.
+const PLAN_PANEL: usize = 2;
 
 /// The largest image side of `ray.cast`.
 pub const MAX_SIDE: u32 = 128;
@@ -50,7 +55,7 @@ pub struct CastInput {
     pub width: u32,
     /// Pixels up.
     pub height: u32,
-    /// A pixel to open the run at (a click on the image sets it).
+    /// A picked pixel: a click on the image sets it and opens the run at its primary ray.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub pixel: Option<[f64; 2]>,
 }
@@ -58,7 +63,7 @@ pub struct CastInput {
 const SIDE: Number = Number::range(1.0, MAX_SIDE as f64).snap(1.0);
 /// Pixels on the image: whole numbers, so that a click rounds to the pixel it fell in (pixel
 /// (x, y) is centred on (x, y)).
-pub(crate) const PIXEL: Number = Number::range(0.0, MAX_SIDE as f64).snap(1.0);
+pub(crate) const PIXEL: Number = Number::range(0.0, MAX_SIDE as f64).snap(1.0).decimals(0);
 /// A pixel picked on the image panel.
 pub(crate) const ON_IMAGE: Place = Place::Point {
     x: 0,
@@ -87,7 +92,7 @@ impl Edit for CastInput {
             || [0.0, 0.0],
             |e, field, pixel| e.reals(field, pixel, &PIXEL),
         );
-        edit_world(e, &mut self.scene);
+        edit_world(e, &mut self.scene, Some(PLAN_PANEL));
     }
 }
 
@@ -269,6 +274,16 @@ impl CastRecord {
         }
     }
 
+    /// S_j as the narration and the table write it: 1 or 0, or `-` for a light behind the
+    /// surface (no shadow ray; the light adds nothing either way).
+    fn shadow_factor(&self, order: usize, local: Option<&LocalModel>, light: usize) -> String {
+        if local.is_some_and(|l| l.lighting.lights[light].behind()) {
+            return "-".to_owned();
+        }
+        let blocked = self.blockers[order * self.lights() + light].is_some();
+        u8::from(!blocked).to_string()
+    }
+
     fn local(&self, order: usize) -> Option<LocalModel> {
         let (index, hit) = self.nearest[order]?;
         Some(
@@ -276,6 +291,15 @@ impl CastRecord {
                 .scene
                 .local(index, &hit, self.directions[order], true),
         )
+    }
+}
+
+/// "1 object" or "3 objects": `one` for a single thing, `many` with the count otherwise.
+fn counted(count: usize, one: &str, many: &str) -> String {
+    if count == 1 {
+        one.to_owned()
+    } else {
+        format!("{many} ({count})")
     }
 }
 
@@ -369,14 +393,14 @@ impl Stepper for CastStepper {
         let Some((order, sub, phase)) = self.at() else {
             return StepInfo::new(format!(
                 "Ray casting a {} x {} image: for every pixel a ray from the eye {} through the \
-                 pixel's centre, tested against the {} objects; the nearest hit is lit by the \
-                 local model, with a shadow ray to each of the {} lights. The image fills row by \
-                 row from the top. Click a pixel to go to its ray.",
+                 pixel's centre, tested against {}; the nearest hit is lit by the local model, \
+                 with a shadow ray to {}. The image fills row by row from the top. Click a pixel \
+                 to go to its ray; drag the eye, the lights and the spheres on the plan.",
                 input.width,
                 input.height,
                 text(world.camera.eye),
-                record.objects(),
-                record.lights()
+                counted(record.objects(), "object", "each of the objects"),
+                counted(record.lights(), "the light", "each of the lights")
             ))
             .var("pixel", "-".to_owned());
         };
@@ -399,7 +423,7 @@ impl Stepper for CastStepper {
                         if tests[..i].iter().flatten().all(|u| t < *u) {
                             ", the nearest so far"
                         } else {
-                            ", behind a nearer hit"
+                            ", not nearer than an earlier hit"
                         }
                     ),
                     None => format!("{name}: no intersection in front of the eye."),
@@ -454,15 +478,24 @@ impl Stepper for CastStepper {
                 }
             }
             Phase::Local => {
-                let lit: Vec<String> = record.blockers
-                    [order * record.lights()..(order + 1) * record.lights()]
-                    .iter()
-                    .enumerate()
-                    .map(|(j, b)| format!("S_{} = {}", j + 1, u8::from(b.is_none())))
+                let local = record.local(order);
+                let lit: Vec<String> = (0..record.lights())
+                    .map(|j| {
+                        format!(
+                            "S_{} = {}",
+                            j + 1,
+                            record.shadow_factor(order, local.as_ref(), j)
+                        )
+                    })
                     .collect();
+                let intensity = local.map_or(record.colors[order], |l| l.intensity);
+                let clamp_note = if intensity == record.colors[order] {
+                    String::new()
+                } else {
+                    format!(" (I = {}, clamped to 1)", text(intensity))
+                };
                 format!(
-                    "The local model at P with {}: the pixel's colour {} (clamped to 1 for the \
-                     image).",
+                    "The local model at P with {}: the pixel's colour {}{clamp_note}.",
                     lit.join(", "),
                     text(record.colors[order])
                 )
@@ -555,17 +588,17 @@ impl Stepper for CastStepper {
                 .take(shown)
                 .enumerate()
                 .map(|(j, (terms, blocker))| {
-                    let s = u8::from(blocker.is_none() && !terms.behind());
+                    let s = record.shadow_factor(order, Some(&local), j);
                     vec![
                         (j + 1).to_string(),
-                        num(terms.n_dot_l_raw),
+                        short_num(terms.n_dot_l_raw),
                         blocker.map_or_else(
                             || "-".to_owned(),
                             |(index, _)| format!("object {}", index + 1),
                         ),
-                        s.to_string(),
-                        text(terms.diffuse),
-                        text(terms.specular),
+                        s,
+                        short_text(terms.diffuse),
+                        short_text(terms.specular),
                     ]
                 })
                 .collect();
@@ -600,7 +633,8 @@ impl Stepper for CastStepper {
             pixel_outline(&mut scene, [x, y], Role::Current);
         }
         let world = &input.scene;
-        let mut space = world_scene(world, "the scene: the current pixel's rays");
+        let aspect = f64::from(input.width) / f64::from(input.height.max(1));
+        let mut space = world_scene(world, "the scene: the current pixel's rays", aspect);
         if let Some((order, _, phase)) = at {
             let eye = world.camera.eye;
             let direction = record.directions[order];
@@ -611,8 +645,9 @@ impl Stepper for CastStepper {
                 Phase::Test(i) => tests[..=i].iter().flatten().copied().min_by(f64::total_cmp),
                 _ => record.nearest[order].map(|(_, hit)| hit.t),
             };
-            let end = ray_end(world, eye, direction, reached);
-            space.segment3(DVec3::from_array(eye), end, Role::Current, false);
+            if let Some((from, to, _)) = clipped(world, eye, direction, reached) {
+                space.segment3(from, to, Role::Current, false);
+            }
             if let Phase::Test(i) = phase
                 && let Some(t) = tests[i]
             {
@@ -625,13 +660,29 @@ impl Stepper for CastStepper {
             if let Some((_, hit)) =
                 record.nearest[order].filter(|_| !matches!(phase, Phase::Primary | Phase::Test(_)))
             {
-                space.point3(DVec3::from_array(hit.point), "P", Role::Chosen);
+                // A hit far outside the objects (a distant stretch of the floor) is marked where
+                // the drawn ray leaves the picture, so that the picture keeps its scale.
+                let (end, far) = clipped(world, eye, direction, Some(hit.t))
+                    .map_or((DVec3::from_array(hit.point), false), |(_, to, cut)| {
+                        (to, cut)
+                    });
+                space.point3(end, if far { "P (farther on)" } else { "P" }, Role::Chosen);
+                // Shadow rays from a far P would leave the picture too; the tables give them.
                 let shown = match phase {
+                    _ if far => 0,
                     Phase::Shadow(j) => j + 1,
                     Phase::Local => record.lights(),
                     _ => 0,
                 };
+                let local = record.local(order);
                 for j in 0..shown {
+                    // A light behind the surface casts no shadow ray.
+                    if local
+                        .as_ref()
+                        .is_some_and(|l| l.lighting.lights[j].behind())
+                    {
+                        continue;
+                    }
                     let blocker = record.blockers[order * record.lights() + j];
                     let light = world.lights[j].position;
                     space.segment3(
@@ -648,6 +699,8 @@ impl Stepper for CastStepper {
             }
         }
         scene.add_panel(Panel::Scene(Box::new(space)));
+        // Panel PLAN_PANEL (after the image and the space), where the handles are.
+        scene.add_panel(Panel::Scene(Box::new(plan_scene(world, aspect))));
         scene
     }
 
@@ -672,11 +725,7 @@ pub(crate) fn image_scene(
             *slot = [r, g, b, 255];
         }
     }
-    let view = WorldRect::from_corners(
-        DVec2::new(-1.5, -1.5),
-        DVec2::new(w as f64 + 0.5, h as f64 + 0.5),
-    );
-    let mut scene = Scene::new(view).titled(title);
+    let mut scene = Scene::new(image_view(w, h)).titled(title);
     scene.push(Shape::Image(Image::new(
         DVec2::ZERO,
         w,
@@ -696,6 +745,16 @@ pub(crate) fn image_scene(
         dashed: false,
     });
     scene
+}
+
+/// The view of a `w` x `h` image panel, with room above it for the panel's title (which would
+/// otherwise be drawn over the top rows when the panel is wide).
+pub(crate) fn image_view(w: usize, h: usize) -> WorldRect {
+    let (w, h) = (w as f64, h as f64);
+    WorldRect::from_corners(
+        DVec2::new(-1.5, -1.5),
+        DVec2::new(w + 0.5, h + 0.5 + (0.12 * h).max(2.0)),
+    )
 }
 
 /// A square around pixel (x, y).
@@ -791,9 +850,19 @@ impl AlgorithmSpec for RayCast {
     fn focus_step(input: &CastInput) -> Option<usize> {
         let pixel = check_pixel("pixel", input.pixel?, input.width, input.height).ok()?;
         input.validated().ok()?;
-        let record = CastRecord::new(input);
-        // The step that shows the pixel's primary ray.
-        Some(record.first_step[order_of(input, pixel)] + 1)
+        // The steps of the pixels before it (a hit adds its shadow rays and the local model),
+        // then the step that shows its primary ray.
+        let world = &input.scene;
+        let (objects, lights) = (world.objects.0.len(), world.lights.len());
+        let before: usize = (0..order_of(input, pixel))
+            .map(|order| {
+                let [x, y] = pixel_of(input, order);
+                let direction = world.primary(input.width, input.height, x, y);
+                let hit = world.nearest(world.camera.eye, direction).is_some();
+                2 + objects + if hit { lights + 1 } else { 0 }
+            })
+            .sum();
+        Some(before + 1)
     }
 }
 

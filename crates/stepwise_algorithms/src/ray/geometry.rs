@@ -8,7 +8,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::transform::vector::{add, cross, dot, length, normalized, scale};
+use crate::transform::vector::{add, cross, dot, length, normalized, scale, sub};
 
 /// A surface of the scene.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -112,10 +112,6 @@ impl Shape {
             Self::Triangle { a, b, c } => vec![a, b, c],
         }
     }
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 /// The smaller root beyond `t_min` of |o + t d - c|² = r², by the stable q of `ray.sphere`.
@@ -344,6 +340,56 @@ mod tests {
             }
         }
         assert!(hits > 100, "{hits}");
+    }
+
+    /// Planes and triangles: a hit lies on the plane (and, for the triangle, inside it by its
+    /// barycentric areas), its normal is the face's turned against the ray; a miss of the
+    /// triangle has its plane point outside it (or behind the origin).
+    #[test]
+    fn sheets_are_met_on_their_plane_and_inside_their_edges() {
+        let mut rng = Rng(0x0005_4ee7);
+        let (a, b, c) = ([-1.0, -0.5, 0.3], [1.2, -0.7, -0.2], [0.1, 1.1, 0.4]);
+        let face = normalized(cross(sub(b, a), sub(c, a))).expect("a triangle");
+        let area = |p: [f64; 3], q: [f64; 3], r: [f64; 3]| length(cross(sub(q, p), sub(r, p)));
+        let whole = area(a, b, c);
+        let (mut inside, mut outside) = (0, 0);
+        for _ in 0..2000 {
+            let origin = rng.vector(4.0);
+            let Some(direction) = normalized(sub(rng.vector(1.5), origin)) else {
+                continue;
+            };
+            let plane = Shape::Plane {
+                point: a,
+                normal: scale(3.0, face),
+            };
+            let along = dot(face, direction);
+            let t_plane = dot(face, sub(a, origin)) / along;
+            match plane.intersect(origin, direction, 1e-9) {
+                Some(hit) => {
+                    assert!((hit.t - t_plane).abs() < 1e-9 * t_plane.abs().max(1.0));
+                    assert!(dot(hit.normal, direction) < 0.0);
+                    assert!((dot(hit.normal, face).abs() - 1.0).abs() < 1e-12);
+                    assert_eq!(hit.from_behind, along > 0.0);
+                }
+                None => assert!(t_plane <= 1e-9 || along.abs() < 1e-12),
+            }
+            let triangle = Shape::Triangle { a, b, c };
+            let p = add(origin, scale(t_plane, direction));
+            let parts = area(p, b, c) + area(a, p, c) + area(a, b, p);
+            // Away from the edges by a margin, where rounding cannot decide.
+            let clearly_in = parts < whole * (1.0 + 1e-6);
+            let clearly_out = parts > whole * (1.0 + 1e-3);
+            if let Some(hit) = triangle.intersect(origin, direction, 1e-9) {
+                assert!(!clearly_out && t_plane > 0.0);
+                assert!((hit.t - t_plane).abs() < 1e-9 * t_plane.abs().max(1.0));
+                assert!(dot(hit.normal, direction) < 0.0);
+                inside += 1;
+            } else {
+                assert!(!clearly_in || t_plane <= 1e-9);
+                outside += 1;
+            }
+        }
+        assert!(inside > 100 && outside > 100, "{inside} {outside}");
     }
 
     fn grazes(shape: &Shape, origin: [f64; 3], direction: [f64; 3]) -> bool {

@@ -1,21 +1,29 @@
 //! The scene of `ray.cast` and `ray.trace` drawn in space: the objects' outlines in their
 //! colours, the lights, the eye and the image plane, with the rays each algorithm adds.
 
-use stepwise_core::{DVec3, Orbit, Role, Scene};
+use stepwise_core::{DVec2, DVec3, Orbit, Role, Scene, Shape as Shape2, WorldRect};
 
 use super::geometry::Shape;
 use super::world::{World, bytes};
-use crate::transform::vector::{add, cross, dot, length, normalized, scale};
+use crate::transform::vector::{add, cross, dot, length, normalized, scale, sub};
+
+/// An object's outline in its colour, darkened where it is light (a white glass sphere, a pale
+/// floor), so that it stays visible on white paper.
+fn outline_role(color: [f64; 3]) -> Role {
+    let luma = 0.3 * color[0] + 0.59 * color[1] + 0.11 * color[2];
+    let darkest = 0.55;
+    Role::Rgb(bytes(if luma > darkest {
+        color.map(|c| c * darkest / luma)
+    } else {
+        color
+    }))
+}
 
 /// Segments per circle of a sphere.
 const CIRCLE_SEGMENTS: u32 = 32;
 
 fn v(p: [f64; 3]) -> DVec3 {
     DVec3::from_array(p)
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 /// How far the objects reach from the point looked at (planes, lights and the eye left out): the
@@ -31,8 +39,9 @@ pub(crate) fn reach(world: &World) -> f64 {
         .fold(2.0, f64::max)
 }
 
-/// The scene in space with every object, light, the eye and the image plane drawn.
-pub(crate) fn world_scene(world: &World, title: &str) -> Scene {
+/// The scene in space with every object, light, the eye and the image plane (of `aspect`, width
+/// over height) drawn.
+pub(crate) fn world_scene(world: &World, title: &str, aspect: f64) -> Scene {
     let mut scene = Scene::new_space(Orbit {
         yaw: 0.7,
         pitch: 0.35,
@@ -40,7 +49,7 @@ pub(crate) fn world_scene(world: &World, title: &str) -> Scene {
     .titled(title);
     let size = reach(world);
     for (index, object) in world.objects.0.iter().enumerate() {
-        let role = Role::Rgb(bytes(object.material.od));
+        let role = outline_role(object.material.od);
         outline(&mut scene, &object.shape, role, world.camera.look_at, size);
         let label_at = match object.shape {
             Shape::Sphere { center, radius } => add(center, [0.0, radius, 0.0]),
@@ -64,16 +73,10 @@ pub(crate) fn world_scene(world: &World, title: &str) -> Scene {
     let camera = &world.camera;
     scene.point3(v(camera.eye), "eye", Role::Current);
     // The image plane one unit in front of the eye, as the primary rays cross it.
-    if let (Some(forward), Some(right)) = (
-        normalized(sub(camera.look_at, camera.eye)),
-        normalized(cross(
-            normalized(sub(camera.look_at, camera.eye)).unwrap_or([0.0, 0.0, -1.0]),
-            camera.up,
-        )),
-    ) {
-        let up = cross(right, forward);
+    {
+        let [forward, right, up] = world.basis();
         let half_height = (camera.fov.to_radians() / 2.0).tan();
-        let half_width = half_height * 4.0 / 3.0;
+        let half_width = half_height * aspect;
         let centre = add(camera.eye, forward);
         let corner = |sx: f64, sy: f64| {
             v(add(
@@ -157,15 +160,140 @@ fn outline(scene: &mut Scene, shape: &Shape, role: Role, focus: [f64; 3], size: 
     }
 }
 
-/// The end of a ray drawn in space: its hit point, or for a miss or a hit far outside the objects
-/// (which would shrink the rest of the picture to a dot) the point where it leaves the objects'
-/// reach around the point looked at.
-pub(crate) fn ray_end(
+/// The box every picture in space is drawn within: the objects, the eye, the lights and the
+/// planes' squares, with a margin. Rays are clipped to it, so that the picture keeps its scale
+/// from step to step however far a ray goes.
+pub(crate) fn frame(world: &World) -> ([f64; 3], [f64; 3]) {
+    let size = reach(world);
+    let mut points = world.anchor_points();
+    let focus = world.camera.look_at;
+    points.push(add(focus, [size; 3]));
+    points.push(add(focus, [-size; 3]));
+    let (mut lo, mut hi) = ([f64::INFINITY; 3], [f64::NEG_INFINITY; 3]);
+    for p in &points {
+        for k in 0..3 {
+            lo[k] = lo[k].min(p[k]);
+            hi[k] = hi[k].max(p[k]);
+        }
+    }
+    let margin = 0.1 * length(sub(hi, lo)).max(1.0);
+    (add(lo, [-margin; 3]), add(hi, [margin; 3]))
+}
+
+/// The part of the ray `origin + t direction`, 0 ≤ t ≤ `end` (∞ for a miss), inside
+/// [`frame`], by the slab test of 10.3.5; with whether its end was cut off. `None` when no part
+/// of it is inside.
+pub(crate) fn clipped(
     world: &World,
     origin: [f64; 3],
     direction: [f64; 3],
-    hit_t: Option<f64>,
-) -> DVec3 {
-    let cap = length(sub(origin, world.camera.look_at)) + reach(world);
-    v(add(origin, scale(hit_t.unwrap_or(cap).min(cap), direction)))
+    end: Option<f64>,
+) -> Option<(DVec3, DVec3, bool)> {
+    let (lo, hi) = frame(world);
+    let (mut near, mut far) = (0.0, end.unwrap_or(f64::INFINITY));
+    let wanted = far;
+    for k in 0..3 {
+        if direction[k] == 0.0 {
+            if origin[k] < lo[k] || origin[k] > hi[k] {
+                return None;
+            }
+            continue;
+        }
+        let (a, b) = (
+            (lo[k] - origin[k]) / direction[k],
+            (hi[k] - origin[k]) / direction[k],
+        );
+        near = f64::max(near, a.min(b));
+        far = f64::min(far, a.max(b));
+    }
+    (near <= far).then(|| {
+        (
+            v(add(origin, scale(near, direction))),
+            v(add(origin, scale(far, direction))),
+            far < wanted,
+        )
+    })
+}
+
+/// The plan of the scene seen from above, world (x, -z): x across, z towards the viewer (down the
+/// page). Spheres are their outlines, boxes and triangles their shadows on the ground, upright
+/// planes their lines; the eye with its horizontal field of view for an image of `aspect` (width
+/// over height), the point looked at and the lights. The eye, the point looked at, the lights and
+/// the spheres' centres carry the input's drag handles here.
+pub(crate) fn plan_scene(world: &World, aspect: f64) -> Scene {
+    let plan = |p: [f64; 3]| DVec2::new(p[0], -p[2]);
+    let size = reach(world);
+    let mut points: Vec<DVec2> = world.anchor_points().into_iter().map(plan).collect();
+    points.push(plan(world.camera.look_at) + DVec2::splat(size));
+    points.push(plan(world.camera.look_at) - DVec2::splat(size));
+    let view = WorldRect::around(points)
+        .unwrap_or(WorldRect::from_corners(
+            DVec2::splat(-5.0),
+            DVec2::splat(5.0),
+        ))
+        .expand(1.0);
+    let mut scene = Scene::new(view).titled("plan from above: drag the eye, lights and spheres");
+    for (index, object) in world.objects.0.iter().enumerate() {
+        let role = outline_role(object.material.od);
+        let outline: Vec<DVec2> = match object.shape {
+            Shape::Sphere { center, radius } => (0..=CIRCLE_SEGMENTS)
+                .map(|k| {
+                    let angle = f64::from(k) * std::f64::consts::TAU / f64::from(CIRCLE_SEGMENTS);
+                    plan(center) + DVec2::new(angle.cos(), angle.sin()) * radius
+                })
+                .collect(),
+            Shape::Box { min, max } => vec![
+                DVec2::new(min[0], -min[2]),
+                DVec2::new(max[0], -min[2]),
+                DVec2::new(max[0], -max[2]),
+                DVec2::new(min[0], -max[2]),
+                DVec2::new(min[0], -min[2]),
+            ],
+            Shape::Triangle { a, b, c } => vec![plan(a), plan(b), plan(c), plan(a)],
+            Shape::Plane { point, normal } => {
+                // An upright plane is a line on the plan; a floor or a ceiling is everywhere.
+                let across = DVec2::new(normal[2], normal[0]);
+                if across.length() < 1e-6 * length(normal) {
+                    continue;
+                }
+                let along = across.normalize() * size * 1.5;
+                let centre = plan(point);
+                vec![centre - along, centre + along]
+            }
+        };
+        let label_at = outline.first().copied().unwrap_or(DVec2::ZERO);
+        scene.push(Shape2::Polyline {
+            points: outline,
+            role,
+            dashed: false,
+        });
+        scene.text(
+            label_at,
+            (index + 1).to_string(),
+            stepwise_core::Anchor::Left,
+            Role::Label,
+        );
+    }
+    let camera = &world.camera;
+    let eye = plan(camera.eye);
+    let to = plan(camera.look_at);
+    if let Some(forward) = (to - eye).try_normalize() {
+        let half = ((camera.fov.to_radians() / 2.0).tan() * aspect).atan();
+        let reach_out = (to - eye).length() + size;
+        for side in [-half, half] {
+            let (sin, cos) = side.sin_cos();
+            let edge = DVec2::new(
+                forward.x * cos - forward.y * sin,
+                forward.x * sin + forward.y * cos,
+            );
+            scene.dashed(eye, eye + edge * reach_out, Role::Guide);
+        }
+        scene.segment(eye, to, Role::Guide);
+    }
+    scene.point(to, "", Role::Guide);
+    scene.point(eye, "", Role::Current);
+    for light in &world.lights {
+        scene.point(plan(light.position), "", Role::Midpoint);
+    }
+    scene
 }

@@ -8,11 +8,15 @@
 //! left, as in 10.3.1.
 //!
 //! Solids (spheres, boxes) refract a transmitted ray by Snell's law with the object's η (from
-//! 1 into η entering, η into 1 leaving; total internal reflection spawns no T); sheets (planes,
-//! triangles) let it pass straight on. The adaptive cut-off of 10.3.4 estimates a child's
-//! contribution as its weight W (the product of the k_t and k_s along its path) times the
-//! brightest channel of the local model at its hit without shadows (the background for a miss),
-//! divided by the distance travelled from the eye; below the threshold the child is dropped.
+//! 1 into η entering, η into 1 leaving: the space between objects is air, so solids must not
+//! overlap); total internal reflection spawns no T, and k_t's share of the light is then lost,
+//! as (10.2) has no term for it. Sheets (planes, triangles) let T pass straight on.
+//!
+//! The adaptive cut-off of 10.3.4 estimates a child's contribution as its weight W (the product
+//! of the k_t and k_s along its path) over the distance travelled from the eye to its hit (to its
+//! start for a ray that leaves the scene); below the threshold the child is dropped with the
+//! rays it would spawn. The script also weights the local model's intensity at the hit; that
+//! would drop rays into glass and mirrors (small k_d), whose worth is in what they bring back.
 
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -21,7 +25,7 @@ use stepwise_core::{AlgorithmSpec, Edit, InputError, Listing, Meta};
 
 use super::cast::{ON_IMAGE, PIXEL, check_pixel, check_size};
 use super::geometry::Hit;
-use super::world::{World, brightest, clamped, edit_world, scenes};
+use super::world::{World, clamped, edit_world, scenes};
 use crate::light::refraction::refract;
 use crate::transform::vector::{add, dot, normalized, scale};
 
@@ -54,8 +58,8 @@ pub struct TraceInput {
     pub pixel: [f64; 2],
     /// The deepest level of the tree (the eye ray's hit is level 0).
     pub max_depth: u32,
-    /// The adaptive cut-off of 10.3.4: a child whose estimated contribution is below it is not
-    /// traced; 0 traces every child.
+    /// The adaptive cut-off of 10.3.4: a child whose weight over its distance from the eye is
+    /// below it is not traced; 0 traces every child. In units of 1 / scene length.
     pub threshold: f64,
     /// Pixels across the image.
     #[serde(default = "default_width")]
@@ -101,7 +105,7 @@ impl Edit for TraceInput {
             &mut self.height,
             &SIDE,
         );
-        edit_world(e, &mut self.scene);
+        edit_world(e, &mut self.scene, None);
     }
 }
 
@@ -177,7 +181,7 @@ pub struct Ray {
     pub light: Option<usize>,
     /// For a hit: the local model's intensity with the shadow rays' S_j.
     pub local: Option<[f64; 3]>,
-    /// The estimate of 10.3.4, when a threshold is set.
+    /// The estimate of 10.3.4 (W over the distance from the eye), when a threshold is set.
     pub estimate: Option<f64>,
     /// Whether the estimate fell below the threshold, so the ray was dropped.
     pub cut: bool,
@@ -256,6 +260,8 @@ pub fn mirror(d: [f64; 3], n: [f64; 3]) -> [f64; 3] {
 
 struct Builder<'a> {
     world: &'a World,
+    /// Whether to keep the events (the stepped pixel) or only the tree (the whole image).
+    record: bool,
     max_depth: u32,
     threshold: f64,
     tree: Tree,
@@ -265,7 +271,9 @@ struct Builder<'a> {
 
 impl Builder<'_> {
     fn event(&mut self, event: Event) {
-        self.tree.events.push((event, self.stack.clone()));
+        if self.record {
+            self.tree.events.push((event, self.stack.clone()));
+        }
     }
 
     fn new_ray(
@@ -368,21 +376,11 @@ impl Builder<'_> {
         }
     }
 
-    /// The estimate of 10.3.4 for a spawned child.
+    /// The estimate of 10.3.4 for a spawned child: W / distance from the eye.
     fn estimate(&self, child: usize) -> f64 {
         let ray = &self.tree.rays[child];
-        let (brightness, distance) = match ray.hit {
-            Some((index, hit)) => (
-                brightest(
-                    self.world
-                        .local(index, &hit, ray.direction, false)
-                        .intensity,
-                ),
-                ray.travelled + hit.t,
-            ),
-            None => (brightest(self.world.background), ray.travelled),
-        };
-        ray.weight * brightness / distance.max(super::world::T_MIN)
+        let distance = ray.travelled + ray.length().unwrap_or(0.0);
+        ray.weight / distance.max(super::world::T_MIN)
     }
 
     fn walk(&mut self, id: usize) {
@@ -462,10 +460,22 @@ impl Builder<'_> {
 }
 
 /// The ray tree of the ray from the eye along `direction`, to `max_depth` levels, dropping
-/// children whose estimate is below `threshold` (0: none).
+/// children whose estimate is below `threshold` (0: none), with the walk's events. The world must
+/// be validated.
 pub fn build(world: &World, direction: [f64; 3], max_depth: u32, threshold: f64) -> Tree {
+    build_tree(world, direction, max_depth, threshold, true)
+}
+
+fn build_tree(
+    world: &World,
+    direction: [f64; 3],
+    max_depth: u32,
+    threshold: f64,
+    record: bool,
+) -> Tree {
     let mut builder = Builder {
         world,
+        record,
         max_depth,
         threshold,
         tree: Tree {
@@ -482,20 +492,28 @@ pub fn build(world: &World, direction: [f64; 3], max_depth: u32, threshold: f64)
     builder.tree
 }
 
-/// The tree of pixel (x, y) of a `width` x `height` image.
+/// The tree of pixel (x, y) of a `width` x `height` image, with its events. The input must be
+/// validated.
 pub fn pixel_tree(input: &TraceInput, [x, y]: [u32; 2]) -> Tree {
     let direction = input.scene.primary(input.width, input.height, x, y);
     build(&input.scene, direction, input.max_depth, input.threshold)
 }
 
 /// The whole image at the input's settings: each pixel's colour (clamped) and the number of
-/// rays it cast, row by row from the bottom.
+/// rays it cast, row by row from the bottom. The input must be validated.
 pub fn trace_image(input: &TraceInput) -> (Vec<[f64; 3]>, Vec<u32>) {
-    let mut colors = Vec::with_capacity((input.width * input.height) as usize);
+    let mut colors = Vec::with_capacity(input.width as usize * input.height as usize);
     let mut counts = Vec::with_capacity(colors.capacity());
     for y in 0..input.height {
         for x in 0..input.width {
-            let tree = pixel_tree(input, [x, y]);
+            let direction = input.scene.primary(input.width, input.height, x, y);
+            let tree = build_tree(
+                &input.scene,
+                direction,
+                input.max_depth,
+                input.threshold,
+                false,
+            );
             colors.push(clamped(tree.intensity()));
             counts.push(u32::try_from(tree.rays_cast()).unwrap_or(u32::MAX));
         }
@@ -557,6 +575,12 @@ impl AlgorithmSpec for RayTrace {
         Ok(stepper(input, pixel))
     }
 
+    fn focus_step(input: &TraceInput) -> Option<usize> {
+        // A clicked pixel opens at the end of its walk, with the whole tree drawn.
+        let pixel = input.validated().ok()?;
+        Some(pixel_tree(input, pixel).events.len())
+    }
+
     fn output(input: &TraceInput, items: &[usize]) -> Value {
         // The eye ray (index 0) is popped last: the tree is complete.
         if !items.contains(&0) {
@@ -589,11 +613,11 @@ fn presets() -> Vec<(&'static str, TraceInput)> {
         ),
         (
             "a mirror room, depth 5",
-            trace(scenes::mirror_room(), [6.0, 12.0], 5, 0.0),
+            trace(scenes::mirror_room(), [20.0, 20.0], 5, 0.0),
         ),
         (
             "the mirror room with the cut-off",
-            trace(scenes::mirror_room(), [6.0, 12.0], 5, 0.01),
+            trace(scenes::mirror_room(), [20.0, 20.0], 5, 0.02),
         ),
     ]
 }

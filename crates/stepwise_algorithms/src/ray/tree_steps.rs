@@ -3,6 +3,7 @@
 //! (transmitted rays on the left, reflected on the right), the rays in space, and the rays per
 //! pixel as a heat map.
 
+use std::fmt::Write as _;
 use std::rc::Rc;
 
 use stepwise_core::{
@@ -11,9 +12,9 @@ use stepwise_core::{
 };
 
 use super::cast::{image_scene, pixel_outline};
-use super::space::{ray_end, world_scene};
+use super::space::{clipped, world_scene};
 use super::tree::{Event, Kind, Ray, TraceInput, Tree, build, pixel_tree, trace_image};
-use super::world::{clamped, object_name};
+use super::world::{clamped, object_name, short_num, short_text};
 use crate::color::num;
 use crate::transform::vector::text;
 
@@ -29,11 +30,11 @@ stepwise_core::listing! {
         /// Shadow rays.
         Shadow => "  for each light j in front of P:  shadow ray S;  S_j = 0 if it is blocked",
         /// The cut-off.
-        Cut => "  for T, then R:  if W_child · I_local / distance < threshold: drop it   -- 10.3.4",
+        Cut => "  for T, then R:  if W_child / distance from the eye < threshold: drop it   -- 10.3.4",
         /// Descending.
         Push => "    push the child, W_child = W · k_t (or W · k_s), and trace it first",
         /// Evaluating bottom-up.
-        Pop => "  pop:  I = local + k_t I_t + k_s I_r   -- (10.2); corrected: (10.3) has k_t for I_s",
+        Pop => "  pop:  I = local + k_t I_t + k_s I_s   -- (10.2); corrected: (10.3) has k_t for I_s",
     }
 }
 
@@ -48,6 +49,11 @@ struct TraceRecord {
     spawned_at: Vec<usize>,
     /// The event at which each ray is popped (`usize::MAX` if never: shadow and dropped rays).
     popped_at: Vec<usize>,
+    /// The event that decides each ray: its push or its cut (its spawn for a shadow ray).
+    decided_at: Vec<usize>,
+    /// The event that finds each ray's hit: its Nearest step, its cut (which measured it), or
+    /// its Shadow step.
+    intersected_at: Vec<usize>,
     /// Rays the pixel's tree would cast without the cut-off.
     rays_without_cut: usize,
     colors: Vec<[f64; 3]>,
@@ -66,8 +72,11 @@ pub struct TraceStepper {
 /// The stepper at step 0 for a validated input and its pixel.
 pub fn stepper(input: &TraceInput, pixel: [u32; 2]) -> TraceStepper {
     let tree = pixel_tree(input, pixel);
-    let mut spawned_at = vec![0; tree.rays.len()];
-    let mut popped_at = vec![usize::MAX; tree.rays.len()];
+    let count = tree.rays.len();
+    let mut spawned_at = vec![0; count];
+    let mut popped_at = vec![usize::MAX; count];
+    let mut decided_at = vec![usize::MAX; count];
+    let mut intersected_at = vec![usize::MAX; count];
     for (index, (event, _)) in tree.events.iter().enumerate() {
         match *event {
             Event::Spawn(parent) => {
@@ -76,9 +85,18 @@ pub fn stepper(input: &TraceInput, pixel: [u32; 2]) -> TraceStepper {
                     spawned_at[child] = index;
                 }
             }
-            Event::Shadow(ray) => spawned_at[ray] = index,
+            Event::Shadow(ray) => {
+                spawned_at[ray] = index;
+                decided_at[ray] = index;
+                intersected_at[ray] = index;
+            }
+            Event::Push(ray) => decided_at[ray] = index,
+            Event::Cut(ray) => {
+                decided_at[ray] = index;
+                intersected_at[ray] = index;
+            }
+            Event::Nearest(ray) => intersected_at[ray] = index,
             Event::Pop(ray) => popped_at[ray] = index,
-            _ => {}
         }
     }
     let direction = input
@@ -106,6 +124,8 @@ pub fn stepper(input: &TraceInput, pixel: [u32; 2]) -> TraceStepper {
             tree,
             spawned_at,
             popped_at,
+            decided_at,
+            intersected_at,
             rays_without_cut,
             colors,
             counts,
@@ -140,10 +160,26 @@ impl TraceStepper {
         self.record.popped_at[ray] < self.done
     }
 
+    /// Whether ray `ray` has been pushed or dropped.
+    fn decided(&self, ray: usize) -> bool {
+        self.record.decided_at[ray] < self.done
+    }
+
+    /// Whether ray `ray`'s hit (or miss) is known.
+    fn intersected(&self, ray: usize) -> bool {
+        self.record.intersected_at[ray] < self.done
+    }
+
+    /// Whether ray `ray` has been dropped by the cut-off, as of the current step.
+    fn dropped(&self, ray: usize) -> bool {
+        self.rays()[ray].cut && self.decided(ray)
+    }
+
     fn carried(&self, child: Option<usize>) -> String {
         match child {
-            Some(c) if self.rays()[c].cut => "dropped".to_owned(),
-            Some(c) if self.popped(c) => text(self.rays()[c].intensity),
+            Some(c) if !self.known(c) => "-".to_owned(),
+            Some(c) if self.dropped(c) => "dropped".to_owned(),
+            Some(c) if self.popped(c) => short_text(self.rays()[c].intensity),
             Some(_) => "…".to_owned(),
             None => "-".to_owned(),
         }
@@ -199,7 +235,8 @@ impl TraceStepper {
                         }
                     ),
                     None => format!(
-                        "{} leaves the scene: it brings back the background {}, and is popped.",
+                        "{} meets no object and leaves the scene: it will bring back the \
+                         background {}.",
                         ray.name(),
                         text(world.background)
                     ),
@@ -275,42 +312,59 @@ impl TraceStepper {
             Event::Cut(id) => {
                 let ray = &rays[id];
                 format!(
-                    "{}: W = {} times its local brightness over the distance from the eye gives \
-                     {}, below the threshold {}: it is dropped, with all the rays it would spawn.",
+                    "{}: W = {} over the distance {} from the eye to its end gives {}, below the \
+                     threshold {}: it is dropped, with all the rays it would spawn.",
                     ray.name(),
                     num(ray.weight),
+                    num(ray.travelled + ray.length().unwrap_or(0.0)),
                     num(ray.estimate.unwrap_or(0.0)),
                     num(record.input.threshold)
                 )
             }
             Event::Pop(id) => {
                 let ray = &rays[id];
+                let done = if id == 0 {
+                    let cut = if record.input.threshold > 0.0 {
+                        format!(", {} without the cut-off", record.rays_without_cut)
+                    } else {
+                        String::new()
+                    };
+                    format!(
+                        " The tree is complete: the pixel's colour is {} ({} rays cast{cut}).",
+                        text(clamped(ray.intensity)),
+                        record.tree.rays_cast()
+                    )
+                } else {
+                    String::new()
+                };
                 match (ray.hit, ray.local) {
                     (Some((object, _)), Some(local)) => {
                         let m = world.objects.0[object].material;
-                        let done = if id == 0 {
-                            format!(
-                                " The tree is complete: the pixel's colour is {} ({} rays cast, \
-                                 {} without the cut-off).",
-                                text(clamped(ray.intensity)),
-                                record.tree.rays_cast(),
-                                record.rays_without_cut
-                            )
-                        } else {
-                            String::new()
-                        };
+                        // Only the terms the material has: k_t = 0 or k_s = 0 adds nothing.
+                        let mut sum = format!("local {}", text(local));
+                        for (k, name, child) in
+                            [(m.kt, "t", ray.transmitted), (m.ks, "s", ray.reflected)]
+                        {
+                            if k > 0.0 {
+                                let _ = write!(
+                                    sum,
+                                    " + k_{name} {} · I_{name} {}",
+                                    num(k),
+                                    self.carried(child)
+                                );
+                            }
+                        }
                         format!(
-                            "{} is popped: I = local {} + k_t {} · I_t {} + k_s {} · I_r {} = {}.{done}",
+                            "{} is popped: I = {sum} = {}.{done}",
                             ray.name(),
-                            text(local),
-                            num(m.kt),
-                            self.carried(ray.transmitted),
-                            num(m.ks),
-                            self.carried(ray.reflected),
                             text(ray.intensity)
                         )
                     }
-                    _ => format!("{} carries the background back.", ray.name()),
+                    _ => format!(
+                        "{} is popped: I = the background {}.{done}",
+                        ray.name(),
+                        text(ray.intensity)
+                    ),
                 }
             }
         }
@@ -324,31 +378,24 @@ impl TraceStepper {
             .map(|id| {
                 let ray = &rays[*id];
                 let parent = ray.parent.map(|p| &rays[p]);
-                let intersected = self
-                    .record
-                    .tree
-                    .events
-                    .iter()
-                    .take(self.done)
-                    .any(|(e, _)| *e == Event::Nearest(*id));
+                let intersected = self.intersected(*id);
                 vec![
                     ray.name(),
                     ray.kind.letter().to_owned(),
-                    parent.map_or_else(|| "-".to_owned(), Ray::name),
-                    parent.map_or_else(|| "-".to_owned(), |p| p.kind.letter().to_owned()),
-                    if intersected {
-                        u8::from(ray.hit.is_some()).to_string()
-                    } else {
-                        "-".to_owned()
-                    },
+                    parent.map_or_else(
+                        || "-".to_owned(),
+                        |p| format!("{} ({})", p.name(), p.kind.letter()),
+                    ),
+                    // The intersection flag and the object pointer of 10.3.3 in one cell.
                     match ray.hit {
-                        Some((object, _)) if intersected => (object + 1).to_string(),
-                        _ => "-".to_owned(),
+                        _ if !intersected => "-".to_owned(),
+                        Some((object, _)) => format!("1: object {}", object + 1),
+                        None => "0".to_owned(),
                     },
-                    text(ray.origin),
-                    text(ray.direction),
+                    short_text(ray.origin),
+                    short_text(ray.direction),
                     match ray.length() {
-                        Some(t) if intersected => num(t),
+                        Some(t) if intersected => short_num(t),
                         _ => "-".to_owned(),
                     },
                     self.carried(ray.transmitted),
@@ -357,14 +404,13 @@ impl TraceStepper {
             })
             .collect();
         Table {
-            title: "the stack (10.3.3), bottom first".to_owned(),
+            title: "the stack (10.3.3), bottom first; type v eye, p transmitted, r reflected"
+                .to_owned(),
             columns: vec![
                 "ray",
                 "type",
                 "source",
-                "src type",
                 "hit",
-                "object",
                 "from",
                 "direction",
                 "d",
@@ -389,7 +435,9 @@ impl TraceStepper {
             DVec2::new(-1.2, -1.6 * f64::from(depth) - 1.4),
             DVec2::new(next_leaf.max(1.0) + 0.2, 1.0),
         );
-        let mut scene = Scene::new(view).titled("the ray tree: T left, R right, S dashed");
+        let mut scene = Scene::new(view).titled(
+            "the ray tree: T (green) left, R (purple) right; S dashed, blue seen, orange blocked",
+        );
         let current = self.current().map(|(_, e)| match e {
             Event::Push(id)
             | Event::Nearest(id)
@@ -411,22 +459,32 @@ impl TraceStepper {
                         .iter()
                         .position(|s| *s == id)
                         .unwrap_or(0);
-                    let stub = from + DVec2::new(-0.3 + 0.3 * k as f64, -0.6);
+                    // A narrow fan straight down, between the T edge (down left) and the R edge
+                    // (down right); the names in one line under it.
+                    let fan = rays[parent].shadows.len();
+                    let spread = k as f64 - (fan as f64 - 1.0) / 2.0;
+                    let stub = from + DVec2::new(0.16 * spread, -0.5);
                     let role = if ray.hit.is_some() {
                         Role::Negative
                     } else {
                         Role::Positive
                     };
                     scene.dashed(from, stub, role);
-                    scene.text(
-                        stub - DVec2::new(0.0, 0.25),
-                        ray.name(),
-                        stepwise_core::Anchor::Center,
-                        role,
-                    );
+                    if k + 1 == fan || !self.known(rays[parent].shadows[k + 1]) {
+                        let names: Vec<String> = rays[parent].shadows[..=k]
+                            .iter()
+                            .map(|s| rays[*s].name())
+                            .collect();
+                        scene.text(
+                            from - DVec2::new(0.0, 0.75),
+                            names.join(" "),
+                            stepwise_core::Anchor::Center,
+                            Role::Label,
+                        );
+                    }
                     continue;
                 }
-                if ray.cut {
+                if self.dropped(id) {
                     scene.dashed(from, at, Role::Guide);
                 } else {
                     scene.segment(from, at, kind_role(ray.kind));
@@ -435,22 +493,20 @@ impl TraceStepper {
             if ray.kind == Kind::Shadow {
                 continue;
             }
-            let label = match (ray.cut, ray.hit) {
+            // What the walk has found so far: the object met (or bg), or that the ray was cut.
+            let label = match (self.dropped(id), ray.hit) {
                 (true, _) => format!("{} cut", ray.name()),
-                (false, Some((object, _))) if self.popped(id) || Some(id) == current => {
-                    format!("{} · {}", ray.name(), object + 1)
-                }
+                (false, _) if !self.intersected(id) => ray.name(),
+                (false, Some((object, _))) => format!("{} · {}", ray.name(), object + 1),
                 (false, None) => format!("{} · bg", ray.name()),
-                _ => ray.name(),
             };
+            // The ray the step is about stands out; finished rays are dark, waiting ones grey.
             let role = if Some(id) == current {
-                Role::Current
+                Role::Midpoint
             } else if self.popped(id) {
-                Role::Chosen
-            } else if ray.cut {
-                Role::Guide
+                Role::Ideal
             } else {
-                Role::Candidate
+                Role::Guide
             };
             scene.point(at, label, role);
         }
@@ -461,7 +517,8 @@ impl TraceStepper {
     fn space_scene(&self) -> Scene {
         let record = &self.record;
         let world = &record.input.scene;
-        let mut scene = world_scene(world, "the pixel's rays in the scene");
+        let aspect = f64::from(record.input.width) / f64::from(record.input.height.max(1));
+        let mut scene = world_scene(world, "the pixel's rays in the scene", aspect);
         for (id, ray) in self.rays().iter().enumerate() {
             if !self.known(id) {
                 continue;
@@ -478,14 +535,36 @@ impl TraceStepper {
                     } else {
                         Role::Positive
                     };
-                    scene.segment3(from, light, role, true);
+                    // From a far hit the shadow ray would leave the picture; clipped like the rest.
+                    let to_light = light - from;
+                    if let Some((a, b, _)) = clipped(
+                        world,
+                        ray.origin,
+                        to_light.normalize_or_zero().to_array(),
+                        Some(to_light.length()),
+                    ) {
+                        scene.segment3(a, b, role, true);
+                    }
                 }
                 kind => {
-                    let end = ray_end(world, ray.origin, ray.direction, ray.length());
-                    scene.segment3(from, end, kind_role(kind), ray.cut);
-                    // Labelled where it ends in the picture (a far hit is cut short).
-                    if !ray.cut {
-                        scene.point3(end, ray.name(), kind_role(kind));
+                    // Before its hit is found, a ray is a short start in its direction.
+                    let end = if self.intersected(id) {
+                        ray.length()
+                    } else {
+                        Some(0.6)
+                    };
+                    let dropped = self.dropped(id);
+                    if let Some((a, b, cut)) = clipped(world, ray.origin, ray.direction, end) {
+                        scene.segment3(a, b, kind_role(kind), dropped || !self.intersected(id));
+                        // Labelled where it ends in the picture (a far hit is cut short).
+                        if !dropped {
+                            let name = if cut {
+                                format!("{} (farther on)", ray.name())
+                            } else {
+                                ray.name()
+                            };
+                            scene.point3(b, name, kind_role(kind));
+                        }
                     }
                 }
             }
@@ -503,12 +582,9 @@ impl TraceStepper {
             .iter()
             .map(|c| *c as f32 / most as f32)
             .collect();
-        let view = WorldRect::from_corners(
-            DVec2::new(-1.5, -1.5),
-            DVec2::new(w as f64 + 0.5, h as f64 + 0.5),
-        );
+        let view = super::cast::image_view(w, h);
         let mut scene = Scene::new(view).titled(format!(
-            "rays per pixel: {least} (faint) to {most} (strong)"
+            "rays per pixel: {least} to {most} (the strongest shade)"
         ));
         scene.push(Shape::Image(Image::new(
             DVec2::ZERO,
@@ -528,8 +604,10 @@ impl TraceStepper {
 fn kind_role(kind: Kind) -> Role {
     match kind {
         Kind::Eye => Role::Current,
-        Kind::Transmitted => Role::Candidate,
-        Kind::Reflected => Role::Chosen,
+        // Okabe-Ito green and purple: apart from each other and from the shadow rays' blue
+        // (seen) and orange (blocked).
+        Kind::Transmitted => Role::Series(2),
+        Kind::Reflected => Role::Series(3),
         Kind::Shadow => Role::Positive,
     }
 }
@@ -636,17 +714,19 @@ impl Stepper for TraceStepper {
         }
         if index + 1 == record.tree.events.len() {
             let image_cast: u64 = record.counts.iter().map(|c| u64::from(*c)).sum();
-            info = info
-                .var(
-                    "saved by the cut-off",
-                    format!(
-                        "{} of {} rays here, {} of {} in the image",
-                        record.rays_without_cut - record.tree.rays_cast(),
-                        record.rays_without_cut,
-                        record.image_rays_without_cut - image_cast,
-                        record.image_rays_without_cut
-                    ),
+            let saved = if record.input.threshold > 0.0 {
+                format!(
+                    "{} of {} rays here, {} of {} in the image",
+                    record.rays_without_cut - record.tree.rays_cast(),
+                    record.rays_without_cut,
+                    record.image_rays_without_cut - image_cast,
+                    record.image_rays_without_cut
                 )
+            } else {
+                format!("no cut-off (threshold 0): {image_cast} rays in the image")
+            };
+            info = info
+                .var("saved by the cut-off", saved)
                 .var("colour", opt_text(Some(clamped(record.tree.intensity()))));
         }
         info
@@ -669,11 +749,13 @@ impl Stepper for TraceStepper {
                         .map_or_else(|| "-".to_owned(), |p| rays[p].name()),
                     ray.depth.to_string(),
                     num(ray.weight),
-                    ray.estimate.map_or_else(|| "-".to_owned(), num),
-                    if ray.cut {
+                    ray.estimate
+                        .filter(|_| self.decided(id))
+                        .map_or_else(|| "-".to_owned(), num),
+                    if self.dropped(id) {
                         "dropped".to_owned()
                     } else if self.popped(id) {
-                        text(ray.intensity)
+                        short_text(ray.intensity)
                     } else {
                         "…".to_owned()
                     },

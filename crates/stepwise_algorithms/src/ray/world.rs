@@ -10,7 +10,7 @@
 
 use serde::{Deserialize, Serialize};
 use stepwise_core::InputError;
-use stepwise_core::edit::{Editor, Field, Lines, Number, real_text};
+use stepwise_core::edit::{Editor, Field, Lines, Number, Place, real_text};
 
 use super::geometry::{Hit, Shape};
 use crate::color::num;
@@ -19,7 +19,7 @@ use crate::light::model::{
 };
 use crate::transform::check_components;
 use crate::transform::ops::{Words, parse_lines};
-use crate::transform::vector::{add, cross, length, normalized, scale};
+use crate::transform::vector::{add, cross, length, normalized, scale, sub};
 
 /// The most objects a scene may have.
 pub const MAX_OBJECTS: usize = 8;
@@ -48,7 +48,8 @@ pub struct Camera {
     pub fov: f64,
 }
 
-/// A checkerboard on a surface: `color` on every other unit cube of side `size`.
+/// A checkerboard on a surface: `color` on every other cube of side `size` (the cubes of a grid
+/// over space, so a plane shows squares).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Checker {
@@ -290,17 +291,37 @@ const POSITION: Number = Number::range(-100.0, 100.0).snap(0.1);
 /// The field of view.
 const FOV: Number = Number::range(5.0, 150.0).snap(1.0).slider();
 
+/// A handle on the plan (x across, z down the page).
+const ON_PLAN: Place = Place::Plan { x: 0, z: 2 };
+
+/// The sphere centres' fields, so that a sphere among the first objects has a drag handle.
+const SPHERE_CENTRES: [(&str, &str, &str); MAX_OBJECTS] = [
+    ("scene.objects[0].shape.center", "object 1 centre", "c1"),
+    ("scene.objects[1].shape.center", "object 2 centre", "c2"),
+    ("scene.objects[2].shape.center", "object 3 centre", "c3"),
+    ("scene.objects[3].shape.center", "object 4 centre", "c4"),
+    ("scene.objects[4].shape.center", "object 5 centre", "c5"),
+    ("scene.objects[5].shape.center", "object 6 centre", "c6"),
+    ("scene.objects[6].shape.center", "object 7 centre", "c7"),
+    ("scene.objects[7].shape.center", "object 8 centre", "c8"),
+];
+
 /// Edits the scene under `scene.`: the camera, the ambient and background colours, the lights and
-/// the objects (one per line).
-pub fn edit_world(e: &mut dyn Editor, world: &mut World) {
+/// the objects (one per line). With `plan`, the eye, the point looked at, the lights and the
+/// spheres' centres get drag handles on that panel (the plan of the scene seen from above).
+pub fn edit_world(e: &mut dyn Editor, world: &mut World, plan: Option<usize>) {
+    let placed = |field: Field| match plan {
+        Some(panel) => field.placed(ON_PLAN).in_panel(panel),
+        None => field,
+    };
     let camera = &mut world.camera;
     e.reals(
-        &Field::new("scene.camera.eye", "camera eye").key("eye"),
+        &placed(Field::new("scene.camera.eye", "camera eye").key("eye")),
         &mut camera.eye,
         &POSITION,
     );
     e.reals(
-        &Field::new("scene.camera.look_at", "looking at").key("at"),
+        &placed(Field::new("scene.camera.look_at", "looking at").key("at")),
         &mut camera.look_at,
         &POSITION,
     );
@@ -328,15 +349,27 @@ pub fn edit_world(e: &mut dyn Editor, world: &mut World) {
         &mut world.background,
         &COLOUR,
     );
-    model::edit_lights(e, &SCENE_LIGHTS, &mut world.lights, |_| None);
+    model::edit_lights(e, &SCENE_LIGHTS, &mut world.lights, |_| {
+        plan.map(|panel| (ON_PLAN, panel))
+    });
     e.lines(
         &Field::new("scene.objects", "objects, one per line").key("obj"),
         &mut world.objects,
     );
+    if plan.is_some() {
+        for (object, (name, label, key)) in world.objects.0.iter_mut().zip(SPHERE_CENTRES) {
+            if let Shape::Sphere { center, .. } = &mut object.shape {
+                e.reals(&placed(Field::new(name, label).key(key)), center, &POSITION);
+            }
+        }
+    }
 }
 
 fn check_positive(field: &str, value: f64, what: &str) -> Result<(), InputError> {
-    if !value.is_finite() || value < MIN_SIZE {
+    if !value.is_finite() {
+        return Err(InputError::field(field, "must be a finite number"));
+    }
+    if value < MIN_SIZE {
         return Err(InputError::field(
             field,
             format!(
@@ -448,10 +481,6 @@ impl Shape {
     }
 }
 
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
 impl World {
     /// Checks the whole scene, naming fields under `scene.`.
     pub fn validated(&self) -> Result<(), InputError> {
@@ -506,23 +535,44 @@ impl World {
             ));
         }
         for (index, object) in objects.iter().enumerate() {
+            // The editor numbers objects from 1, one per line: the message says which line.
+            let which = |error: InputError| match error {
+                InputError::Field { field, problem } => InputError::field(
+                    field,
+                    format!(
+                        "object {} (line {} of the objects): {problem}",
+                        index + 1,
+                        index + 1
+                    ),
+                ),
+                other => other,
+            };
             object
                 .shape
-                .validated(&format!("scene.objects[{index}].shape"))?;
+                .validated(&format!("scene.objects[{index}].shape"))
+                .map_err(which)?;
             object
                 .material
-                .validated(&format!("scene.objects[{index}].material"))?;
+                .validated(&format!("scene.objects[{index}].material"))
+                .map_err(which)?;
         }
         Ok(())
+    }
+
+    /// The camera's unit axes: forward (towards the point looked at), right and up (in the plane
+    /// of forward and the given up).
+    pub fn basis(&self) -> [[f64; 3]; 3] {
+        let camera = &self.camera;
+        let forward = normalized(sub(camera.look_at, camera.eye)).unwrap_or([0.0, 0.0, -1.0]);
+        let right = normalized(cross(forward, camera.up)).unwrap_or([1.0, 0.0, 0.0]);
+        [forward, right, cross(right, forward)]
     }
 
     /// The unit direction of the primary ray through the centre of pixel (x, y) of a
     /// `width` x `height` image, y counted upwards from the bottom row.
     pub fn primary(&self, width: u32, height: u32, x: u32, y: u32) -> [f64; 3] {
         let camera = &self.camera;
-        let forward = normalized(sub(camera.look_at, camera.eye)).unwrap_or([0.0, 0.0, -1.0]);
-        let right = normalized(cross(forward, camera.up)).unwrap_or([1.0, 0.0, 0.0]);
-        let up = cross(right, forward);
+        let [forward, right, up] = self.basis();
         let half_height = (camera.fov.to_radians() / 2.0).tan();
         let half_width = half_height * f64::from(width) / f64::from(height.max(1));
         let sx = ((f64::from(x) + 0.5) / f64::from(width.max(1)) * 2.0 - 1.0) * half_width;
@@ -654,17 +704,29 @@ pub fn clamped(color: [f64; 3]) -> [f64; 3] {
     color.map(|c| c.clamp(0.0, 1.0))
 }
 
+/// A number with at most two decimals, for the tables (the narration gives four).
+pub fn short_num(value: f64) -> String {
+    let text = format!("{value:.2}");
+    let text = text.trim_end_matches('0').trim_end_matches('.');
+    if text == "-0" { "0" } else { text }.to_owned()
+}
+
+/// A vector with at most two decimals per component, for the tables.
+pub fn short_text(a: [f64; 3]) -> String {
+    format!(
+        "({}, {}, {})",
+        short_num(a[0]),
+        short_num(a[1]),
+        short_num(a[2])
+    )
+}
+
 /// "object 2 (sphere)" for object index 1.
 pub fn object_name(world: &World, index: usize) -> String {
     world.objects.0.get(index).map_or_else(
         || format!("object {}", index + 1),
         |o| format!("object {} ({})", index + 1, o.shape.name()),
     )
-}
-
-/// The largest component of a colour.
-pub fn brightest(color: [f64; 3]) -> f64 {
-    color[0].max(color[1]).max(color[2])
 }
 
 /// The scenes of the presets.

@@ -28,6 +28,11 @@ pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
+/// `a - b`.
+pub fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
 /// `s` times the vector `a` (the script's ⟨c u⟩, 3.32).
 pub fn scale(s: f64, a: [f64; 3]) -> [f64; 3] {
     a.map(|v| s * v)

@@ -77,6 +77,17 @@ fn visit_reals(
                 return true;
             }
         }
+        Place::Plan { x, z } => {
+            let (Some(&vx), Some(&vz)) = (values.get(x), values.get(z)) else {
+                return false;
+            };
+            if let Some(world) = visitor.handle(field, field.label.to_owned(), DVec2::new(vx, -vz))
+            {
+                values[x] = snap(world.x);
+                values[z] = snap(-world.y);
+                return true;
+            }
+        }
         Place::Length { origin, along } => {
             let Some(&length) = values.first() else {
                 return false;

@@ -144,6 +144,14 @@ pub enum Place {
         /// World units per input unit.
         scale: f64,
     },
+    /// One handle on a plan seen from above, at world (v\[x\], -v\[z\]): x across, z towards
+    /// the viewer (down the page), as a map of a scene in space is drawn.
+    Plan {
+        /// The component drawn across.
+        x: usize,
+        /// The component drawn downwards.
+        z: usize,
+    },
     /// A length (a radius, a semi-axis) measured from `origin` along `along`.
     Length {
         /// Where the length starts, in world coordinates.

@@ -38,7 +38,7 @@ use stepwise_core::{AlgorithmSpec, Edit, InputError, Listing, Meta};
 use super::model::{self, DepthCue, Material, PointLight, Specular, UNIT};
 use crate::trace::TraceStepper;
 use crate::transform::check_components;
-use crate::transform::vector::normalized;
+use crate::transform::vector::{normalized, sub};
 
 pub use run::{PhongState, Reached, Stage, run};
 
@@ -168,10 +168,6 @@ impl Edit for PhongInput {
             },
         );
     }
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 impl PhongInput {

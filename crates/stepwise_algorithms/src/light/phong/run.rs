@@ -411,7 +411,7 @@ pub fn run(input: &PhongInput) -> TraceStepper<PhongState> {
 fn unit_vectors(rec: &mut Recorder<PhongState>, st: &mut PhongState) {
     let input = &st.input;
     let lit = &st.lit;
-    let to_viewer = super::sub(input.viewer, input.point);
+    let to_viewer = crate::transform::vector::sub(input.viewer, input.point);
     let n_dot_v = dot(lit.n, lit.v);
     let side = if n_dot_v > 0.0 {
         format!(
@@ -475,7 +475,7 @@ fn one_light(rec: &mut Recorder<PhongState>, st: &mut PhongState, index: usize) 
         st.reached[index] = reached;
         rec.line(line, narration, st);
     };
-    let offset = super::sub(light.position, st.input.point);
+    let offset = crate::transform::vector::sub(light.position, st.input.point);
     step(
         st,
         Reached::Direction,

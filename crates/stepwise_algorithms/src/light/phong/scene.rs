@@ -59,11 +59,14 @@ impl PhongState {
     fn orbit(&self) -> Orbit {
         let input = &self.input;
         let n = normalized(input.normal).map_or(DVec3::Y, vec3);
-        let v = normalized(super::sub(input.viewer, input.point)).map_or(DVec3::Z, vec3);
+        let v = normalized(crate::transform::vector::sub(input.viewer, input.point))
+            .map_or(DVec3::Z, vec3);
         let l = input
             .lights
             .first()
-            .and_then(|light| normalized(super::sub(light.position, input.point)))
+            .and_then(|light| {
+                normalized(crate::transform::vector::sub(light.position, input.point))
+            })
             .map_or(v, vec3);
         let across = normalized(n.cross(l).to_array())
             .or_else(|| normalized(n.cross(v).to_array()))
@@ -144,7 +147,8 @@ impl PhongState {
         };
         scene.segment3(p, p + n * arm, unit_role(0), false);
         scene.point3(p + n * arm, "N", unit_role(0));
-        let v = normalized(super::sub(input.viewer, input.point)).map_or(DVec3::Z, vec3);
+        let v = normalized(crate::transform::vector::sub(input.viewer, input.point))
+            .map_or(DVec3::Z, vec3);
         scene.segment3(p, p + v * arm, unit_role(4), false);
         scene.point3(p + v * arm, "V", unit_role(4));
         for (index, light) in input.lights.iter().enumerate() {

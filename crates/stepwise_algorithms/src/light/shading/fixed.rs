@@ -11,7 +11,7 @@ use super::scan::{
 use super::{Mode, Prepared};
 use crate::color::num;
 use crate::light::model::{Lighting, Specular, evaluate};
-use crate::transform::vector::{add, length, scale};
+use crate::transform::vector::{add, length, scale, sub};
 
 /// A triple as narration and tables write it.
 pub(super) fn v3(a: [f64; 3]) -> String {
@@ -148,10 +148,6 @@ impl ScanVisitor for Render<'_> {
             self.owner[at] = Some(self.triangle);
         }
     }
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 /// The barycentric weights of the image point `(px, py)` in the projection of `corners`: ratios

@@ -17,7 +17,7 @@ use spade::{DelaunayTriangulation, Point2, Triangulation};
 use stepwise_core::InputError;
 
 use super::NormalRule;
-use crate::transform::vector::{add, cross, normalized};
+use crate::transform::vector::{add, cross, normalized, sub};
 
 /// How a UV sphere is divided.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -147,10 +147,6 @@ pub fn terrain(points: &[[f64; 3]]) -> Result<Vec<[usize; 3]>, InputError> {
     }
     triangles.sort_unstable();
     Ok(triangles)
-}
-
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 /// The face normal N_T = (V1 - V0) × (V2 - V0), twice the triangle's area long.
