@@ -268,6 +268,37 @@ await check("every registered algorithm opens by link, steps, and logs no error"
   return `${ids.length} algorithms: ${ids.join(", ")}`;
 });
 
+await check("a click on ray tracing's image traces the clicked pixel's tree", async () => {
+  const view = await open(context, `${base}?nosw#ray.trace`);
+  await view.waitForTimeout(500);
+  // The image's sky, the scene's background (0.05, 0.05, 0.15), marks where the image is.
+  const shot = PNG.sync.read(await view.screenshot());
+  let [x0, y0, x1, y1] = [Infinity, Infinity, -1, -1];
+  for (let y = 30; y < 760; y += 1) {
+    for (let x = 210; x < 810; x += 1) {
+      const i = (y * shot.width + x) * 4;
+      const [r, g, b] = [shot.data[i], shot.data[i + 1], shot.data[i + 2]];
+      if (Math.abs(r - 13) <= 6 && Math.abs(g - 13) <= 6 && Math.abs(b - 38) <= 6) {
+        [x0, y0, x1, y1] = [Math.min(x0, x), Math.min(y0, y), Math.max(x1, x), Math.max(y1, y)];
+      }
+    }
+  }
+  assert(x1 - x0 > 100 && y1 > y0, `no image found: ${[x0, y0, x1, y1]}`);
+  // The example traces pixel (16, 13). Near the top left corner of the image: a pixel of the top rows, left of the middle.
+  await view.mouse.click(x0 + (x1 - x0) * 0.15, y0 + 4);
+  await view.waitForFunction(() => /[?&]px=/.test(location.hash) && !/[?&]px=16,13(&|$)/.test(location.hash), null, { timeout: 10000 });
+  const [, px, py] = /[?&]px=(\d+),(\d+)/.exec(new URL(view.url()).hash) ?? [];
+  assert(Number(px) < 16 && Number(py) > 18, `clicked pixel (${px}, ${py})`);
+  // Its tree is traced and shown whole: the run opens at its last step.
+  await view.waitForFunction(() => window.stepwise.step_index() === window.stepwise.total_steps(), null, { timeout: 10000 });
+  const steps = await view.evaluate(() => window.stepwise.total_steps());
+  assert(steps >= 3, `a tree of ${steps} steps`);
+  assert(view.errors.length === 0, view.errors.join("; "));
+  await view.screenshot({ path: join(shots, "web-ray-trace-click.png") });
+  await view.close();
+  return `pixel (${px}, ${py}), ${steps} steps`;
+});
+
 /// Colours covering at least `min` pixels of the picture, as [r, g, b] triples.
 function coloursCovering(png, min, [x0, y0, x1, y1] = [0, 0, Infinity, Infinity]) {
   const image = PNG.sync.read(png);

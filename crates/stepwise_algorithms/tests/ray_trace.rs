@@ -290,6 +290,44 @@ fn preset(id: &str, name: &str) -> Value {
     input.to_json()
 }
 
+/// One sphere seen from the eye: the pixels that see it are those whose ray passes the centre
+/// closer than the radius, the disk of angular radius asin(r / distance) around the centre's
+/// direction.
+#[test]
+fn a_single_sphere_casts_the_analytic_disk() {
+    let (width, height) = (48, 36);
+    let mut compared = 0;
+    for (center, radius) in [([0.0, 1.0, 0.0], 1.0), ([0.7, 1.4, -1.0], 0.6)] {
+        let ball = Ball {
+            center: v(center),
+            radius,
+            kd: 0.5,
+            ks: 0.0,
+            od: DVec3::ONE,
+        };
+        let scene = scene_json(&[ball], false, &[DVec3::new(0.0, 9.0, 9.0)]);
+        let out = output(
+            "ray.cast",
+            &json!({"scene": scene, "width": width, "height": height}),
+        );
+        for y in 0..height {
+            for x in 0..width {
+                let (eye, d) = primary(&scene["camera"], width, height, x, y);
+                let to_center = ball.center - eye;
+                let angle = d.angle_between(to_center);
+                let disk = (radius / to_center.length()).asin();
+                let hit = out["hits"][y as usize][x as usize] == json!(0);
+                // Within 1e-9 of the rim rounding may decide either way.
+                if (angle - disk).abs() > 1e-9 {
+                    assert_eq!(hit, angle < disk, "pixel ({x}, {y})");
+                    compared += 1;
+                }
+            }
+        }
+    }
+    assert!(compared > 3000);
+}
+
 #[test]
 fn a_tree_of_depth_zero_is_the_cast_pixel() {
     for scene in [
@@ -409,6 +447,20 @@ fn the_stack_grows_with_the_depth_and_every_pushed_ray_is_popped_after_its_child
                         .position(|(e, _)| *e == Event::Pop(parent))
                         .expect("the parent is popped");
                     assert!(*pop < parent_pop);
+                }
+                // No node past the maximum depth.
+                assert!(ray.depth <= input.max_depth, "{name} {}", ray.name());
+                // A reflected child obeys the law of reflection at its parent's hit: the angle
+                // to the normal is kept, the tangential part too, and it leaves on the normal's
+                // side.
+                if ray.kind == Kind::Reflected
+                    && let Some((_, hit)) = ray.parent.and_then(|p| tree.rays[p].hit)
+                {
+                    let d = v(tree.rays[ray.parent.expect("a parent")].direction);
+                    let (r, n) = (v(ray.direction), v(hit.normal));
+                    assert!((r.dot(n) + d.dot(n)).abs() < 1e-12, "{name} {}", ray.name());
+                    assert!(((r - r.dot(n) * n) - (d - d.dot(n) * n)).length() < 1e-12);
+                    assert!(r.dot(n) > 0.0 && (r.length() - 1.0).abs() < 1e-12);
                 }
             }
         }
@@ -556,6 +608,27 @@ fn the_cut_off_only_ever_removes_rays() {
         }
         // At threshold 1 nothing but the eye ray, its shadow rays and its estimated children.
         assert!(pixel_tree(&input, pixel).rays.iter().all(|r| r.depth <= 1));
+        // No expanded node under the threshold, and no dropped one at or above it: W / distance
+        // from the eye, computed here from the tree.
+        for threshold in [0.005, 0.02, 0.05] {
+            input.threshold = threshold;
+            let tree = pixel_tree(&input, pixel);
+            let children = tree
+                .rays
+                .iter()
+                .enumerate()
+                .filter(|(_, r)| r.parent.is_some() && r.kind != Kind::Shadow);
+            for (id, ray) in children {
+                let parent = &tree.rays[ray.parent.expect("a parent")];
+                let travelled = parent.travelled + parent.length().expect("a parent that hit");
+                let distance = travelled + ray.length().unwrap_or(0.0);
+                let estimate = ray.weight / distance;
+                assert!((ray.estimate.expect("estimated") - estimate).abs() < 1e-12);
+                assert_eq!(ray.cut, estimate < threshold, "{pixel:?} {}", ray.name());
+                let expanded = tree.events.iter().any(|(e, _)| *e == Event::Push(id));
+                assert_eq!(expanded, !ray.cut);
+            }
+        }
     }
     assert!(saved_somewhere);
 }

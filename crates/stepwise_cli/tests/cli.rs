@@ -561,6 +561,42 @@ const BAD_INPUTS: &[(&[&str], &str)] = &[
             "run",
             "ray.cast",
             "--input",
+            r#"{"scene": {"camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 40}, "ambient": [0, 0, 0], "background": [0, 0, 0], "lights": [{"position": [0, 0, 10], "intensity": [1, 1, 1], "attenuation": [1, 0, 0]}], "objects": [{"shape": {"kind": "sphere", "center": [0, 0, 0], "radius": 1}}]}, "width": 500, "height": 3}"#,
+        ],
+        "`width`",
+    ),
+    (
+        &[
+            "run",
+            "ray.cast",
+            "--input",
+            r#"{"scene": {"camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 40}, "ambient": [0, 0, 0], "background": [0, 0, 0], "lights": [{"position": [0, 0, 10], "intensity": [1, 1, 1], "attenuation": [1, 0, 0]}], "objects": [{"shape": {"kind": "sphere", "center": [0, 0, 0], "radius": -1}}]}, "width": 3, "height": 3}"#,
+        ],
+        "`scene.objects[0].shape.radius`",
+    ),
+    (
+        &[
+            "run",
+            "ray.trace",
+            "--input",
+            r#"{"scene": {"camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 40}, "ambient": [0, 0, 0], "background": [0, 0, 0], "lights": [{"position": [0, 0, 10], "intensity": [1, 1, 1], "attenuation": [1, 0, 0]}], "objects": [{"shape": {"kind": "sphere", "center": [0, 0, 0], "radius": 1}, "material": {"kt": 0.5, "eta": -1.5}}]}, "pixel": [1, 1], "max_depth": 2, "threshold": 0}"#,
+        ],
+        "`scene.objects[0].material.eta`",
+    ),
+    (
+        &[
+            "run",
+            "ray.trace",
+            "--input",
+            r#"{"scene": {"camera": {"eye": [0, 0, 5], "look_at": [0, 0, 0], "up": [0, 1, 0], "fov": 40}, "ambient": [0, 0, 0], "background": [0, 0, 0], "lights": [{"position": [0, 0, 10], "intensity": [1, 1, 1], "attenuation": [1, 0, 0]}], "objects": [{"shape": {"kind": "sphere", "center": [0, 0, 0], "radius": 1}}]}, "pixel": [1, 1], "max_depth": 9, "threshold": 0}"#,
+        ],
+        "`max_depth`",
+    ),
+    (
+        &[
+            "run",
+            "ray.cast",
+            "--input",
             r#"{"scene": {"camera": {"eye": [0, 0, 5], "look_at": [0, 0, 5], "up": [0, 1, 0], "fov": 40}, "ambient": [0, 0, 0], "background": [0, 0, 0], "lights": [{"position": [0, 0, 10], "intensity": [1, 1, 1], "attenuation": [1, 0, 0]}], "objects": [{"shape": {"kind": "sphere", "center": [0, 0, 0], "radius": 1}}]}, "width": 3, "height": 3}"#,
         ],
         "`scene.camera.look_at`",

@@ -84,8 +84,9 @@ pub trait AlgorithmSpec: Send + Sync + 'static {
     fn output(input: &Self::Input, items: &[<Self::Stepper as Stepper>::Item])
     -> serde_json::Value;
 
-    /// The step the input asks to be shown first, if any: a ray caster's pixel clicked on its
-    /// image opens the run at that pixel's ray.
+    /// The step to show after a click on the canvas set the input's picked point, if any: a
+    /// ray caster's pixel clicked on its image opens the run at that pixel's ray. The app asks
+    /// only after a click; links keep their own step.
     fn focus_step(_input: &Self::Input) -> Option<usize> {
         None
     }

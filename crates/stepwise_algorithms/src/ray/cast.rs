@@ -775,7 +775,7 @@ pub(crate) fn pixel_outline(scene: &mut Scene, [x, y]: [u32; 2], role: Role) {
 }
 
 /// The image without the steps: every pixel's colour (clamped) and object, row by row from the
-/// bottom.
+/// bottom. The input must be validated ([`CastInput::validated`]).
 pub fn image(input: &CastInput) -> (Vec<[f64; 3]>, Vec<Option<usize>>) {
     let record = CastRecord::new(input);
     let count = record.colors.len();
