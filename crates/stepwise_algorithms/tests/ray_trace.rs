@@ -490,7 +490,11 @@ fn a_step_shows_nothing_the_walk_has_not_reached() {
         for done in 1..=tree.events.len() {
             stepper.step(&mut out).expect("a step");
             let tables = stepper.tables();
-            for row in &tables[1].rows {
+            let spawned = tables
+                .iter()
+                .find(|table| table.title == "the rays spawned so far")
+                .expect("the rays' table");
+            for row in &spawned.rows {
                 let id = tree
                     .rays
                     .iter()

@@ -76,7 +76,7 @@ const SIDE: Number = Number::range(1.0, MAX_SIDE as f64).snap(1.0);
 impl Edit for TraceInput {
     fn edit(&mut self, e: &mut dyn Editor) {
         e.reals(
-            &Field::new("pixel", "pixel (click the image)")
+            &Field::new("pixel", "pixel")
                 .key("px")
                 .placed(ON_IMAGE)
                 .picked_by_click(),

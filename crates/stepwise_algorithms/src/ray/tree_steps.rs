@@ -390,10 +390,8 @@ impl TraceStepper {
                     match ray.hit {
                         _ if !intersected => "-".to_owned(),
                         Some((object, _)) => format!("1: object {}", object + 1),
-                        None => "0".to_owned(),
+                        None => "0: none".to_owned(),
                     },
-                    short_text(ray.origin),
-                    short_text(ray.direction),
                     match ray.length() {
                         Some(t) if intersected => short_num(t),
                         _ => "-".to_owned(),
@@ -406,18 +404,30 @@ impl TraceStepper {
         Table {
             title: "the stack (10.3.3), bottom first; type v eye, p transmitted, r reflected"
                 .to_owned(),
-            columns: vec![
-                "ray",
-                "type",
-                "source",
-                "hit",
-                "from",
-                "direction",
-                "d",
-                "I_t",
-                "I_s",
-            ],
+            columns: vec!["ray", "type", "source", "hit", "d", "I_t", "I_s"],
             rows,
+            highlight: stack.len().checked_sub(1),
+        }
+    }
+
+    /// The rest of each stack entry of 10.3.3: where the ray starts (its source's intersection)
+    /// and its direction, a table of its own so that both tables fit beside the picture.
+    fn stack_geometry_table(&self, stack: &[usize]) -> Table {
+        let rays = self.rays();
+        Table {
+            title: "the stack's rays: intersection values and direction".to_owned(),
+            columns: vec!["ray", "from", "direction"],
+            rows: stack
+                .iter()
+                .map(|id| {
+                    let ray = &rays[*id];
+                    vec![
+                        ray.name(),
+                        short_text(ray.origin),
+                        short_text(ray.direction),
+                    ]
+                })
+                .collect(),
             highlight: stack.len().checked_sub(1),
         }
     }
@@ -430,14 +440,18 @@ impl TraceStepper {
         let mut next_leaf = 0.0;
         layout(rays, 0, &mut x, &mut next_leaf);
         let depth = rays.iter().map(|r| r.depth).max().unwrap_or(0);
-        let y = |ray: &Ray| -1.6 * f64::from(ray.depth);
+        let y = |ray: &Ray| -LEVEL * f64::from(ray.depth);
+        // Room above the root for the title, and below the last level for the shadow names.
+        // A chain of single children runs off to one side of x = 0: the view holds every node.
+        let (left, right) = x
+            .iter()
+            .fold((0.0f64, 0.0f64), |(lo, hi), at| (lo.min(*at), hi.max(*at)));
         let view = WorldRect::from_corners(
-            DVec2::new(-1.2, -1.6 * f64::from(depth) - 1.4),
-            DVec2::new(next_leaf.max(1.0) + 0.2, 1.0),
+            DVec2::new(left - 1.6, -LEVEL * f64::from(depth) - 1.6),
+            DVec2::new(right + 3.0, 1.8),
         );
-        let mut scene = Scene::new(view).titled(
-            "the ray tree: T (green) left, R (purple) right; S dashed, blue seen, orange blocked",
-        );
+        let mut scene =
+            Scene::new(view).titled("ray tree: T green, R purple, S dashed (blue seen)");
         let current = self.current().map(|(_, e)| match e {
             Event::Push(id)
             | Event::Nearest(id)
@@ -463,7 +477,7 @@ impl TraceStepper {
                     // (down right); the names in one line under it.
                     let fan = rays[parent].shadows.len();
                     let spread = k as f64 - (fan as f64 - 1.0) / 2.0;
-                    let stub = from + DVec2::new(0.16 * spread, -0.5);
+                    let stub = from + DVec2::new(0.3 * spread, -0.7);
                     let role = if ray.hit.is_some() {
                         Role::Negative
                     } else {
@@ -476,7 +490,7 @@ impl TraceStepper {
                             .map(|s| rays[*s].name())
                             .collect();
                         scene.text(
-                            from - DVec2::new(0.0, 0.75),
+                            from - DVec2::new(0.0, 1.0),
                             names.join(" "),
                             stepwise_core::Anchor::Center,
                             Role::Label,
@@ -612,8 +626,14 @@ fn kind_role(kind: Kind) -> Role {
     }
 }
 
-/// Places ray `id`'s subtree: leaves one unit apart in walk order, a ray with both children
-/// between them, with one child half a unit beside it (T to the left, R to the right).
+/// World units between the levels of the tree.
+const LEVEL: f64 = 2.0;
+
+/// World units between neighbouring leaves: room for a label such as `T2 · 3` beside each node.
+const LEAF: f64 = 2.4;
+
+/// Places ray `id`'s subtree: leaves [`LEAF`] apart in walk order, a ray with both children
+/// between them, with one child half a [`LEAF`] beside it (T to the left, R to the right).
 fn layout(rays: &[Ray], id: usize, x: &mut [f64], next_leaf: &mut f64) {
     let ray = &rays[id];
     let children = [ray.transmitted, ray.reflected];
@@ -622,11 +642,11 @@ fn layout(rays: &[Ray], id: usize, x: &mut [f64], next_leaf: &mut f64) {
     }
     x[id] = match children {
         [Some(t), Some(r)] => f64::midpoint(x[t], x[r]),
-        [Some(t), None] => x[t] + 0.5,
-        [None, Some(r)] => x[r] - 0.5,
+        [Some(t), None] => x[t] + LEAF / 2.0,
+        [None, Some(r)] => x[r] - LEAF / 2.0,
         [None, None] => {
             let at = *next_leaf;
-            *next_leaf += 1.0;
+            *next_leaf += LEAF;
             at
         }
     };
@@ -716,14 +736,14 @@ impl Stepper for TraceStepper {
             let image_cast: u64 = record.counts.iter().map(|c| u64::from(*c)).sum();
             let saved = if record.input.threshold > 0.0 {
                 format!(
-                    "{} of {} rays here, {} of {} in the image",
+                    "{} of {} here, {} of {} in the image",
                     record.rays_without_cut - record.tree.rays_cast(),
                     record.rays_without_cut,
                     record.image_rays_without_cut - image_cast,
                     record.image_rays_without_cut
                 )
             } else {
-                format!("no cut-off (threshold 0): {image_cast} rays in the image")
+                format!("none (threshold 0); {image_cast} rays in the image")
             };
             info = info
                 .var("saved by the cut-off", saved)
@@ -764,6 +784,7 @@ impl Stepper for TraceStepper {
             .collect();
         vec![
             self.stack_table(&stack),
+            self.stack_geometry_table(&stack),
             Table {
                 title: "the rays spawned so far".to_owned(),
                 columns: vec!["ray", "parent", "level", "W", "estimate", "I"],
