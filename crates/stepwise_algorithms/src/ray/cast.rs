@@ -395,7 +395,7 @@ impl Stepper for CastStepper {
                 "Ray casting a {} x {} image: for every pixel a ray from the eye {} through the \
                  pixel's centre, tested against {}; the nearest hit is lit by the local model, \
                  with a shadow ray to {}. The image fills row by row from the top. Click a pixel \
-                 to go to its ray; drag the eye, the lights and the spheres on the plan.",
+                 to go to its ray; drag the eye, the lights and the objects on the plan.",
                 input.width,
                 input.height,
                 text(world.camera.eye),

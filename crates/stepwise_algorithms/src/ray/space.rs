@@ -219,7 +219,7 @@ pub(crate) fn clipped(
 /// page). Spheres are their outlines, boxes and triangles their shadows on the ground, upright
 /// planes their lines; the eye with its horizontal field of view for an image of `aspect` (width
 /// over height), the point looked at and the lights. The eye, the point looked at, the lights and
-/// the spheres' centres carry the input's drag handles here.
+/// the objects' points (centres, corners) carry the input's drag handles here.
 pub(crate) fn plan_scene(world: &World, aspect: f64) -> Scene {
     let plan = |p: [f64; 3]| DVec2::new(p[0], -p[2]);
     let size = reach(world);
@@ -232,7 +232,7 @@ pub(crate) fn plan_scene(world: &World, aspect: f64) -> Scene {
             DVec2::splat(5.0),
         ))
         .expand(1.0);
-    let mut scene = Scene::new(view).titled("plan from above: drag the eye, lights and spheres");
+    let mut scene = Scene::new(view).titled("plan from above: drag the eye, lights, objects");
     for (index, object) in world.objects.0.iter().enumerate() {
         let role = outline_role(object.material.od);
         let outline: Vec<DVec2> = match object.shape {

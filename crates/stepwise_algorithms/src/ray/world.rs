@@ -294,21 +294,97 @@ const FOV: Number = Number::range(5.0, 150.0).snap(1.0).slider();
 /// A handle on the plan (x across, z down the page).
 const ON_PLAN: Place = Place::Plan { x: 0, z: 2 };
 
-/// The sphere centres' fields, so that a sphere among the first objects has a drag handle.
-const SPHERE_CENTRES: [(&str, &str, &str); MAX_OBJECTS] = [
-    ("scene.objects[0].shape.center", "object 1 centre", "c1"),
-    ("scene.objects[1].shape.center", "object 2 centre", "c2"),
-    ("scene.objects[2].shape.center", "object 3 centre", "c3"),
-    ("scene.objects[3].shape.center", "object 4 centre", "c4"),
-    ("scene.objects[4].shape.center", "object 5 centre", "c5"),
-    ("scene.objects[5].shape.center", "object 6 centre", "c6"),
-    ("scene.objects[6].shape.center", "object 7 centre", "c7"),
-    ("scene.objects[7].shape.center", "object 8 centre", "c8"),
+/// A point field's JSON path, label and link key.
+type PointField = (&'static str, &'static str, &'static str);
+
+/// The fields of one object's points that get drag handles on the plan: a sphere's centre, a
+/// plane's point, a triangle's corners.
+struct ObjectPoints {
+    center: PointField,
+    point: PointField,
+    corners: [PointField; 3],
+}
+
+/// The point fields of objects 1 to [`MAX_OBJECTS`] (static names, as fields need them).
+const OBJECT_POINTS: [ObjectPoints; MAX_OBJECTS] = [
+    ObjectPoints {
+        center: ("scene.objects[0].shape.center", "object 1 centre", "c1"),
+        point: ("scene.objects[0].shape.point", "object 1 point", "p1"),
+        corners: [
+            ("scene.objects[0].shape.a", "object 1 corner a", "ta1"),
+            ("scene.objects[0].shape.b", "object 1 corner b", "tb1"),
+            ("scene.objects[0].shape.c", "object 1 corner c", "tc1"),
+        ],
+    },
+    ObjectPoints {
+        center: ("scene.objects[1].shape.center", "object 2 centre", "c2"),
+        point: ("scene.objects[1].shape.point", "object 2 point", "p2"),
+        corners: [
+            ("scene.objects[1].shape.a", "object 2 corner a", "ta2"),
+            ("scene.objects[1].shape.b", "object 2 corner b", "tb2"),
+            ("scene.objects[1].shape.c", "object 2 corner c", "tc2"),
+        ],
+    },
+    ObjectPoints {
+        center: ("scene.objects[2].shape.center", "object 3 centre", "c3"),
+        point: ("scene.objects[2].shape.point", "object 3 point", "p3"),
+        corners: [
+            ("scene.objects[2].shape.a", "object 3 corner a", "ta3"),
+            ("scene.objects[2].shape.b", "object 3 corner b", "tb3"),
+            ("scene.objects[2].shape.c", "object 3 corner c", "tc3"),
+        ],
+    },
+    ObjectPoints {
+        center: ("scene.objects[3].shape.center", "object 4 centre", "c4"),
+        point: ("scene.objects[3].shape.point", "object 4 point", "p4"),
+        corners: [
+            ("scene.objects[3].shape.a", "object 4 corner a", "ta4"),
+            ("scene.objects[3].shape.b", "object 4 corner b", "tb4"),
+            ("scene.objects[3].shape.c", "object 4 corner c", "tc4"),
+        ],
+    },
+    ObjectPoints {
+        center: ("scene.objects[4].shape.center", "object 5 centre", "c5"),
+        point: ("scene.objects[4].shape.point", "object 5 point", "p5"),
+        corners: [
+            ("scene.objects[4].shape.a", "object 5 corner a", "ta5"),
+            ("scene.objects[4].shape.b", "object 5 corner b", "tb5"),
+            ("scene.objects[4].shape.c", "object 5 corner c", "tc5"),
+        ],
+    },
+    ObjectPoints {
+        center: ("scene.objects[5].shape.center", "object 6 centre", "c6"),
+        point: ("scene.objects[5].shape.point", "object 6 point", "p6"),
+        corners: [
+            ("scene.objects[5].shape.a", "object 6 corner a", "ta6"),
+            ("scene.objects[5].shape.b", "object 6 corner b", "tb6"),
+            ("scene.objects[5].shape.c", "object 6 corner c", "tc6"),
+        ],
+    },
+    ObjectPoints {
+        center: ("scene.objects[6].shape.center", "object 7 centre", "c7"),
+        point: ("scene.objects[6].shape.point", "object 7 point", "p7"),
+        corners: [
+            ("scene.objects[6].shape.a", "object 7 corner a", "ta7"),
+            ("scene.objects[6].shape.b", "object 7 corner b", "tb7"),
+            ("scene.objects[6].shape.c", "object 7 corner c", "tc7"),
+        ],
+    },
+    ObjectPoints {
+        center: ("scene.objects[7].shape.center", "object 8 centre", "c8"),
+        point: ("scene.objects[7].shape.point", "object 8 point", "p8"),
+        corners: [
+            ("scene.objects[7].shape.a", "object 8 corner a", "ta8"),
+            ("scene.objects[7].shape.b", "object 8 corner b", "tb8"),
+            ("scene.objects[7].shape.c", "object 8 corner c", "tc8"),
+        ],
+    },
 ];
 
 /// Edits the scene under `scene.`: the camera, the ambient and background colours, the lights and
 /// the objects (one per line). With `plan`, the eye, the point looked at, the lights and the
-/// spheres' centres get drag handles on that panel (the plan of the scene seen from above).
+/// objects' points (a sphere's centre, a plane's point, a triangle's corners) get
+/// drag handles on that panel (the plan of the scene seen from above).
 pub fn edit_world(e: &mut dyn Editor, world: &mut World, plan: Option<usize>) {
     let placed = |field: Field| match plan {
         Some(panel) => field.placed(ON_PLAN).in_panel(panel),
@@ -357,9 +433,21 @@ pub fn edit_world(e: &mut dyn Editor, world: &mut World, plan: Option<usize>) {
         &mut world.objects,
     );
     if plan.is_some() {
-        for (object, (name, label, key)) in world.objects.0.iter_mut().zip(SPHERE_CENTRES) {
-            if let Shape::Sphere { center, .. } = &mut object.shape {
-                e.reals(&placed(Field::new(name, label).key(key)), center, &POSITION);
+        for (object, fields) in world.objects.0.iter_mut().zip(&OBJECT_POINTS) {
+            let point = |e: &mut dyn Editor, (name, label, key): PointField, at: &mut [f64; 3]| {
+                e.reals(&placed(Field::new(name, label).key(key)), at, &POSITION);
+            };
+            match &mut object.shape {
+                Shape::Sphere { center, .. } => point(e, fields.center, center),
+                Shape::Plane { point: at, .. } => point(e, fields.point, at),
+                // A box's corners are not dragged: a corner dragged past the other would leave
+                // an empty box, which the app and the CLI both refuse.
+                Shape::Box { .. } => {}
+                Shape::Triangle { a, b, c } => {
+                    for (field, at) in fields.corners.into_iter().zip([a, b, c]) {
+                        point(e, field, at);
+                    }
+                }
             }
         }
     }
