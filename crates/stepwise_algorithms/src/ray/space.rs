@@ -4,7 +4,7 @@
 use stepwise_core::{DVec2, DVec3, Orbit, Role, Scene, Shape as Shape2, WorldRect};
 
 use super::geometry::Shape;
-use super::world::{World, bytes};
+use super::world::{World, bytes, upright};
 use crate::transform::vector::{add, cross, dot, length, normalized, scale, sub};
 
 /// An object's outline in its colour, darkened where it is light (a white glass sphere, a pale
@@ -252,10 +252,10 @@ pub(crate) fn plan_scene(world: &World, aspect: f64) -> Scene {
             Shape::Triangle { a, b, c } => vec![plan(a), plan(b), plan(c), plan(a)],
             Shape::Plane { point, normal } => {
                 // An upright plane is a line on the plan; a floor or a ceiling is everywhere.
-                let across = DVec2::new(normal[2], normal[0]);
-                if across.length() < 1e-6 * length(normal) {
+                if !upright(normal) {
                     continue;
                 }
+                let across = DVec2::new(normal[2], normal[0]);
                 let along = across.normalize() * size * 1.5;
                 let centre = plan(point);
                 vec![centre - along, centre + along]

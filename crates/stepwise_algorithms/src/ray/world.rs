@@ -439,10 +439,15 @@ pub fn edit_world(e: &mut dyn Editor, world: &mut World, plan: Option<usize>) {
             };
             match &mut object.shape {
                 Shape::Sphere { center, .. } => point(e, fields.center, center),
-                Shape::Plane { point: at, .. } => point(e, fields.point, at),
-                // A box's corners are not dragged: a corner dragged past the other would leave
-                // an empty box, which the app and the CLI both refuse.
-                Shape::Box { .. } => {}
+                // Only an upright plane is a line on the plan; moving a floor's point across the
+                // plan would change nothing.
+                Shape::Plane { point: at, normal } if upright(*normal) => {
+                    point(e, fields.point, at);
+                }
+                // A floor's point moved across the plan would change nothing, and a box's corners
+                // are not dragged: one dragged past the other would leave an empty box, which the
+                // app and the CLI both refuse.
+                Shape::Plane { .. } | Shape::Box { .. } => {}
                 Shape::Triangle { a, b, c } => {
                     for (field, at) in fields.corners.into_iter().zip([a, b, c]) {
                         point(e, field, at);
@@ -451,6 +456,12 @@ pub fn edit_world(e: &mut dyn Editor, world: &mut World, plan: Option<usize>) {
             }
         }
     }
+}
+
+/// Whether a plane with this normal stands upright, so that the plan seen from above shows it as
+/// a line (a floor or a ceiling covers the whole plan).
+pub(crate) fn upright(normal: [f64; 3]) -> bool {
+    normal[0].hypot(normal[2]) >= 1e-6 * length(normal)
 }
 
 fn check_positive(field: &str, value: f64, what: &str) -> Result<(), InputError> {
