@@ -31,7 +31,8 @@ use stepwise_core::{
 use super::geometry::Hit;
 use super::space::{clipped, plan_scene, world_scene};
 use super::world::{
-    LocalModel, World, bytes, clamped, edit_world, object_name, scenes, short_num, short_text,
+    LocalModel, World, bytes, clamped, closest, edit_world, object_name, scenes, short_num,
+    short_text,
 };
 use crate::color::num;
 use crate::transform::vector::{add, scale, text};
@@ -206,13 +207,15 @@ impl CastRecord {
             let [x, y] = pixel_of(input, order);
             let direction = world.primary(input.width, input.height, x, y);
             let eye = world.camera.eye;
-            record.tests.extend(world.objects.0.iter().map(|object| {
-                object
-                    .shape
-                    .intersect(eye, direction, super::world::T_MIN)
-                    .map(|hit| hit.t)
-            }));
-            let nearest = world.nearest(eye, direction);
+            // Each object once: its t for the table, and the nearest of them.
+            let hits: Vec<Option<Hit>> = world
+                .objects
+                .0
+                .iter()
+                .map(|object| object.shape.intersect(eye, direction, super::world::T_MIN))
+                .collect();
+            record.tests.extend(hits.iter().map(|hit| hit.map(|h| h.t)));
+            let nearest = closest(hits);
             record.first_step.push(steps);
             steps += 2 + objects;
             let color = if let Some((index, hit)) = nearest {

@@ -26,8 +26,9 @@ use stepwise_core::{AlgorithmSpec, Edit, InputError, Listing, Meta};
 use super::cast::{ON_IMAGE, PIXEL, check_pixel, check_size};
 use super::geometry::Hit;
 use super::world::{World, clamped, edit_world, scenes};
+use crate::light::model::reflect;
 use crate::light::refraction::refract;
-use crate::transform::vector::{add, dot, normalized, scale};
+use crate::transform::vector::{add, normalized, scale};
 
 pub use super::tree_steps::{TraceStepper, stepper};
 
@@ -255,7 +256,8 @@ impl Tree {
 
 /// The mirror direction of the unit `d` about the unit `n`: d - 2 (d · n) n.
 pub fn mirror(d: [f64; 3], n: [f64; 3]) -> [f64; 3] {
-    add(d, scale(-2.0 * dot(d, n), n))
+    // Chapter 8's R = 2N(N·L) - L for L = d, turned round: the same numbers, to the bit.
+    scale(-1.0, reflect(n, d))
 }
 
 struct Builder<'a> {

@@ -681,15 +681,12 @@ impl World {
 
     /// The nearest object met by the ray beyond [`T_MIN`], with its hit.
     pub fn nearest(&self, origin: [f64; 3], direction: [f64; 3]) -> Option<(usize, Hit)> {
-        let mut best: Option<(usize, Hit)> = None;
-        for (index, object) in self.objects.0.iter().enumerate() {
-            if let Some(hit) = object.shape.intersect(origin, direction, T_MIN)
-                && best.is_none_or(|(_, b)| hit.t < b.t)
-            {
-                best = Some((index, hit));
-            }
-        }
-        best
+        closest(
+            self.objects
+                .0
+                .iter()
+                .map(|object| object.shape.intersect(origin, direction, T_MIN)),
+        )
     }
 
     /// The shadow ray from `point` to light `light`: the first object in the way (index and
@@ -778,6 +775,19 @@ impl World {
         }
         points
     }
+}
+
+/// The nearest of the objects' hits (object i's hit i-th), the first of equally near ones.
+pub fn closest(hits: impl IntoIterator<Item = Option<Hit>>) -> Option<(usize, Hit)> {
+    let mut best: Option<(usize, Hit)> = None;
+    for (index, hit) in hits.into_iter().enumerate() {
+        if let Some(hit) = hit
+            && best.is_none_or(|(_, b)| hit.t < b.t)
+        {
+            best = Some((index, hit));
+        }
+    }
+    best
 }
 
 /// The local model at one point.
