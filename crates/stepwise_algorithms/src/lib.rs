@@ -27,6 +27,7 @@ pub mod raster;
 pub mod ray;
 #[cfg(test)]
 pub(crate) mod testing;
+pub mod texture;
 pub mod trace;
 pub mod transform;
 
@@ -134,6 +135,9 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<light::alpha_blend::AlphaBlend>::boxed(),
         Registered::<light::shadow::scanline::ShadowScanline>::boxed(),
         Registered::<light::shadow::volumes::ShadowVolumes>::boxed(),
+        Registered::<texture::mapping::TextureMapping>::boxed(),
+        Registered::<texture::inverse::InverseMapping>::boxed(),
+        Registered::<texture::bump::BumpMapping>::boxed(),
         Registered::<ray::cast::RayCast>::boxed(),
         Registered::<ray::sphere::RaySphere>::boxed(),
         Registered::<ray::tree::RayTrace>::boxed(),

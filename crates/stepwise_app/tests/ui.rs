@@ -672,7 +672,9 @@ fn the_view_follows_the_current_step_out_of_sight() {
 #[test]
 fn choosing_in_the_scrolled_list_keeps_it_in_place() {
     let mut harness = harness(None);
-    for _ in 0..10 {
+    // Far enough that chapter 6 sits mid-list, not so far that the list's end (which moves as
+    // chapters are added) clamps the scroll.
+    for _ in 0..4 {
         harness.hover_at(egui::pos2(100.0, 500.0));
         harness.event(egui::Event::MouseWheel {
             unit: egui::MouseWheelUnit::Point,

@@ -39,7 +39,7 @@ fn list_shows_every_algorithm_with_its_title() {
         .map(|line| line.split('\t').next().unwrap_or(""))
         .collect();
     assert_eq!(ids, self::ids());
-    assert_eq!(ids.len(), 54, "the algorithms of chapters 2 to 8 and 10");
+    assert_eq!(ids.len(), 57, "the algorithms of chapters 2 to 8 and 10");
     assert!(
         text.lines()
             .all(|line| line.split('\t').nth(1).is_some_and(|t| !t.is_empty()))
@@ -554,8 +554,99 @@ fn ray_casting_and_tracing_speak_the_documented_contract() {
     assert_eq!(output["color"], serde_json::json!([1.0, 0.5, 0.75]));
 }
 
+#[test]
+fn texture_mapping_speaks_the_documented_contract() {
+    let run =
+        |id: &str, input: &str| json(&stepwise(&["run", id, "--input", input]))["output"].clone();
+    let output = run(
+        "texture.mapping",
+        r#"{"surface": "octant", "uv": [[0, 0], [1, 1]]}"#,
+    );
+    let first = &output["points"][0];
+    assert_eq!(first["theta"], 0.0);
+    assert_eq!(first["phi"], std::f64::consts::FRAC_PI_2);
+    assert_eq!(
+        (first["x"].as_f64(), first["z"].as_f64()),
+        (Some(0.0), Some(1.0))
+    );
+    let output = run(
+        "texture.mapping",
+        r#"{"surface": "cylinder", "radius": 1, "height": 2, "points": [[-1, 0, 1], [0, -1, 2]]}"#,
+    );
+    assert_eq!(output["uv"], serde_json::json!([[0.5, 0.5], [0.75, 1.0]]));
+    let output = run(
+        "texture.inverse_mapping",
+        r#"{"pixel": [21, 15], "resolution": 32, "rotate_y": -45, "rotate_x": 35}"#,
+    );
+    assert_eq!(
+        output["corners"][2]["pixel"],
+        serde_json::json!([22.0, 16.0])
+    );
+    assert_eq!(output["corners"][0]["camera"][0], 0.3125);
+    let output = run(
+        "texture.bump",
+        r#"{"ps": [2, 0, 0], "pt": [0, 1, 0], "bu": 1, "bv": 0}"#,
+    );
+    // N = (0, 0, 2), |N| = 2: N' = N + 1 · (N x P_t) / 2 = (0, 0, 2) + (-2, 0, 0) / 2.
+    assert_eq!(output["normal"], serde_json::json!([-1.0, 0.0, 2.0]));
+}
+
 /// Bad command lines and a word the message must contain.
 const BAD_INPUTS: &[(&[&str], &str)] = &[
+    (
+        &[
+            "run",
+            "texture.inverse_mapping",
+            "--input",
+            r#"{"pixel": [1, 1], "resolution": 32, "rotate_y": -45, "rotate_x": 35}"#,
+        ],
+        "`pixel`",
+    ),
+    (
+        &[
+            "run",
+            "texture.inverse_mapping",
+            "--input",
+            r#"{"pixel": [21, 15], "resolution": 32, "rotate_y": -45, "rotate_x": 35, "texture": {"checker": 100}}"#,
+        ],
+        "`texture`",
+    ),
+    (
+        &[
+            "run",
+            "texture.mapping",
+            "--input",
+            r#"{"surface": "cylinder", "radius": 1, "height": 1, "points": [[0.5, 0.5, 0.5]]}"#,
+        ],
+        "`points[0]`",
+    ),
+    (
+        &[
+            "run",
+            "texture.mapping",
+            "--input",
+            r#"{"surface": "octant", "uv": [[0.5, 1.5]]}"#,
+        ],
+        "`uv[0]`",
+    ),
+    (
+        &[
+            "run",
+            "texture.bump",
+            "--input",
+            r#"{"ps": [1, 0, 0], "pt": [2, 0, 0], "bu": 1, "bv": 0}"#,
+        ],
+        "`pt`",
+    ),
+    (
+        &[
+            "run",
+            "texture.bump",
+            "--input",
+            r#"{"ps": [1, 0, 0], "pt": [0, 1, 0], "bu": 1}"#,
+        ],
+        "`bv`",
+    ),
     (
         &[
             "run",

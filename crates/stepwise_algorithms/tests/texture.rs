@@ -1,0 +1,421 @@
+//! Texture mapping (8.5) against the script's worked examples where they are right, and against
+//! references written here everywhere: the inverse functions as closed forms, the camera from
+//! glam's rotations, the footprint's average by brute-force sampling, and the bump normal against
+//! the normal of the displaced surface itself.
+
+#![allow(
+    clippy::many_single_char_names,
+    reason = "the references use the script's names: u, v, x, y, z, A, B, C, D"
+)]
+#![allow(
+    clippy::float_cmp,
+    reason = "pixel corners are whole numbers and a bilinear sample is compared with itself"
+)]
+#![allow(
+    clippy::needless_range_loop,
+    reason = "the printed tables are indexed by column, as printed"
+)]
+
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
+
+use glam::{DMat3, DVec3};
+use serde_json::{Value, json};
+use stepwise_algorithms::find;
+use stepwise_algorithms::texture::bump::{Samples, finite_differences, perturbed_normal};
+use stepwise_algorithms::texture::inverse::{InverseInput, corners, filter};
+use stepwise_algorithms::texture::mapping::{MappingInput, cylinder_uv, octant_point};
+use stepwise_algorithms::texture::{Texture, pi_fraction};
+
+/// A xorshift generator: the tests' random inputs, the same on every run.
+struct Rng(u64);
+
+impl Rng {
+    fn bits(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+
+    fn real(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * (self.bits() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    fn vector(&mut self) -> DVec3 {
+        DVec3::new(
+            self.real(-2.0, 2.0),
+            self.real(-2.0, 2.0),
+            self.real(-2.0, 2.0),
+        )
+    }
+}
+
+fn output(id: &str, input: &Value) -> Value {
+    let algorithm = find(id).expect("registered");
+    let mut run = algorithm.start(input).expect("a valid input");
+    run.seek(run.total_steps());
+    run.output()
+}
+
+fn close(a: f64, b: f64, tolerance: f64) -> bool {
+    (a - b).abs() <= tolerance
+}
+
+#[test]
+fn table_8_1_is_reproduced_with_theta_pi_over_8() {
+    // The script's x, y, z to two decimals, for u = 1/4 and v = 0, 1/4, 1/2, 3/4, 1.
+    let printed = [
+        [0.38, 0.0, 0.92],
+        [0.38, 0.20, 0.91],
+        [0.35, 0.38, 0.85],
+        [0.32, 0.56, 0.77],
+        [0.27, 0.71, 0.65],
+    ];
+    let uv: Vec<[f64; 2]> = (0..=4).map(|k| [0.25, f64::from(k) / 4.0]).collect();
+    let out = output(
+        "texture.mapping",
+        &json!({"surface": "octant", "uv": uv.clone()}),
+    );
+    let points = out["points"].as_array().expect("points");
+    assert_eq!(points.len(), 5);
+    for (k, (point, xyz)) in points.iter().zip(printed).enumerate() {
+        // θ = (π/2) u = π/8 for every row: the script's θ column prints π/2.
+        assert!(close(
+            point["theta"].as_f64().expect("a number"),
+            PI / 8.0,
+            1e-12
+        ));
+        let phi = FRAC_PI_2 - FRAC_PI_4 * f64::from(k as u8) / 4.0;
+        assert!(close(point["phi"].as_f64().expect("a number"), phi, 1e-12));
+        for (axis, printed) in ["x", "y", "z"].into_iter().zip(xyz) {
+            let value = point[axis].as_f64().expect("a number");
+            assert!(
+                close(value, printed, 0.005 + 1e-9),
+                "row {k} {axis}: {value} vs {printed}"
+            );
+        }
+    }
+    // The constants of the script: A = π/2, B = 0, C = -π/4, D = π/2.
+    let [a, b, c, d] = MappingInput::octant(uv).constants();
+    assert_eq!(
+        [a, b, c, d].map(pi_fraction),
+        [
+            Some("π/2".into()),
+            Some("0".into()),
+            Some("-π/4".into()),
+            Some("π/2".into())
+        ]
+    );
+}
+
+#[test]
+fn the_octant_s_points_lie_on_the_sphere_and_invert_back_to_their_texture_point() {
+    let mut rng = Rng(0x5eed_1234);
+    for _ in 0..500 {
+        let mut input = MappingInput::octant(Vec::new());
+        input.theta_at = [rng.real(0.0, 180.0), rng.real(180.0, 360.0)];
+        input.phi_at = [rng.real(90.0, 180.0), rng.real(0.0, 89.0)];
+        let (u, v) = (rng.real(0.0, 1.0), rng.real(0.0, 1.0));
+        let p = octant_point(&input, [u, v]);
+        assert!(close(p.x * p.x + p.y * p.y + p.z * p.z, 1.0, 1e-12));
+        // The inverse functions (8.30), written from the control points directly.
+        let [t0, t1] = input.theta_at.map(f64::to_radians);
+        let [p0, p1] = input.phi_at.map(f64::to_radians);
+        let phi = p.y.acos();
+        let theta = p.x.atan2(p.z).rem_euclid(TAU);
+        assert!(close(phi, p.phi, 1e-9));
+        assert!(close(theta, p.theta.rem_euclid(TAU), 1e-9) || phi.sin() < 1e-6);
+        assert!(close((p.theta - t0) / (t1 - t0), u, 1e-9));
+        assert!(close((phi - p0) / (p1 - p0), v, 1e-9));
+    }
+}
+
+#[test]
+fn the_cylinder_gives_back_the_texture_point_its_wall_point_came_from() {
+    let mut rng = Rng(0x00c0_ffee);
+    for _ in 0..1000 {
+        let (r, h) = (rng.real(0.1, 10.0), rng.real(0.1, 10.0));
+        let (u, v) = (rng.real(0.0, 1.0), rng.real(0.0, 1.0));
+        let angle = TAU * u;
+        let point = [r * angle.cos(), r * angle.sin(), v * h];
+        let ([got_u, got_v], u_prime) = cylinder_uv(r, h, point);
+        assert!(close(got_v, v, 1e-12));
+        assert!(close(got_u, u, 1e-9), "u {u}: {got_u}");
+        assert!((0.0..=0.5).contains(&u_prime));
+    }
+    let out = output(
+        "texture.mapping",
+        &json!({"surface": "cylinder", "radius": 2, "height": 4,
+                "points": [[2, 0, 0], [0, 2, 1], [-2, 0, 2], [0, -2, 4]]}),
+    );
+    assert_eq!(
+        out["uv"],
+        json!([[0.0, 0.0], [0.25, 0.25], [0.5, 0.5], [0.75, 1.0]])
+    );
+}
+
+/// The script's corner tables of 8.5.3: x', y', z'; x, y, z; φ, θ in degrees; u, v.
+const SCRIPT_CORNERS: [[f64; 12]; 4] = [
+    [
+        0.3125, -0.0625, 0.948, 0.795, 0.493, 0.341, 60.50, 66.04, 0.734, 0.656, 21.0, 15.0,
+    ],
+    [
+        0.3750, -0.0625, 0.925, 0.826, 0.479, 0.296, 61.34, 70.30, 0.781, 0.636, 22.0, 15.0,
+    ],
+    [
+        0.3750, 0.0, 0.927, 0.802, 0.532, 0.272, 57.88, 71.28, 0.792, 0.714, 22.0, 16.0,
+    ],
+    [
+        0.3125, 0.0, 0.950, 0.771, 0.545, 0.329, 56.99, 66.88, 0.743, 0.734, 21.0, 16.0,
+    ],
+];
+
+#[test]
+fn the_script_s_pixel_corners_are_reproduced_but_for_one_world_z() {
+    let corners = corners(&InverseInput::script()).expect("the script's pixel");
+    for (k, (corner, printed)) in corners.iter().zip(SCRIPT_CORNERS).enumerate() {
+        assert_eq!(corner.pixel, [printed[10], printed[11]]);
+        for c in 0..3 {
+            assert!(
+                close(corner.camera[c], printed[c], 0.0005 + 1e-9),
+                "{k} camera {c}"
+            );
+        }
+        for c in 0..3 {
+            let (got, want) = (corner.world[c], printed[3 + c]);
+            if k == 0 && c == 2 {
+                // Printed 0.341; [x' y' z'] · T⁻¹ gives 0.353 (docs/errata.md).
+                assert!(close(got, 0.353, 0.0005), "{got}");
+                assert!(!close(got, want, 0.005));
+            } else {
+                assert!(close(got, want, 0.0015), "{k} world {c}: {got} vs {want}");
+            }
+        }
+        assert!(close(corner.phi.to_degrees(), printed[6], 0.03), "{k} φ");
+        assert!(close(corner.theta.to_degrees(), printed[7], 0.03), "{k} θ");
+        assert!(close(corner.u, printed[8], 0.0015), "{k} u");
+        assert!(close(corner.v, printed[9], 0.0015), "{k} v");
+    }
+}
+
+#[test]
+fn every_corner_goes_back_to_its_pixel_through_glam_s_rotations() {
+    let mut rng = Rng(0x00dd_ba11);
+    let mut checked = 0;
+    for _ in 0..1500 {
+        let input = InverseInput {
+            pixel: [rng.real(0.0, 31.0).floor(), rng.real(0.0, 31.0).floor()],
+            resolution: 32,
+            rotate_y: rng.real(-80.0, -10.0),
+            rotate_x: rng.real(5.0, 60.0),
+            texture: Texture::SCRIPT,
+        };
+        let Ok(corners) = corners(&input) else {
+            continue;
+        };
+        // Turning -45° about y and then 35° about x, as column vectors: R_x · R_y.
+        let camera_from_world = DMat3::from_rotation_x(input.rotate_x.to_radians())
+            * DMat3::from_rotation_y(input.rotate_y.to_radians());
+        for corner in corners {
+            let world = DVec3::from(corner.world);
+            let camera = camera_from_world * world;
+            assert!((camera - DVec3::from(corner.camera)).length() < 1e-12);
+            assert!(close(world.length(), 1.0, 1e-12));
+            // The texture point maps back onto the same world point.
+            let theta = FRAC_PI_2 * corner.u;
+            let phi = FRAC_PI_2 - FRAC_PI_4 * corner.v;
+            let again = DVec3::new(theta.sin() * phi.sin(), phi.cos(), theta.cos() * phi.sin());
+            assert!((again - world).length() < 1e-9);
+            // And onto the pixel corner: x' = P_x / 16 - 1.
+            assert!(close((camera.x + 1.0) * 16.0, corner.pixel[0], 1e-9));
+            assert!(close((camera.y + 1.0) * 16.0, corner.pixel[1], 1e-9));
+            checked += 1;
+        }
+    }
+    assert!(checked > 400, "only {checked} corners on the octant");
+}
+
+#[test]
+fn the_footprint_s_average_matches_brute_force_sampling() {
+    let texels = Texture::SCRIPT.texels();
+    let mut rng = Rng(0xfee1_600d);
+    for _ in 0..40 {
+        // A random convex quadrilateral: a parallelogram with its corners nudged.
+        let (cu, cv) = (rng.real(0.2, 0.8), rng.real(0.2, 0.8));
+        let (a, b) = (
+            [rng.real(0.02, 0.1), rng.real(-0.03, 0.03)],
+            [rng.real(-0.03, 0.03), rng.real(0.02, 0.1)],
+        );
+        let quad = [
+            [cu - a[0] - b[0], cv - a[1] - b[1]],
+            [cu + a[0] - b[0], cv + a[1] - b[1]],
+            [cu + a[0] + b[0], cv + a[1] + b[1]],
+            [cu - a[0] + b[0], cv - a[1] + b[1]],
+        ];
+        let filtered = filter(&texels, &quad);
+        assert!(!filtered.bilinear);
+        // Brute force: the texel under each of many points inside the quadrilateral.
+        let (mut sum, mut count) = (0.0, 0.0);
+        let n = 400;
+        for j in 0..n {
+            for i in 0..n {
+                let (s, t) = (
+                    (f64::from(i) + 0.5) / f64::from(n),
+                    (f64::from(j) + 0.5) / f64::from(n),
+                );
+                let (u, v) = (cu - 0.2 + 0.4 * s, cv - 0.2 + 0.4 * t);
+                if inside(&quad, [u, v]) {
+                    sum += texels.nearest(u, v)[0];
+                    count += 1.0;
+                }
+            }
+        }
+        let brute = sum / count;
+        assert!(
+            close(filtered.value[0], brute, 0.02),
+            "{} vs {brute}",
+            filtered.value[0]
+        );
+    }
+}
+
+fn inside(quad: &[[f64; 2]; 4], p: [f64; 2]) -> bool {
+    let sides: Vec<f64> = (0..4)
+        .map(|k| {
+            let (a, b) = (quad[k], quad[(k + 1) % 4]);
+            (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0])
+        })
+        .collect();
+    sides.iter().all(|s| *s >= 0.0) || sides.iter().all(|s| *s <= 0.0)
+}
+
+#[test]
+fn a_footprint_under_one_texel_is_interpolated_bilinearly() {
+    let texels = Texture::Checker(4).texels();
+    let d = 0.2 / 32.0;
+    let (u, v) = (0.3, 0.6);
+    let quad = [
+        [u - d, v - d],
+        [u + d, v - d],
+        [u + d, v + d],
+        [u - d, v + d],
+    ];
+    let filtered = filter(&texels, &quad);
+    assert!(filtered.bilinear);
+    assert_eq!(filtered.value, texels.bilinear(u, v));
+}
+
+#[test]
+fn on_a_plane_the_perturbed_normal_is_the_displaced_plane_s_normal() {
+    let mut rng = Rng(0xb0b_5eed);
+    for _ in 0..500 {
+        let (ps, pt) = (rng.vector(), rng.vector());
+        let n = ps.cross(pt);
+        if n.length() < 0.1 {
+            continue;
+        }
+        let (bu, bv) = (rng.real(-3.0, 3.0), rng.real(-3.0, 3.0));
+        // P'(s, t) = s P_s + t P_t + (B_u s + B_v t) N / |N|: its tangents and their cross product.
+        let unit = n / n.length();
+        let exact = (ps + bu * unit).cross(pt + bv * unit);
+        let got = DVec3::from(perturbed_normal(ps.into(), pt.into(), bu, bv));
+        assert!(
+            (got - exact).length() < 1e-9 * exact.length().max(1.0),
+            "{got} vs {exact}"
+        );
+        // The script's (8.34), N + B_u (N x P_t) + B_v (N x P_s), misses it whenever B_v ≠ 0.
+        let script = n + bu * n.cross(pt) + bv * n.cross(ps);
+        if bv.abs() > 0.1 && n.length() > 0.5 {
+            assert!((script.normalize() - exact.normalize()).length() > 1e-3);
+        }
+    }
+}
+
+#[test]
+fn on_a_sphere_the_first_order_normal_approaches_the_displaced_one() {
+    // A bump B = ε sin(3θ) cos(2φ) on the script's unit sphere, parametrized by (a, b) = (φ, θ)
+    // so that N = P_a x P_b points outwards.
+    let surface = |s: f64, t: f64| DVec3::new(s.sin() * t.sin(), t.cos(), s.cos() * t.sin());
+    let (s, t) = (0.7, 1.1);
+    let h = 1e-5;
+    let mut errors = Vec::new();
+    for epsilon in [0.02, 0.002] {
+        let bump = |s: f64, t: f64| epsilon * (3.0 * s).sin() * (2.0 * t).cos();
+        // Parameters (a, b) = (t, s) so that P_a x P_b points outwards.
+        let p = |a: f64, b: f64| surface(b, a);
+        let n_at = |a: f64, b: f64| {
+            let pa = (p(a + h, b) - p(a - h, b)) / (2.0 * h);
+            let pb = (p(a, b + h) - p(a, b - h)) / (2.0 * h);
+            pa.cross(pb)
+        };
+        let displaced = |a: f64, b: f64| p(a, b) + bump(b, a) * n_at(a, b).normalize();
+        let da = (displaced(t + h, s) - displaced(t - h, s)) / (2.0 * h);
+        let db = (displaced(t, s + h) - displaced(t, s - h)) / (2.0 * h);
+        let exact = da.cross(db);
+        let pa = (p(t + h, s) - p(t - h, s)) / (2.0 * h);
+        let pb = (p(t, s + h) - p(t, s - h)) / (2.0 * h);
+        let ba = (bump(s, t + h) - bump(s, t - h)) / (2.0 * h);
+        let bb = (bump(s + h, t) - bump(s - h, t)) / (2.0 * h);
+        let got = DVec3::from(perturbed_normal(pa.into(), pb.into(), ba, bb));
+        errors.push(got.normalize().angle_between(exact.normalize()));
+    }
+    // The neglected B N_s terms shrink with the bump: ten times lower, about ten times closer.
+    assert!(errors[1] < errors[0] / 5.0, "{errors:?}");
+    assert!(errors[1] < 1e-3, "{errors:?}");
+}
+
+#[test]
+fn finite_differences_give_a_bilinear_bump_s_slopes_at_the_centre() {
+    let mut rng = Rng(0x1dea_5eed);
+    for _ in 0..200 {
+        let [a, b, c, d] = [0; 4].map(|_| rng.real(-2.0, 2.0));
+        let bump = |u: f64, v: f64| a + b * u + c * v + d * u * v;
+        let (u1, v1, du, dv) = (
+            rng.real(0.0, 1.0),
+            rng.real(0.0, 1.0),
+            rng.real(0.01, 0.2),
+            rng.real(0.01, 0.2),
+        );
+        let (u2, v2) = (u1 + du, v1 + dv);
+        let [bu, bv] = finite_differences(&Samples {
+            b: [bump(u1, v1), bump(u2, v1), bump(u1, v2), bump(u2, v2)],
+            du,
+            dv,
+        });
+        // ∂B/∂u = b + d v and ∂B/∂v = c + d u, at the centre of the four samples.
+        assert!(close(bu, b + d * (v1 + v2) / 2.0, 1e-9));
+        assert!(close(bv, c + d * (u1 + u2) / 2.0, 1e-9));
+    }
+}
+
+#[test]
+fn the_cli_outputs_follow_the_contract() {
+    let out = output(
+        "texture.inverse_mapping",
+        &json!({"pixel": [21, 15], "resolution": 32, "rotate_y": -45, "rotate_x": 35}),
+    );
+    let corners = out["corners"].as_array().expect("corners");
+    let pixels: Vec<Value> = corners.iter().map(|c| c["pixel"].clone()).collect();
+    assert_eq!(
+        pixels,
+        [
+            json!([21.0, 15.0]),
+            json!([22.0, 15.0]),
+            json!([22.0, 16.0]),
+            json!([21.0, 16.0])
+        ]
+    );
+    for corner in corners {
+        for field in ["camera", "world"] {
+            assert_eq!(corner[field].as_array().map(Vec::len), Some(3));
+        }
+        for field in ["phi", "theta", "u", "v"] {
+            assert!(corner[field].is_f64(), "{field}");
+        }
+    }
+    let out = output(
+        "texture.bump",
+        &json!({"ps": [1, 0, 0], "pt": [0, 1, 0], "bu": 0.5, "bv": 0.25}),
+    );
+    assert_eq!(out["normal"], json!([-0.5, -0.25, 1.0]));
+}
