@@ -77,6 +77,11 @@ pub mod chapters {
         number: 10,
         title: "Ray tracing",
     };
+    /// Chapter 11.
+    pub const ANTIALIASING: Chapter = Chapter {
+        number: 11,
+        title: "Antialiasing",
+    };
 }
 
 /// The algorithm the app opens with: Bresenham's line, where most lectures on rasterization start.
@@ -136,12 +141,14 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<light::shadow::scanline::ShadowScanline>::boxed(),
         Registered::<light::shadow::volumes::ShadowVolumes>::boxed(),
         Registered::<texture::mapping::TextureMapping>::boxed(),
+        Registered::<texture::subdivision::Subdivision>::boxed(),
         Registered::<texture::inverse::InverseMapping>::boxed(),
         Registered::<texture::bump::BumpMapping>::boxed(),
         Registered::<ray::cast::RayCast>::boxed(),
         Registered::<ray::sphere::RaySphere>::boxed(),
         Registered::<ray::tree::RayTrace>::boxed(),
         Registered::<ray::slab::RayBox>::boxed(),
+        Registered::<texture::filtering::TextureFiltering>::boxed(),
     ]
 }
 

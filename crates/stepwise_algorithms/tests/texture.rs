@@ -125,7 +125,19 @@ fn the_octant_s_points_lie_on_the_sphere_and_invert_back_to_their_texture_point(
         let theta = p.x.atan2(p.z).rem_euclid(TAU);
         assert!(close(phi, p.phi, 1e-9));
         assert!(close(theta, p.theta.rem_euclid(TAU), 1e-9) || phi.sin() < 1e-6);
-        assert!(close((p.theta - t0) / (t1 - t0), u, 1e-9));
+        // u from the recovered θ (mod 2π, back into the patch's range).
+        let recovered = t0 + (theta - t0).rem_euclid(TAU);
+        let recovered = if recovered > t0.max(t1) + 1e-9 {
+            recovered - TAU
+        } else {
+            recovered
+        };
+        if phi.sin() > 1e-6 {
+            assert!(
+                close((recovered - t0) / (t1 - t0), u, 1e-9),
+                "{recovered} {t0} {t1} {u}"
+            );
+        }
         assert!(close((phi - p0) / (p1 - p0), v, 1e-9));
     }
 }
@@ -359,9 +371,10 @@ fn on_a_sphere_the_first_order_normal_approaches_the_displaced_one() {
         let got = DVec3::from(perturbed_normal(pa.into(), pb.into(), ba, bb));
         errors.push(got.normalize().angle_between(exact.normalize()));
     }
-    // The neglected B N_s terms shrink with the bump: ten times lower, about ten times closer.
-    assert!(errors[1] < errors[0] / 5.0, "{errors:?}");
-    assert!(errors[1] < 1e-3, "{errors:?}");
+    // The neglected B N_s terms shrink with the bump and, on a sphere, lie mostly along N: ten
+    // times lower, about a hundred times closer (without the 1/|N| the error only falls tenfold).
+    assert!(errors[1] < errors[0] / 50.0, "{errors:?}");
+    assert!(errors[1] < 1e-4, "{errors:?}");
 }
 
 #[test]
@@ -418,4 +431,239 @@ fn the_cli_outputs_follow_the_contract() {
         &json!({"ps": [1, 0, 0], "pt": [0, 1, 0], "bu": 0.5, "bv": 0.25}),
     );
     assert_eq!(out["normal"], json!([-0.5, -0.25, 1.0]));
+}
+
+#[test]
+fn every_mip_level_is_the_mean_of_its_block_of_texels() {
+    use stepwise_algorithms::texture::filtering::Pyramid;
+    for texture in [Texture::Checker(4), Texture::Bricks(2), Texture::SCRIPT] {
+        let base = texture.texels();
+        let pyramid = Pyramid::new(&base);
+        assert_eq!(
+            pyramid.levels.last().map(|l| (l.width, l.height)),
+            Some((1, 1))
+        );
+        for (k, level) in pyramid.levels.iter().enumerate() {
+            let block = 1usize << k;
+            assert_eq!(level.width, base.width / block);
+            for j in 0..level.height {
+                for i in 0..level.width {
+                    let mut sum = 0.0;
+                    for y in j * block..(j + 1) * block {
+                        for x in i * block..(i + 1) * block {
+                            sum += f64::from(base.values[y * base.width + x][0]);
+                        }
+                    }
+                    let mean = sum / (block * block) as f64;
+                    let got = f64::from(level.values[j * level.width + i][0]);
+                    assert!(
+                        close(got, mean, 1e-5),
+                        "level {k} ({i}, {j}): {got} vs {mean}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn a_summed_area_box_is_the_brute_force_mean_of_the_repeated_texture() {
+    use stepwise_algorithms::texture::filtering::SummedArea;
+    let base = Texture::Bricks(2).texels();
+    let table = SummedArea::new(&base);
+    let mut rng = Rng(0x5a7_7ab1e);
+    let n = base.width as i64;
+    for _ in 0..300 {
+        // Boxes anywhere on the repeated texture, some spanning several periods.
+        let x0 = (rng.real(-3.0, 3.0) * n as f64).floor() as i64;
+        let y0 = (rng.real(-3.0, 3.0) * n as f64).floor() as i64;
+        let (x1, y1) = (
+            x0 + 1 + (rng.real(0.0, 2.5) * n as f64) as i64,
+            y0 + 1 + (rng.real(0.0, 0.3) * n as f64) as i64,
+        );
+        let (_, mean) = table.box_mean([x0, y0, x1, y1]);
+        let mut sum = 0.0;
+        for y in y0..y1 {
+            for x in x0..x1 {
+                sum += base.at(x, y)[1];
+            }
+        }
+        let brute = sum / ((x1 - x0) * (y1 - y0)) as f64;
+        assert!(
+            close(mean[1], brute, 1e-9),
+            "{:?}: {} vs {brute}",
+            [x0, y0, x1, y1],
+            mean[1]
+        );
+    }
+}
+
+#[test]
+fn interpolating_v_over_w_and_one_over_w_gives_the_ray_s_v_and_affine_does_not() {
+    use stepwise_algorithms::texture::filtering::{FilterInput, Method, Scene3};
+    let camera = Scene3::new(&FilterInput::example(Method::Nearest));
+    let column: Vec<(f64, f64, f64)> = (0..48)
+        .filter_map(|y| {
+            let f = camera.footprint(20, y)?;
+            Some((f64::from(y), f.texel[1], f.depth))
+        })
+        .collect();
+    let (&(y0, v0, w0), &(y1, v1, w1)) =
+        (column.first().expect("hits"), column.last().expect("hits"));
+    let mut affine_error = 0.0_f64;
+    for &(y, v, _) in &column {
+        let t = (y - y0) / (y1 - y0);
+        let correct = ((1.0 - t) * v0 / w0 + t * v1 / w1) / ((1.0 - t) / w0 + t / w1);
+        assert!(
+            close(correct, v, 1e-6 * v.abs().max(1.0)),
+            "row {y}: {correct} vs {v}"
+        );
+        affine_error = affine_error.max((v0 + t * (v1 - v0) - v).abs());
+    }
+    assert!(affine_error > 10.0, "{affine_error} texels");
+}
+
+#[test]
+fn filtering_calms_the_far_rows_that_one_sample_per_pixel_leaves_noisy() {
+    // Far from the camera the texture's squares are finer than the pixels: one sample per
+    // pixel gives black or white at random, the filters give grey.
+    let image = |method: &str| {
+        output(
+            "texture.filtering",
+            &json!({"size": [64, 48], "method": method}),
+        )["image"]
+            .clone()
+    };
+    let spread = |image: &Value| {
+        let mut values = Vec::new();
+        for y in 20..26 {
+            for x in 0..64 {
+                values.push(image[y][x][0].as_f64().expect("a channel"));
+            }
+        }
+        let mean = values.iter().sum::<f64>() / values.len() as f64;
+        values.iter().map(|v| (v - mean).abs()).sum::<f64>() / values.len() as f64
+    };
+    let nearest = spread(&image("nearest"));
+    for method in ["mipmap", "trilinear", "sat"] {
+        let filtered = spread(&image(method));
+        assert!(
+            filtered < nearest / 2.0,
+            "{method}: {filtered} vs nearest {nearest}"
+        );
+    }
+}
+
+#[test]
+fn the_filtering_cli_gives_images_and_lambda_for_the_mip_maps() {
+    let out = output(
+        "texture.filtering",
+        &json!({"texture": {"checker": 4}, "size": [8, 6], "method": "trilinear"}),
+    );
+    let image = out["image"].as_array().expect("rows");
+    assert_eq!(image.len(), 6);
+    assert!(
+        image
+            .iter()
+            .all(|row| row.as_array().map(Vec::len) == Some(8))
+    );
+    // The top row looks above the horizon: the sky, and no λ.
+    assert_eq!(out["image"][5][0], json!([0.72, 0.82, 0.95]));
+    assert_eq!(out["lambda"][5][0], Value::Null);
+    assert!(out["lambda"][0][4].is_f64());
+    let out = output(
+        "texture.filtering",
+        &json!({"size": [8, 6], "method": "bilinear"}),
+    );
+    assert!(out.get("lambda").is_none());
+}
+
+#[test]
+fn subdivision_reproduces_the_script_s_corner_subpatch_and_its_four_by_four_texels() {
+    use stepwise_algorithms::texture::subdivision::{script_input, subdivide};
+    let levels = subdivide(&script_input()).expect("the script's pixel");
+    assert_eq!(levels.len() - 1, 4, "four subdivisions");
+    let last = levels.last().expect("a patch");
+    assert!(close(last.theta[0], 0.0, 1e-15) && close(last.theta[1], PI / 32.0, 1e-15));
+    assert!(close(last.phi[0], 31.0 * PI / 64.0, 1e-15) && close(last.phi[1], FRAC_PI_2, 1e-15));
+    assert_eq!(last.covered, vec![[5, 9]]);
+    // The script's table: (θ, φ) -> (u, v) = (0, 0), (0, 1/16), (1/16, 1/16), (1/16, 0).
+    let uv: Vec<[f64; 2]> = last.uv_corners().iter().map(|(_, uv)| *uv).collect();
+    for (got, want) in uv
+        .iter()
+        .zip([[0.0, 0.0], [0.0, 0.0625], [0.0625, 0.0625], [0.0625, 0.0]])
+    {
+        assert!(
+            close(got[0], want[0], 1e-12) && close(got[1], want[1], 1e-12),
+            "{got:?}"
+        );
+    }
+    // 4 x 4 texels of the 64 x 64 texture, 7 of them on the lines u = 0 and v = 0.
+    let out = output(
+        "texture.subdivision",
+        &serde_json::to_value(script_input()).expect("json"),
+    );
+    let texels = Texture::SCRIPT.texels();
+    let mut sum = 0.0;
+    for j in 0..4 {
+        for i in 0..4 {
+            sum += texels.at(i, j)[0];
+        }
+    }
+    assert!(close(
+        out["value"][0].as_f64().expect("a value"),
+        sum / 16.0,
+        1e-6
+    ));
+}
+
+#[test]
+fn every_subdivision_keeps_the_pixel_s_centre_and_ends_on_it_alone() {
+    use stepwise_algorithms::texture::subdivision::{MAX_LEVELS, subdivide};
+    let mut rng = Rng(0x50b_d1de);
+    let mut ended = 0;
+    for _ in 0..300 {
+        let input = InverseInput {
+            pixel: [rng.real(0.0, 31.0).floor(), rng.real(0.0, 31.0).floor()],
+            ..InverseInput::script()
+        };
+        let Ok(levels) = subdivide(&input) else {
+            continue;
+        };
+        let target = input.pixel.map(|v| v as u32);
+        for pair in levels.windows(2) {
+            // Each level is a quarter of the one before and still covers the pixel's centre.
+            assert!(close(
+                (pair[1].theta[1] - pair[1].theta[0]) * 2.0,
+                pair[0].theta[1] - pair[0].theta[0],
+                1e-12
+            ));
+            assert!(pair[1].covered.contains(&target));
+            assert!(pair[1].covered.len() <= pair[0].covered.len());
+        }
+        let last = levels.last().expect("a patch");
+        if levels.len() <= MAX_LEVELS {
+            assert_eq!(last.covered, vec![target]);
+        }
+        ended += 1;
+    }
+    assert!(ended > 50, "{ended} pixels on the octant");
+}
+
+#[test]
+fn a_fine_image_interpolates_and_the_script_s_pixel_averages() {
+    let texels = Texture::SCRIPT.texels();
+    let footprint = |input: &InverseInput| {
+        let corners = corners(input).expect("on the octant");
+        filter(&texels, &corners.map(|c| [c.u, c.v]))
+    };
+    let script = footprint(&InverseInput::script());
+    assert!(!script.bilinear && script.area > 10.0, "{}", script.area);
+    let fine = InverseInput {
+        pixel: [168.0, 124.0],
+        resolution: 256,
+        ..InverseInput::script()
+    };
+    let fine = footprint(&fine);
+    assert!(fine.bilinear && fine.area < 1.0, "{}", fine.area);
 }

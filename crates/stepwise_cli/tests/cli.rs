@@ -39,7 +39,11 @@ fn list_shows_every_algorithm_with_its_title() {
         .map(|line| line.split('\t').next().unwrap_or(""))
         .collect();
     assert_eq!(ids, self::ids());
-    assert_eq!(ids.len(), 57, "the algorithms of chapters 2 to 8 and 10");
+    assert_eq!(
+        ids.len(),
+        59,
+        "the algorithms of chapters 2 to 8, 10 and 11"
+    );
     assert!(
         text.lines()
             .all(|line| line.split('\t').nth(1).is_some_and(|t| !t.is_empty()))
@@ -593,6 +597,24 @@ fn texture_mapping_speaks_the_documented_contract() {
 
 /// Bad command lines and a word the message must contain.
 const BAD_INPUTS: &[(&[&str], &str)] = &[
+    (
+        &[
+            "run",
+            "texture.filtering",
+            "--input",
+            r#"{"size": [500, 48], "method": "sat"}"#,
+        ],
+        "`size`",
+    ),
+    (
+        &[
+            "run",
+            "texture.filtering",
+            "--input",
+            r#"{"size": [64, 48], "method": "anisotropic"}"#,
+        ],
+        "method",
+    ),
     (
         &[
             "run",

@@ -32,6 +32,9 @@ use crate::transform::vector::{add, cross, cross_text, length, scale, sub, text}
 /// The registry entry.
 pub struct BumpMapping;
 
+/// The smallest spacing Δu, Δv of the four bump values.
+pub const MIN_SPACING: f64 = 1e-3;
+
 /// The largest amplitude of the pictures' bump map, in radii of the sphere.
 pub const MAX_AMPLITUDE: f64 = 0.2;
 
@@ -97,7 +100,7 @@ const BUMP_FIELDS: TextureFields = TextureFields {
     label: "bump map of the pictures",
     key: "map",
     count_names: ["bump_map.lines", "bump_map.checker", "bump_map.bricks"],
-    count_label: "squares / rows / texels",
+    count_label: "texels / squares / rows",
     count_key: "mapn",
 };
 
@@ -175,7 +178,7 @@ impl BumpInput {
     pub fn validated(&self) -> Result<(), InputError> {
         check_components("ps", &self.ps)?;
         check_components("pt", &self.pt)?;
-        if length(cross(self.ps, self.pt)) < 1e-12 {
+        if length(cross(self.ps, self.pt)) <= 1e-9 * length(self.ps) * length(self.pt) {
             return Err(InputError::field(
                 "pt",
                 "P_s and P_t are parallel (or one is zero): they span no tangent plane, so \
@@ -187,13 +190,16 @@ impl BumpInput {
                 check_components("samples.b", &s.b)?;
                 for (field, value) in [("samples.du", s.du), ("samples.dv", s.dv)] {
                     check_components(field, &[value])?;
-                    if value.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
+                    if value.partial_cmp(&MIN_SPACING) == Some(std::cmp::Ordering::Less) {
                         return Err(InputError::field(
                             field,
-                            format!("{} is not a positive spacing", num(value)),
+                            format!("{} is below the smallest spacing {MIN_SPACING}", num(value)),
                         ));
                     }
                 }
+                // The slopes the differences give must be numbers the normal can take.
+                let [bu, bv] = finite_differences(&s);
+                check_components("samples.b", &[bu, bv])?;
             }
             (None, Some(bu), Some(bv)) => {
                 check_components("bu", &[bu])?;
@@ -351,9 +357,9 @@ impl Snapshot for BumpState {
         ] {
             scene.add_panel(Panel::Scene(Box::new(panel.clone())));
         }
-        scene.add_panel(Panel::Scene(Box::new(
-            self.images.map.panel("the bump map B(u, v): dark is high"),
-        )));
+        scene.add_panel(Panel::Scene(Box::new(self.images.map.panel(
+            "the pictures' bump map B: dark is high (twice round the sphere)",
+        ))));
         scene
     }
 }
@@ -521,9 +527,9 @@ pub fn run(input: &BumpInput) -> TraceStepper<BumpState> {
              B_u N/|N| and P_t + B_v N/|N|, whose cross product is this to first order; the \
              script's + B_v (N x P_s) would tilt the normal the wrong way along v.",
             text(n),
-            num(bu),
+            crate::transform::vector::term(bu),
             text(along_t),
-            num(bv),
+            crate::transform::vector::term(bv),
             text(along_s),
             num(len),
             text(perturbed)

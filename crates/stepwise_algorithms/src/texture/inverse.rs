@@ -125,6 +125,13 @@ impl InverseInput {
     /// Checks the pixel (whole, inside the image, its corners on the textured octant), the
     /// resolution and the turns.
     pub fn validated(&self) -> Result<(), InputError> {
+        self.validated_view()?;
+        corners(self).map(|_| ())
+    }
+
+    /// Checks the texture, the resolution, the turns and that the pixel is a whole pixel of the
+    /// image (not where it falls).
+    pub fn validated_view(&self) -> Result<(), InputError> {
         self.texture.validated("texture")?;
         if !(MIN_RESOLUTION..=MAX_RESOLUTION).contains(&self.resolution) {
             return Err(InputError::field(
@@ -161,7 +168,7 @@ impl InverseInput {
                 ));
             }
         }
-        corners(self).map(|_| ())
+        Ok(())
     }
 }
 
@@ -175,7 +182,7 @@ fn multiply(a: &Matrix3, b: &Matrix3) -> Matrix3 {
     m
 }
 
-fn transposed(m: &Matrix3) -> Matrix3 {
+pub(crate) fn transposed(m: &Matrix3) -> Matrix3 {
     let mut t = [[0.0; 3]; 3];
     for (i, row) in m.iter().enumerate() {
         for (j, value) in row.iter().enumerate() {
@@ -186,7 +193,7 @@ fn transposed(m: &Matrix3) -> Matrix3 {
 }
 
 /// The row vector `v` times `m`.
-fn row_times(v: [f64; 3], m: &Matrix3) -> [f64; 3] {
+pub(crate) fn row_times(v: [f64; 3], m: &Matrix3) -> [f64; 3] {
     [0, 1, 2].map(|j| (0..3).map(|k| v[k] * m[k][j]).sum())
 }
 
@@ -210,7 +217,7 @@ pub struct Corner {
 }
 
 /// The corner of pixel coordinates `[px, py]` in an image of `resolution`, if it shows the sphere.
-fn corner_at(pixel: [f64; 2], resolution: u32, inverse: &Matrix3) -> Option<Corner> {
+pub(crate) fn corner_at(pixel: [f64; 2], resolution: u32, inverse: &Matrix3) -> Option<Corner> {
     let half = f64::from(resolution) / 2.0;
     let (x, y) = (pixel[0] / half - 1.0, pixel[1] / half - 1.0);
     let rest = 1.0 - (x * x + y * y);
@@ -281,7 +288,7 @@ pub fn corners(input: &InverseInput) -> Result<[Corner; 4], InputError> {
 /// The corners' offsets from the pixel's lower-left corner, in the script's table order.
 const CORNER_OFFSETS: [[f64; 2]; 4] = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
 
-fn on_octant(corner: &Corner) -> bool {
+pub(crate) fn on_octant(corner: &Corner) -> bool {
     const SLACK: f64 = 1e-9;
     (-SLACK..=1.0 + SLACK).contains(&corner.u) && (-SLACK..=1.0 + SLACK).contains(&corner.v)
 }
@@ -304,8 +311,8 @@ pub struct Filtered {
 const COVERAGE_SAMPLES: usize = 4;
 
 /// The pixel's value from the footprint `uv` (a quadrilateral in texture space): the texels it
-/// covers averaged, each weighted by the part of it covered; bilinear at the centre when the
-/// footprint is smaller than one texel.
+/// covers averaged, each weighted by the part of it covered (measured on 4 x 4 points per texel);
+/// bilinear at the centre when the footprint is smaller than one texel.
 pub fn filter(texels: &Texels, uv: &[[f64; 2]; 4]) -> Filtered {
     let quad = uv.map(|[u, v]| DVec2::new(u * texels.width as f64, v * texels.height as f64));
     let area = quad_area(&quad);
@@ -354,16 +361,31 @@ pub fn filter(texels: &Texels, uv: &[[f64; 2]; 4]) -> Filtered {
             if inside > 0 {
                 let weight = f64::from(inside);
                 total += weight;
-                let [wi, wj] = [i, j].map(|k| k.max(0));
+                let wrap = |k: i64, n: usize| {
+                    usize::try_from(k.rem_euclid(i64::try_from(n.max(1)).unwrap_or(1))).unwrap_or(0)
+                };
                 taps.push(Tap {
-                    texel: [
-                        usize::try_from(wi).unwrap_or(0) % texels.width.max(1),
-                        usize::try_from(wj).unwrap_or(0) % texels.height.max(1),
-                    ],
+                    texel: [wrap(i, texels.width), wrap(j, texels.height)],
                     weight,
                 });
             }
         }
+    }
+    if taps.is_empty() {
+        // A sliver that misses every sample point: read it at its centre.
+        let centre = quad.iter().copied().sum::<DVec2>() / 4.0;
+        let taps = texels
+            .bilinear_taps(
+                centre.x / texels.width as f64,
+                centre.y / texels.height as f64,
+            )
+            .to_vec();
+        return Filtered {
+            value: texels.weighted(&taps),
+            taps,
+            area,
+            bilinear: true,
+        };
     }
     for tap in &mut taps {
         tap.weight /= total;
@@ -438,6 +460,8 @@ pub struct InverseState {
     pub current: Option<usize>,
     /// The filtered value once computed.
     pub filtered: Option<std::rc::Rc<Filtered>>,
+    /// The whole image, rendered once.
+    pub image: std::rc::Rc<[[u8; 4]]>,
 }
 
 const SCREEN: u8 = 1;
@@ -590,7 +614,7 @@ impl Snapshot for InverseState {
 
     fn scene(&self, _items: &[[f64; 3]]) -> Scene {
         let texels = self.input.texture.texels();
-        let mut scene = self.image(&texels);
+        let mut scene = self.image();
         scene.add_panel(Panel::Scene(Box::new(self.texture_panel(&texels))));
         scene.add_panel(Panel::Scene(Box::new(self.space())));
         scene
@@ -600,9 +624,9 @@ impl Snapshot for InverseState {
 impl InverseState {
     /// The image of the rotated octant, each pixel filtered from its footprint as the stepped
     /// pixel is; the pixel outlined, its corners marked as they are reached.
-    fn image(&self, texels: &Texels) -> Scene {
+    fn image(&self) -> Scene {
         let n = self.input.resolution as usize;
-        let pixels = rendered(&self.input, texels);
+        let pixels = self.image.to_vec();
         let mut scene = Scene::new(crate::ray::cast::image_view(n, n))
             .titled("the rotated octant, orthographic (click a pixel)");
         scene.push(Shape::Image(Image::new(
@@ -789,6 +813,7 @@ pub fn run(input: &InverseInput, corners: [Corner; 4]) -> TraceStepper<InverseSt
         camera: false,
         current: None,
         filtered: None,
+        image: rendered(input, &texels).into(),
     };
     let n = input.resolution;
     let [px, py] = input.pixel;
@@ -884,10 +909,10 @@ pub fn run(input: &InverseInput, corners: [Corner; 4]) -> TraceStepper<InverseSt
         rec.line(
             Line::Texture,
             format!(
-                "u = {} / (π/2) = {}, v = (π/2 - {}) / (π/4) = {}.",
-                angle_text(corner.theta),
+                "u = θ / 90° = {}° / 90° = {}, v = (90° - φ) / 45° = (90° - {}°) / 45° = {}.",
+                num(corner.theta.to_degrees()),
                 num(corner.u),
-                angle_text(corner.phi),
+                num(corner.phi.to_degrees()),
                 num(corner.v)
             ),
             &st,
@@ -905,7 +930,7 @@ pub fn run(input: &InverseInput, corners: [Corner; 4]) -> TraceStepper<InverseSt
     } else {
         format!(
             "The footprint covers about {} texels; the {} texels it touches are averaged, each \
-             weighted by the part of it inside.",
+             weighted by the part of it inside (measured on 4 x 4 points per texel).",
             num(filtered.area),
             filtered.taps.len()
         )
@@ -943,16 +968,16 @@ impl AlgorithmSpec for InverseMapping {
 
     fn presets() -> Vec<(&'static str, InverseInput)> {
         let mut fine = InverseInput::script();
-        fine.resolution = 128;
-        fine.pixel = [84.0, 62.0];
+        fine.resolution = 256;
+        fine.pixel = [168.0, 124.0];
         let mut checker = InverseInput::script();
         checker.texture = Texture::Checker(16);
         let mut edge = InverseInput::script();
-        edge.pixel = [12.0, 16.0];
+        edge.pixel = [15.0, 7.0];
         vec![
             ("the script's pixel (21, 15)", InverseInput::script()),
-            ("128 pixels: a texel covers several", fine),
-            ("a pixel near the edge, stretched", edge),
+            ("256 pixels: a texel covers several", fine),
+            ("a pixel near the equator, stretched", edge),
             ("a checkerboard of 16 x 16", checker),
         ]
     }

@@ -13,7 +13,7 @@
 //! assert!((point.x - 0.3827).abs() < 1e-4 && point.y.abs() < 1e-12);
 //! ```
 
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::f64::consts::{FRAC_PI_2, TAU};
 
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -201,6 +201,15 @@ impl Edit for MappingInput {
 }
 
 impl MappingInput {
+    /// Whether this is Table 8.1's mapping: the line u = 1/4 onto the script's octant.
+    #[allow(clippy::float_cmp, reason = "the script's values, compared exactly")]
+    pub fn is_table_8_1(&self) -> bool {
+        self.surface == Surface::Octant
+            && self.uv.iter().all(|[u, _]| *u == 0.25)
+            && self.theta_at == default_theta()
+            && self.phi_at == default_phi()
+    }
+
     /// The script's octant with texture points `uv`.
     pub fn octant(uv: Vec<[f64; 2]>) -> Self {
         Self {
@@ -229,15 +238,13 @@ impl MappingInput {
         }
     }
 
-    /// Checks the points (finite, in range, on the wall) and the control angles.
+    /// Each surface takes its own fields; the other's must stay at their defaults, so that what
+    /// the CLI accepts a link carries.
     #[allow(
         clippy::float_cmp,
         reason = "the other surface's fields must equal their defaults exactly"
     )]
-    pub fn validated(&self) -> Result<(), InputError> {
-        self.texture.validated("texture")?;
-        // Each surface takes its own fields; the other's must stay at their defaults, so that
-        // what the CLI accepts a link carries.
+    fn check_own_fields(&self) -> Result<(), InputError> {
         let foreign = match self.surface {
             Surface::Octant => [
                 ("radius", self.radius != 1.0),
@@ -266,6 +273,13 @@ impl MappingInput {
                 ),
             ));
         }
+        Ok(())
+    }
+
+    /// Checks the points (finite, in range, on the wall) and the control angles.
+    pub fn validated(&self) -> Result<(), InputError> {
+        self.texture.validated("texture")?;
+        self.check_own_fields()?;
         match self.surface {
             Surface::Octant => {
                 check_points("uv", &self.uv)?;
@@ -586,7 +600,11 @@ impl Snapshot for MappingState {
                         highlight: None,
                     },
                     Table {
-                        title: "texture points on the surface (Table 8.1)".to_owned(),
+                        title: if self.input.is_table_8_1() {
+                            "texture points on the surface (Table 8.1)".to_owned()
+                        } else {
+                            "texture points on the surface".to_owned()
+                        },
                         columns: vec!["u", "v", "θ", "φ", "x", "y", "z"],
                         rows,
                         highlight: self.current,
@@ -683,7 +701,7 @@ impl MappingState {
         let at = |u: f64, v: f64| DVec3::from(octant_point(input, [u, v]).xyz());
         textured_faces(&mut scene, texels, at);
         if matches!(input.texture, Texture::Lines(_)) {
-            // The texture's lines on the surface, which faces coloured per face would thin out.
+            // The texture's lines on the surface, sharper than the faces' means.
             for k in 0..=4 {
                 let s = f64::from(k) / 4.0;
                 iso_line(&mut scene, |t| at(s, t));
@@ -759,14 +777,14 @@ impl SurfacePoint {
     }
 }
 
-/// The surface `at(u, v)` as [`FACES`] x [`FACES`] opaque faces, each the colour of the texel at
-/// its centre.
+/// The surface `at(u, v)` as [`FACES`] x [`FACES`] opaque faces, each the mean of the texels under
+/// it (a face's centre alone would miss one-texel lines and alias a fine checkerboard).
 fn textured_faces(scene: &mut Scene, texels: &Texels, at: impl Fn(f64, f64) -> DVec3) {
     let step = 1.0 / FACES as f64;
     for j in 0..FACES {
         for i in 0..FACES {
             let (u, v) = (i as f64 * step, j as f64 * step);
-            let colour = texels.nearest(u + step / 2.0, v + step / 2.0);
+            let colour = texels.weighted(&texels.area_taps([u, u + step], [v, v + step]));
             scene.push3(Shape3::Polygon {
                 points: vec![
                     at(u, v),
@@ -1007,8 +1025,8 @@ fn record_octant(input: &MappingInput, mut st: MappingState) -> TraceStepper<Map
         st.rows[i].surface = Some(point.xyz());
         let equator = if (point.phi - FRAC_PI_2).abs() < 1e-12 {
             " φ = π/2 is the equator: y = 0."
-        } else if (point.phi - PI / 4.0).abs() < 1e-12 {
-            " φ = π/4 is the patch's top edge."
+        } else if (point.phi - input.phi_at[1].to_radians()).abs() < 1e-12 {
+            " v = 1 is the patch's top edge."
         } else {
             ""
         };

@@ -15,9 +15,11 @@
 )]
 
 pub mod bump;
+pub mod filtering;
 pub mod inverse;
 pub mod mapping;
 pub mod render;
+pub mod subdivision;
 
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -31,8 +33,8 @@ pub const MAX_TEXELS: u32 = 512;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Texture {
-    /// The script's line texture (Fig. 8.26 a): `n` x `n` texels, one-texel lines at u and v =
-    /// 0, 1/4, 1/2, 3/4 and at the far edges.
+    /// The script's line texture (Fig. 8.26 a): `n` x `n` texels (at least 8), one-texel lines
+    /// at the texels holding u and v = 0, 1/4, 1/2, 3/4 and at the far edges.
     Lines(u32),
     /// A checkerboard of `n` x `n` squares, [`CHECKER_SQUARE`] texels each.
     Checker(u32),
@@ -68,6 +70,7 @@ impl Choice for TextureKind {
 
 /// The counts the editor offers (texels for lines, squares for a checkerboard, rows of bricks).
 const COUNT: Number = Number::range(1.0, 512.0).snap(1.0);
+// Each kind's own limits are checked by `validated` (lines at least 8, at most 512 texels).
 
 impl Texture {
     /// The script's 64 x 64 line texture.
@@ -122,7 +125,7 @@ impl Texture {
     /// Checks the count against the texture's limits; `field` names it in the message.
     pub fn validated(self, field: &str) -> Result<(), InputError> {
         let (least, name) = match self {
-            Self::Lines(_) => (4, "texels across"),
+            Self::Lines(_) => (8, "texels across"),
             Self::Checker(_) => (1, "squares across"),
             Self::Bricks(_) => (1, "rows of bricks"),
         };
@@ -166,8 +169,8 @@ impl Texture {
         const INK: [f32; 3] = [0.12, 0.14, 0.32];
         match self {
             Self::Lines(_) => {
-                let spacing = (side / 4).max(1);
-                let on = |k: usize| k.is_multiple_of(spacing) || k + 1 == side;
+                // At the texels holding u = 0, 1/4, 1/2, 3/4, and the last one.
+                let on = |k: usize| (0..4).any(|q| k == q * side / 4) || k + 1 == side;
                 if on(i) || on(j) { INK } else { PAPER }
             }
             Self::Checker(_) => {
@@ -460,11 +463,12 @@ pub(crate) fn rgb_bytes(colour: [f64; 3]) -> [u8; 3] {
 }
 
 /// An angle in radians as the script writes it: a multiple of π when it is a simple fraction of
-/// π (`7π/16`), with its degrees (`7π/16 = 78.75°`); otherwise the degrees alone.
+/// π, with its degrees after it (`7π/16 (78.75°)`); otherwise the degrees alone.
 pub fn angle_text(radians: f64) -> String {
     let degrees = crate::color::num(radians.to_degrees());
     match pi_fraction(radians) {
-        Some(fraction) => format!("{fraction} = {degrees}°"),
+        Some(fraction) if fraction == "0" => fraction,
+        Some(fraction) => format!("{fraction} ({degrees}°)"),
         None => format!("{degrees}°"),
     }
 }
@@ -554,7 +558,7 @@ mod tests {
         assert_eq!(pi_fraction(-PI / 4.0).as_deref(), Some("-π/4"));
         assert_eq!(pi_fraction(0.0).as_deref(), Some("0"));
         assert_eq!(pi_fraction(1.0), None);
-        assert_eq!(angle_text(PI / 8.0), "π/8 = 22.5°");
+        assert_eq!(angle_text(PI / 8.0), "π/8 (22.5°)");
     }
 
     #[test]
@@ -564,6 +568,10 @@ mod tests {
             .validated("texture")
             .expect_err("over the limit");
         assert!(error.to_string().contains("520 texels"), "{error}");
-        assert!(Texture::Lines(3).validated("texture").is_err());
+        assert!(Texture::Lines(7).validated("texture").is_err());
+        // Lines at the quarters for any size: 10 texels put them at 0, 2, 5, 7 and 9.
+        let texels = Texture::Lines(10).texels();
+        let ink: Vec<i64> = (0..10).filter(|&i| texels.at(i, 4)[0] < 0.5).collect();
+        assert_eq!(ink, vec![0, 2, 5, 7, 9]);
     }
 }
