@@ -141,6 +141,7 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<light::shadow::scanline::ShadowScanline>::boxed(),
         Registered::<light::shadow::volumes::ShadowVolumes>::boxed(),
         Registered::<texture::mapping::TextureMapping>::boxed(),
+        Registered::<texture::reflection::ReflectionMapping>::boxed(),
         Registered::<texture::subdivision::Subdivision>::boxed(),
         Registered::<texture::inverse::InverseMapping>::boxed(),
         Registered::<texture::bump::BumpMapping>::boxed(),

@@ -667,3 +667,50 @@ fn a_fine_image_interpolates_and_the_script_s_pixel_averages() {
     let fine = footprint(&fine);
     assert!(fine.bilinear && fine.area < 1.0, "{}", fine.area);
 }
+
+#[test]
+fn reflection_obeys_the_law_of_reflection_and_lands_on_the_virtual_sphere() {
+    use stepwise_algorithms::texture::reflection::{ReflectionInput, reflect_pixel, sphere_uv};
+    let mut rng = Rng(0x00ec_0000);
+    let mut checked = 0;
+    for _ in 0..500 {
+        let input = ReflectionInput {
+            pixel: [rng.real(0.0, 47.0).floor(), rng.real(0.0, 47.0).floor()],
+            radius: rng.real(1.5, 50.0),
+            ..ReflectionInput::example()
+        };
+        let Some(r) = reflect_pixel(&input) else {
+            continue;
+        };
+        let (n, e, v) = (
+            DVec3::from(r.normal),
+            DVec3::from(r.to_eye),
+            DVec3::from(r.reflected),
+        );
+        // Equal angles on either side of n, in the plane of n and v_e, and unit length.
+        assert!(close(n.dot(v), n.dot(e), 1e-12));
+        assert!(close(n.cross(e).dot(v), 0.0, 1e-12));
+        assert!(close(v.length(), 1.0, 1e-12));
+        let q = DVec3::from(r.hit);
+        assert!(close(q.length(), input.radius, 1e-9));
+        assert!(r.t >= 0.0);
+        assert!((q - DVec3::from(r.point) - v * r.t).length() < 1e-9);
+        checked += 1;
+    }
+    assert!(checked > 300);
+    // The centre pixel reflects straight back: Q = (0, 0, R), the middle of the texture.
+    let r = reflect_pixel(&ReflectionInput {
+        pixel: [24.0, 24.0],
+        ..ReflectionInput::example()
+    })
+    .expect("the mirror");
+    assert!(r.reflected[2] > 0.99);
+    // A far virtual sphere: Q's coordinate tends to v_r's own direction.
+    let far = ReflectionInput {
+        radius: 1000.0,
+        ..ReflectionInput::example()
+    };
+    let r = reflect_pixel(&far).expect("the mirror");
+    let direct = sphere_uv(r.reflected);
+    assert!(close(r.uv[0], direct[0], 1e-3) && close(r.uv[1], direct[1], 1e-3));
+}

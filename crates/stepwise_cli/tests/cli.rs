@@ -41,7 +41,7 @@ fn list_shows_every_algorithm_with_its_title() {
     assert_eq!(ids, self::ids());
     assert_eq!(
         ids.len(),
-        59,
+        60,
         "the algorithms of chapters 2 to 8, 10 and 11"
     );
     assert!(

@@ -18,6 +18,7 @@ pub mod bump;
 pub mod filtering;
 pub mod inverse;
 pub mod mapping;
+pub mod reflection;
 pub mod render;
 pub mod subdivision;
 

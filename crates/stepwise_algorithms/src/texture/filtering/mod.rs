@@ -91,7 +91,7 @@ impl Method {
             Self::Bilinear => "bilinear",
             Self::Mipmap => "mip-map",
             Self::Trilinear => "trilinear",
-            Self::Sat => "summed-area table",
+            Self::Sat => "summed areas",
         }
     }
 }

@@ -555,7 +555,7 @@ impl FilterStepper {
         let gap = (w as f64 * 0.08).max(2.0);
         let columns = 3;
         let rows = Method::ALL.len().div_ceil(columns);
-        let cell = DVec2::new(w as f64 + gap, h as f64 + gap * 2.5);
+        let cell = DVec2::new(w as f64 + gap, h as f64 + gap * 3.5);
         let mut scene = Scene::new(WorldRect::from_corners(
             DVec2::new(-0.5 - gap, -0.5 - gap),
             DVec2::new(columns as f64 * cell.x, rows as f64 * cell.y),
