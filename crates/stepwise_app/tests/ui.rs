@@ -860,3 +860,56 @@ fn a_click_on_a_cast_pixel_opens_the_run_at_that_pixel_s_ray() {
         "its narration is shown"
     );
 }
+
+#[test]
+fn a_click_on_the_filtered_image_follows_that_pixel_s_footprint() {
+    let id = "texture.filtering";
+    let algorithm = stepwise_algorithms::find(id).expect("registered");
+    let example = algorithm.example_input();
+    let hash_at = |x: u32, y: u32| {
+        let mut input = example.clone();
+        input["pixel"] = serde_json::json!([x, y]);
+        let mut input = algorithm.input(&input).expect("valid");
+        stepwise_core::Link::of(id, &mut *input, None).to_hash()
+    };
+    let mut harness = harness(Some(&hash_at(2, 2)));
+    harness.run();
+    let screen = |harness: &Harness<'_, StepwiseApp>| {
+        harness
+            .state()
+            .handle_screens()
+            .first()
+            .map(|(_, at)| *at)
+            .expect("the pixel's handle")
+    };
+    let s0 = screen(&harness);
+    harness.state_mut().open_link(&hash_at(40, 2));
+    harness.run();
+    let s1 = screen(&harness);
+    let per_pixel = (s1.x - s0.x) / 38.0;
+    let target = egui::pos2(s0.x + 9.0 * per_pixel, s0.y - 12.0 * per_pixel);
+    click(&mut harness, target);
+    assert!(
+        harness.state().hash().contains("px=11,14"),
+        "the click picked pixel (11, 14): {}",
+        harness.state().hash()
+    );
+    let mut input = example.clone();
+    input["pixel"] = serde_json::json!([11, 14]);
+    let step = algorithm
+        .input(&input)
+        .expect("valid")
+        .focus_step()
+        .expect("a pixel");
+    assert_eq!(
+        harness.state().step_index(),
+        step,
+        "the run opened at the pixel's footprint"
+    );
+    assert!(
+        harness
+            .query_by_label_contains("Pixel (11, 14): its ray meets the plane")
+            .is_some(),
+        "its narration is shown"
+    );
+}

@@ -277,7 +277,7 @@ stepwise_core::listing! {
         /// The second.
         AlongS => "N x P_s",
         /// (8.34), corrected.
-        Perturb => "N' = N + (B_u (N x P_t) - B_v (N x P_s)) / |N|   -- corrected: script + B_v, no 1/|N|",
+        Perturb => "N' = N + (B_u (N x P_t) - B_v (N x P_s)) / |N|   -- corrected: the script adds B_v (N x P_s), without 1/|N|",
         /// The change of direction.
         Tilt => "tilt = angle between N and N'",
     }

@@ -368,7 +368,8 @@ impl Texels {
             let dy = (y1.min(j as f64 + 1.0) - y0.max(j as f64)).max(0.0);
             for i in texel_index(x0)..=texel_index(x1) {
                 let dx = (x1.min(i as f64 + 1.0) - x0.max(i as f64)).max(0.0);
-                if dx * dy > 0.0 {
+                // A sliver left by rounding (u = 0.0625000000007) is no texel of the box.
+                if dx * dy > 1e-9 {
                     taps.push(Tap {
                         texel: self.wrapped(i, j),
                         weight: dx * dy / area,

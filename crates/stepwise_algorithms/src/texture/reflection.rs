@@ -62,7 +62,7 @@ const RADIUS: Number = Number::range(1.1, 1000.0).snap(0.1);
 impl Edit for ReflectionInput {
     fn edit(&mut self, e: &mut dyn Editor) {
         e.reals(
-            &Field::new("pixel", "pixel [x, y] (click the image)")
+            &Field::new("pixel", "pixel")
                 .key("px")
                 .placed(Place::Point {
                     x: 0,

@@ -600,8 +600,9 @@ pub fn run(input: &InverseInput, levels: &[Patch]) -> TraceStepper<SubdivisionSt
         Line::Average,
         Milestone::Write,
         format!(
-            "{how} {count} texels give the value {} (the diffuse colour the lighting model would \
+            "{how} {} give the value {} (the diffuse colour the lighting model would \
              modulate).",
+            crate::transform::counted(count, "texel", "texels"),
             triple(value)
         ),
         &st,

@@ -149,7 +149,7 @@ impl Edit for FilterInput {
             &TILT,
         );
         e.option(
-            &Field::new("pixel", "follow pixel (click the image)")
+            &Field::new("pixel", "pixel")
                 .key("px")
                 .placed(Place::Point {
                     x: 0,

@@ -433,6 +433,10 @@ impl FilterStepper {
                     1 << level
                 )
             }
+            Sampled::Trilinear { .. } if f.lambda <= 0.0 => format!(
+                "λ = {lambda_text} ≤ 0: the pixel is smaller than a texel, so λ is clamped to 0 \
+                 and only level 0 is read, bilinear."
+            ),
             Sampled::Trilinear {
                 level,
                 weight,
@@ -452,11 +456,15 @@ impl FilterStepper {
             Sampled::Sat { bounds, .. } => {
                 let [x0, y0, x1, y1] = bounds;
                 format!(
-                    "The footprint's bounding box of texels [{x0}, {x1}) x [{y0}, {y1}) ({} \
-                     texels): its sum is S(x1, y1) - S(x0, y1) - S(x1, y0) + S(x0, y0), four \
-                     lookups in the table (the texture repeated), divided by its area. A box \
-                     over-blurs a long thin ellipse, which it encloses with much else.",
-                    (x1 - x0) * (y1 - y0)
+                    "The footprint's bounding box of texels [{x0}, {x1}) x [{y0}, {y1}) ({}): its \
+                     sum is S(x1, y1) - S(x0, y1) - S(x1, y0) + S(x0, y0), four lookups in the \
+                     table (the texture repeated), divided by its area. A box over-blurs a long \
+                     thin ellipse, since it takes in much that lies outside the ellipse.",
+                    crate::transform::counted(
+                        usize::try_from((x1 - x0) * (y1 - y0)).unwrap_or(0),
+                        "texel",
+                        "texels"
+                    )
                 )
             }
         };
@@ -537,13 +545,6 @@ impl FilterStepper {
                     });
                 }
             }
-        }
-        // Around the footprint, with room for a few texels, unless it is larger than the texture.
-        let reach = f.rho * scale;
-        if reach.is_finite() && reach < w.min(h) / 3.0 {
-            let half = (reach * 1.5).max(3.0);
-            scene.view =
-                WorldRect::from_corners(centre - DVec2::splat(half), centre + DVec2::splat(half));
         }
         scene
     }

@@ -64,7 +64,7 @@ const TURN: Number = Number::range(-180.0, 180.0).snap(1.0);
 impl Edit for InverseInput {
     fn edit(&mut self, e: &mut dyn Editor) {
         e.reals(
-            &Field::new("pixel", "pixel [P_x, P_y] (click the image)")
+            &Field::new("pixel", "pixel [P_x, P_y]")
                 .key("px")
                 .placed(Place::Point {
                     x: 0,

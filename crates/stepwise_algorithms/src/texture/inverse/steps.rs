@@ -306,12 +306,16 @@ impl InverseState {
                 );
             }
         }
-        // Zoom onto the footprint once it is known, with room for a few texels around it.
-        if let Some(view) = stepwise_core::WorldRect::around(reached.iter().copied())
-            && reached.len() == 4
-        {
+        // Onto the whole footprint from the first step on (the app keeps a panel's view for the
+        // run), with a few texels around it and room above for the title.
+        let all = self.corners.iter().map(|c| texels.world(c.u, c.v));
+        if let Some(view) = stepwise_core::WorldRect::around(all) {
             let size = view.size().max_element().max(4.0);
-            scene.view = view.expand(size * 0.6);
+            let view = view.expand(size * 0.6);
+            scene.view = stepwise_core::WorldRect::from_corners(
+                view.min,
+                view.max + DVec2::new(0.0, view.size().y * 0.15),
+            );
         }
         scene
     }
