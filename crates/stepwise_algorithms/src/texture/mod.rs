@@ -464,6 +464,12 @@ pub(crate) fn rgb_bytes(colour: [f64; 3]) -> [u8; 3] {
     colour.map(|c| channel_byte(c as f32))
 }
 
+/// A colour 0 to 1 as an opaque pixel of an image.
+pub(crate) fn rgba_bytes(colour: [f64; 3]) -> [u8; 4] {
+    let [r, g, b] = rgb_bytes(colour);
+    [r, g, b, 255]
+}
+
 /// An angle in radians as the script writes it: a multiple of π when it is a simple fraction of
 /// π, with its degrees after it (`7π/16 (78.75°)`); otherwise the degrees alone.
 pub fn angle_text(radians: f64) -> String {

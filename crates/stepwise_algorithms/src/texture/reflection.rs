@@ -24,7 +24,7 @@ use stepwise_core::{
     Scene, Shape, StepInfo, VarValue,
 };
 
-use super::{TEXTURE_FIELDS, Texels, Texture, channel_byte};
+use super::{TEXTURE_FIELDS, Texels, Texture, rgba_bytes};
 use crate::color::{num, triple};
 use crate::trace::{Recorder, Snapshot, TraceStepper};
 use crate::transform::check_value;
@@ -391,12 +391,8 @@ pub fn rendered(input: &ReflectionInput, texels: &Texels) -> Vec<[u8; 4]> {
     for j in 0..n {
         for i in 0..n {
             pixels.push(
-                reflect(n, input.radius, [f64::from(i), f64::from(j)]).map_or([0; 4], |r| {
-                    let c = texels.bilinear(r.uv[0], r.uv[1]);
-                    #[allow(clippy::cast_possible_truncation, reason = "a channel 0 to 1")]
-                    let [red, green, blue] = c.map(|c| channel_byte(c as f32));
-                    [red, green, blue, 255]
-                }),
+                reflect(n, input.radius, [f64::from(i), f64::from(j)])
+                    .map_or([0; 4], |r| rgba_bytes(texels.bilinear(r.uv[0], r.uv[1]))),
             );
         }
     }

@@ -13,7 +13,7 @@ use glam::DVec2;
 use stepwise_core::{Image, Pixels, Role, Scene, Shape, WorldRect};
 
 use super::bump::{Samples, finite_differences, perturbed_normal};
-use super::{Texels, Texture, channel_byte};
+use super::{Texels, Texture};
 use crate::light::model::{Material, PointLight, Specular, evaluate};
 use crate::transform::vector::{cross, length, scale, sub};
 
@@ -236,11 +236,7 @@ fn fill_triangle(corners: &[(DVec2, f64, [f64; 3]); 3], depth: &mut [f64], image
     }
 }
 
-fn rgba(colour: [f64; 3]) -> [u8; 4] {
-    #[allow(clippy::cast_possible_truncation, reason = "a channel 0 to 1")]
-    let [r, g, b] = colour.map(|c| channel_byte(c as f32));
-    [r, g, b, 255]
-}
+use super::rgba_bytes as rgba;
 
 fn image_panel(title: &str, pixels: Vec<[u8; 4]>) -> Scene {
     let side = SIDE as f64;

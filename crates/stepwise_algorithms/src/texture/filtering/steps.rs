@@ -12,7 +12,7 @@ use stepwise_core::{
 
 use super::{FilterInput, FilteredPixel, Filters, Footprint, Line, Method, SKY, Sampled, Scene3};
 use crate::color::{num, triple};
-use crate::texture::{Texels, channel_byte};
+use crate::texture::Texels;
 
 /// One step before the pixels: a level of the pyramid or a row of the table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -119,11 +119,7 @@ enum Located {
     Pixel { order: usize, sample: bool },
 }
 
-fn rgba(value: [f64; 3]) -> [u8; 4] {
-    #[allow(clippy::cast_possible_truncation, reason = "a colour channel 0 to 1")]
-    let [r, g, b] = value.map(|c| channel_byte(c as f32));
-    [r, g, b, 255]
-}
+use crate::texture::rgba_bytes as rgba;
 
 /// Steps over the record.
 #[derive(Debug, Clone)]

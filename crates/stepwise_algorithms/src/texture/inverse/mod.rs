@@ -20,7 +20,7 @@ use serde_json::{Value, json};
 use stepwise_core::edit::{Editor, Field, Number, Place};
 use stepwise_core::{AlgorithmSpec, Edit, InputError, Listing, Meta};
 
-use super::{TEXTURE_FIELDS, Tap, Texels, Texture, angle_text, channel_byte};
+use super::{TEXTURE_FIELDS, Tap, Texels, Texture, angle_text, rgba_bytes};
 use crate::color::num;
 use crate::trace::TraceStepper;
 use crate::transform::check_value;
@@ -445,11 +445,7 @@ pub fn rendered(input: &InverseInput, texels: &Texels) -> Vec<[u8; 4]> {
                     }
                 })
             };
-            pixels.push(colour.map_or([0; 4], |c| {
-                #[allow(clippy::cast_possible_truncation, reason = "a channel 0 to 1")]
-                let [r, g, b] = c.map(|c| channel_byte(c as f32));
-                [r, g, b, 255]
-            }));
+            pixels.push(colour.map_or([0; 4], rgba_bytes));
         }
     }
     pixels
