@@ -299,6 +299,80 @@ await check("a click on ray tracing's image traces the clicked pixel's tree", as
   return `pixel (${px}, ${py}), ${steps} steps`;
 });
 
+/** Drops a file of `bytes` named `name` on the app's canvas, as a user dragging it from a folder does. */
+async function dropFile(view, name, type, bytes) {
+  await view.evaluate(({ name, type, bytes }) => {
+    const file = new File([new Uint8Array(bytes)], name, { type });
+    const transfer = new DataTransfer();
+    transfer.items.add(file);
+    const canvas = document.getElementById("stepwise_canvas");
+    const rect = canvas.getBoundingClientRect();
+    const at = { clientX: rect.width / 2, clientY: rect.height / 2, bubbles: true, cancelable: true, dataTransfer: transfer };
+    canvas.dispatchEvent(new DragEvent("dragover", at));
+    canvas.dispatchEvent(new DragEvent("drop", at));
+  }, { name, type, bytes: [...bytes] });
+}
+
+await check("an image dropped on the page becomes the texture; a file that is none, or too large, gets a message; Open image picks one", async () => {
+  const view = await open(context, `${base}?nosw#texture.inverse_mapping`);
+  // Magenta over green: colours no procedural texture has.
+  const picture = new PNG({ width: 64, height: 32 });
+  for (let y = 0; y < 32; y += 1) {
+    for (let x = 0; x < 64; x += 1) {
+      const i = (y * 64 + x) * 4;
+      [picture.data[i], picture.data[i + 1], picture.data[i + 2], picture.data[i + 3]] = y < 16 ? [255, 0, 255, 255] : [0, 200, 0, 255];
+    }
+  }
+  const countMagenta = (png) => {
+    const image = PNG.sync.read(png);
+    let n = 0;
+    for (let i = 0; i < image.data.length; i += 4) {
+      if (image.data[i] > 230 && image.data[i + 1] < 30 && image.data[i + 2] > 230) n += 1;
+    }
+    return n;
+  };
+  const before = countMagenta(await view.screenshot());
+  await dropFile(view, "magenta over green.png", "image/png", PNG.sync.write(picture));
+  await view.waitForFunction(() => /[?&]tex=image(&|$)/.test(location.hash), null, { timeout: 10000 });
+  const hash = decodeURIComponent(new URL(view.url()).hash);
+  assert(/teximg=magenta,over,green\.png/.test(hash), `the link names the image: ${hash}`);
+  const notice = await view.evaluate(() => window.stepwise.notice());
+  assert(notice.includes("magenta over green.png (64 x 32 texels) is the texture now"), `notice: ${notice}`);
+  await view.waitForFunction(() => !window.stepwise.is_building(), null, { timeout: 10000 });
+  await view.waitForTimeout(300);
+  const shot = await view.screenshot({ path: join(shots, "web-dropped-image.png") });
+  const after = countMagenta(shot);
+  assert(before === 0 && after > 2000, `magenta pixels on the page: ${before} before the drop, ${after} after`);
+
+  await dropFile(view, "notes.txt", "text/plain", Buffer.from("no pixels in here"));
+  await view.waitForFunction(() => window.stepwise.notice().startsWith("Could not open the image"), null, { timeout: 10000 });
+  const refused = await view.evaluate(() => window.stepwise.notice());
+  assert(refused.includes("`notes.txt` cannot be decoded as a PNG or JPEG image"), `notice: ${refused}`);
+
+  const huge = new PNG({ width: 2100, height: 4 });
+  huge.data.fill(255);
+  await dropFile(view, "wide.png", "image/png", PNG.sync.write(huge));
+  await view.waitForFunction(() => window.stepwise.notice().includes("wide.png"), null, { timeout: 10000 });
+  const large = await view.evaluate(() => window.stepwise.notice());
+  assert(large.includes("2100 x 4 pixels, larger than the allowed 2048 x 2048"), `notice: ${large}`);
+  assert(/[?&]tex=image(&|$)/.test(new URL(view.url()).hash), "a refused file leaves the texture as it was");
+
+  // Open image (the top bar, right of Export; egui lays it out with the app's own fonts, so it
+  // sits at the same place on every machine at 1280 x 800) opens the browser's file picker.
+  // Playwright intercepts the picker only once it has asked the browser to: ask, wait, then click.
+  const chooserOpened = view.waitForEvent("filechooser", { timeout: 10000 });
+  await view.waitForTimeout(500);
+  await view.mouse.click(1033, 11);
+  const chooser = await chooserOpened;
+  const picked = new PNG({ width: 20, height: 10 });
+  picked.data.fill(128);
+  await chooser.setFiles({ name: "picked.png", mimeType: "image/png", buffer: PNG.sync.write(picked) });
+  await view.waitForFunction(() => /[?&]teximg=picked\.png/.test(location.hash), null, { timeout: 10000 });
+  assert(view.errors.length === 0, view.errors.join("; "));
+  await view.close();
+  return `${after} magenta pixels after the drop`;
+});
+
 /// Colours covering at least `min` pixels of the picture, as [r, g, b] triples.
 function coloursCovering(png, min, [x0, y0, x1, y1] = [0, 0, Infinity, Infinity]) {
   const image = PNG.sync.read(png);

@@ -714,3 +714,118 @@ fn reflection_obeys_the_law_of_reflection_and_lands_on_the_virtual_sphere() {
     let direct = sphere_uv(r.reflected);
     assert!(close(r.uv[0], direct[0], 1e-3) && close(r.uv[1], direct[1], 1e-3));
 }
+
+/// A PNG `width` x `height`: red in its top half, blue in the bottom one, a white top-left pixel.
+fn halves_png(width: u32, height: u32) -> Vec<u8> {
+    let image = image::RgbImage::from_fn(width, height, |x, y| {
+        image::Rgb(match (x, y) {
+            (0, 0) => [255, 255, 255],
+            (_, y) if y < height / 2 => [255, 0, 0],
+            _ => [0, 0, 255],
+        })
+    });
+    let mut bytes = Vec::new();
+    image
+        .write_to(
+            &mut std::io::Cursor::new(&mut bytes),
+            image::ImageFormat::Png,
+        )
+        .expect("encoded");
+    bytes
+}
+
+#[test]
+fn an_image_s_top_is_v_one_and_its_panel_names_its_texels() {
+    use stepwise_algorithms::texture::images;
+    images::load("halves 30x12.png", &halves_png(30, 12)).expect("an image");
+    let texture = Texture::Image("halves 30x12.png".to_owned());
+    let texels = texture.texels();
+    assert_eq!((texels.width, texels.height), (30, 12));
+    assert_eq!(texels.nearest(0.5, 0.9), [1.0, 0.0, 0.0]);
+    assert_eq!(texels.nearest(0.5, 0.1), [0.0, 0.0, 1.0]);
+    // The image's top-left pixel is texel (0, h - 1): u = 0, v = 1.
+    assert_eq!(texels.nearest(0.01, 0.99), [1.0; 3]);
+    let panel = texels.panel("t");
+    let readout = panel.readout.expect("a readout");
+    assert_eq!(
+        readout.text(texels.world(0.99 / 30.0, 11.5 / 12.0)),
+        "u = 0.033, v = 0.958, texel (0, 11)"
+    );
+    assert!(
+        texture
+            .describe()
+            .contains("halves 30x12.png (30 x 12 texels)")
+    );
+    assert!(texture.validated("texture").is_ok());
+    let missing = Texture::Image("never opened.png".to_owned());
+    let error = missing.validated("texture").expect_err("not open");
+    assert!(error.to_string().contains("texture.image"), "{error}");
+}
+
+#[test]
+fn every_algorithm_that_takes_a_texture_takes_an_image() {
+    use stepwise_algorithms::texture::images;
+    // Not square, and larger than the largest texture: averaged down to 512 x 128.
+    images::load("wide halves.png", &halves_png(1024, 256)).expect("an image");
+    let mut taken = Vec::new();
+    for algorithm in stepwise_algorithms::registry() {
+        let mut input = algorithm.example_input();
+        let Some(fields) = input.as_object_mut() else {
+            continue;
+        };
+        let Some(texture) = fields
+            .values_mut()
+            .find(|value| serde_json::from_value::<Texture>((*value).clone()).is_ok())
+        else {
+            continue;
+        };
+        *texture = json!({"image": "wide halves.png"});
+        let id = algorithm.meta().id;
+        let run = algorithm
+            .input(&input)
+            .and_then(|input| input.start())
+            .unwrap_or_else(|error| panic!("{id}: {error}"));
+        assert!(run.total_steps() > 0, "{id}");
+        taken.push(id);
+    }
+    assert_eq!(
+        taken,
+        [
+            "texture.mapping",
+            "texture.reflection",
+            "texture.subdivision",
+            "texture.inverse_mapping",
+            "texture.bump",
+            "texture.filtering"
+        ]
+    );
+    let texels = Texture::Image("wide halves.png".to_owned()).texels();
+    assert_eq!((texels.width, texels.height), (512, 128));
+}
+
+#[test]
+fn a_wide_image_s_mip_levels_stop_halving_the_short_side_at_one_texel() {
+    use stepwise_algorithms::texture::filtering::Pyramid;
+    use stepwise_algorithms::texture::images;
+    images::load("wide 64x8.png", &halves_png(64, 8)).expect("an image");
+    let base = Texture::Image("wide 64x8.png".to_owned()).texels();
+    let pyramid = Pyramid::new(&base);
+    let sizes: Vec<[usize; 2]> = pyramid
+        .levels
+        .iter()
+        .map(|level| [level.width, level.height])
+        .collect();
+    assert_eq!(
+        sizes,
+        [[64, 8], [32, 4], [16, 2], [8, 1], [4, 1], [2, 1], [1, 1]]
+    );
+    // A texel of level 5 stands for 32 x 8 texels of the image, not 32 x 32.
+    assert_eq!(pyramid.span(5), [32.0, 8.0]);
+    // The top texel is the whole image's mean: 255 red, 256 blue and one white texel of 512.
+    let [r, g, b] = pyramid.levels[6].values[0].map(f64::from);
+    let white = 1.0 / 512.0;
+    assert!(
+        (r - 0.5).abs() < 1e-5 && (g - white).abs() < 1e-5 && (b - (0.5 + white)).abs() < 1e-5,
+        "{r} {g} {b}"
+    );
+}

@@ -10,6 +10,7 @@ mod narrow;
 mod player;
 
 use crate::export::Export;
+use crate::images::{ImageFile, ImageOpener};
 use crate::panels::Panels;
 use crate::settings::Settings;
 use crate::views::{View, registry};
@@ -128,6 +129,8 @@ pub struct StepwiseApp {
     slowest_frame: Duration,
     /// The drawer open over a narrow window's canvas (the algorithm list or the input).
     drawer: Option<narrow::Drawer>,
+    /// Where the user's images come from: files dropped on the app, the desktop's dialog.
+    images: ImageOpener,
 }
 
 impl StepwiseApp {
@@ -153,6 +156,7 @@ impl StepwiseApp {
             written_hash: String::new(),
             pending_panic: None,
             drawer: None,
+            images: ImageOpener::default(),
             notice_expires: None,
             slowest_frame: Duration::ZERO,
         };
@@ -270,12 +274,20 @@ impl StepwiseApp {
             .iter()
             .position(|view| view.meta().id == link.id)
             .ok_or_else(|| format!("there is no algorithm `{}`", link.id))?;
-        self.views[index].apply_link(&link)?;
+        let missing = self.views[index].apply_link(&link)?;
         self.selected = index;
+        let missing_notice = (!missing.is_empty()).then(|| {
+            format!(
+                "This link names the image {}, which is not open here: a link carries an \
+                 image's name, not its pixels. Drop the image on the page to use it; until then \
+                 the texture is the script's line texture.",
+                missing.join(", ")
+            )
+        });
         if self.view().building().is_some() {
             // The step is reached (or found past the end) as the run is built.
             self.view_mut().seek_when_built(link.step.unwrap_or(0));
-            return Ok(None);
+            return Ok(missing_notice);
         }
         if let Some(run) = self.view_mut().run_mut() {
             let total = run.total_steps();
@@ -288,7 +300,7 @@ impl StepwiseApp {
             }
             run.seek(step);
         }
-        Ok(None)
+        Ok(missing_notice)
     }
 
     /// Exports the current state as from the export window's Save button, with its settings (a GIF
@@ -414,6 +426,9 @@ impl StepwiseApp {
             ctx.request_repaint();
         }
         self.shortcuts(ctx);
+        for file in self.images.files(ctx) {
+            self.open_image(file, ctx.input(|i| i.time));
+        }
         self.play(ctx);
 
         if narrow::is_narrow(ctx) {
@@ -426,6 +441,7 @@ impl StepwiseApp {
         if self.show_help {
             self.help_ui(ctx);
         }
+        crate::images::hover_ui(ctx);
         let palette = self.settings.palette();
         let selected = self.selected;
         if let Some(run) = self.views[selected].run_mut()
@@ -529,6 +545,37 @@ impl StepwiseApp {
         }
     }
 
+    /// Opens a dropped or chosen image and makes it the texture of the input shown, if that
+    /// takes one; the notice says what happened.
+    fn open_image(&mut self, file: ImageFile, now: f64) {
+        let image = match crate::images::open(file) {
+            Ok(image) => image,
+            Err(message) => {
+                self.notice = Some(message);
+                return;
+            }
+        };
+        let title = self.view().meta().title;
+        if let Some(field) = self.view_mut().use_image(&image.name) {
+            self.panels.refit();
+            self.passing_notice(
+                &format!("Your image {} is the {field} now.", image.describe()),
+                now,
+            );
+        } else {
+            // Passing, if slowly: it should not stay over the texture algorithm chosen next.
+            self.notice_for(
+                &format!(
+                    "Your image {} is open. {title} takes no texture: in a texture algorithm \
+                     (8.5, 11.3.2) choose \"your image\" as the texture.",
+                    image.describe()
+                ),
+                now,
+                4.0,
+            );
+        }
+    }
+
     /// Copies the share link of this state and says so in a passing notice.
     fn copy_link(&mut self, ui: &Ui) {
         ui.ctx().copy_text(crate::platform::share_url(&self.hash()));
@@ -571,6 +618,7 @@ impl StepwiseApp {
                 if ui.button(self.theme_label()).clicked() {
                     self.settings.dark = !self.settings.dark;
                 }
+                self.images.button_ui(ui);
                 if ui
                     .button("Export")
                     .on_hover_text("PNG, SVG or GIF")
@@ -618,7 +666,8 @@ impl StepwiseApp {
             }
         }
         if let Some(notice) = self.notice.clone() {
-            ui.horizontal(|ui| {
+            // Wrapped: a long message must not widen the top bar and push its buttons off screen.
+            ui.horizontal_wrapped(|ui| {
                 ui.colored_label(Color32::from_rgb(200, 120, 0), notice);
                 if ui.small_button("Dismiss").clicked() {
                     self.notice = None;
@@ -702,10 +751,21 @@ impl StepwiseApp {
         if let Some((index, world)) = response.dragged {
             self.view_mut().drag_handle(index, world);
         }
-        if let Some(world) = response.clicked.filter(|_| !locked)
-            && self.view_mut().click(world)
-        {
-            self.panels.refit_beside_main();
+        if let Some(world) = response.clicked.filter(|_| !locked) {
+            let view = shown.scene.view;
+            let on_picture = world.cmpge(view.min).all() && world.cmple(view.max).all();
+            match self.view_mut().click(world) {
+                Ok(true) => self.panels.refit_beside_main(),
+                Ok(false) => {}
+                // A click beside the picture (on a title, to focus the canvas) picks nothing
+                // silently; one on it says why that point cannot be picked.
+                Err(_) if !on_picture => {}
+                Err(message) => {
+                    let now = ui.input(|i| i.time);
+                    // Longer than a passing notice: the message says where to click instead.
+                    self.notice_for(&format!("Not there: {message}."), now, 3.0);
+                }
+            }
         }
     }
 
@@ -716,8 +776,13 @@ impl StepwiseApp {
 
     /// Shows `text` for [`NOTICE_SECONDS`] from `now` (egui time).
     fn passing_notice(&mut self, text: &str, now: f64) {
+        self.notice_for(text, now, 1.0);
+    }
+
+    /// Shows `text` for `times` [`NOTICE_SECONDS`] from `now`.
+    fn notice_for(&mut self, text: &str, now: f64, times: f64) {
         self.notice = Some(text.to_owned());
-        self.notice_expires = Some((now + NOTICE_SECONDS, text.to_owned()));
+        self.notice_expires = Some((now + times * NOTICE_SECONDS, text.to_owned()));
     }
 
     /// Forgets the panels' widths (and the canvas's pan and zoom): the layout the app opens with.

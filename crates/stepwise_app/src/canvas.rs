@@ -379,12 +379,13 @@ impl Canvas {
         }
         draw.labels(scene);
         if !scene.title.is_empty() {
-            painter.text(
-                rect.left_top() + vec2(8.0, 6.0),
-                Align2::LEFT_TOP,
+            backed_text(
+                &painter,
+                rect,
+                (rect.left_top() + vec2(8.0, 6.0), Align2::LEFT_TOP),
                 &scene.title,
                 FontId::proportional(16.0),
-                color(palette.label),
+                (color(palette.label), color(palette.background)),
             );
         }
         for &(index, handle) in handles {
@@ -405,16 +406,36 @@ impl Canvas {
                 .readout
                 .as_ref()
                 .map_or_else(|| pointer_text(scene, world), |readout| readout.text(world));
-            painter.text(
-                rect.right_bottom() - vec2(8.0, 6.0),
-                Align2::RIGHT_BOTTOM,
-                text,
+            backed_text(
+                &painter,
+                rect,
+                (rect.right_bottom() - vec2(8.0, 6.0), Align2::RIGHT_BOTTOM),
+                &text,
                 FontId::monospace(13.0),
-                color(palette.guide),
+                (color(palette.label), color(palette.background)),
             );
         }
         out
     }
+}
+
+/// Text on a backdrop of the background colour, kept inside the panel's `rect` (shifted right when
+/// it would start left of it): a title or a readout stays readable over a dark image, and a long
+/// readout in a narrow panel keeps its beginning.
+fn backed_text(
+    painter: &egui::Painter,
+    rect: Rect,
+    (at, align): (Pos2, Align2),
+    text: &str,
+    font: FontId,
+    (ink, backdrop): (Color32, Color32),
+) {
+    let galley = painter.layout_no_wrap(text.to_owned(), font, ink);
+    let mut placed = align.anchor_size(at, galley.size());
+    let shift = (rect.left() + 4.0 - placed.left()).max(0.0);
+    placed = placed.translate(vec2(shift, 0.0));
+    painter.rect_filled(placed.expand(3.0), 3.0, backdrop.gamma_multiply(0.85));
+    painter.galley(placed.left_top(), galley, ink);
 }
 
 /// A drag handle: a ring with its name, thicker while the pointer is on it.

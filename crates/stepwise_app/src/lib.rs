@@ -6,6 +6,7 @@ mod canvas;
 mod editor;
 pub mod export;
 mod fill;
+mod images;
 pub mod panels;
 mod platform;
 mod settings;

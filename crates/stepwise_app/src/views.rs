@@ -204,15 +204,24 @@ impl View {
     }
 
     /// Takes the input from a share link; on error the view keeps its input.
-    pub fn apply_link(&mut self, link: &Link) -> Result<(), String> {
+    ///
+    /// A texture naming an image that is not open here (a link carries an image's name, not its
+    /// pixels) becomes the script's line texture, so that the link's other settings still open;
+    /// the names of such images are returned.
+    pub fn apply_link(&mut self, link: &Link) -> Result<Vec<String>, String> {
         if link.params.is_empty() {
             // A bare `#id` opens the algorithm with the input it has.
-            return self.started().as_ref().map(|_| ()).map_err(Clone::clone);
+            return self
+                .started()
+                .as_ref()
+                .map(|_| Vec::new())
+                .map_err(Clone::clone);
         }
         let mut input = self
             .algorithm
             .input_from_link(link)
             .map_err(|e| e.to_string())?;
+        let missing = crate::images::forget_missing_images(&mut *input);
         // Validate before replacing, so a bad link leaves the view as it was.
         let run = begin(&*input)?;
         self.fingerprint = Fingerprint::of(&mut *input);
@@ -220,7 +229,7 @@ impl View {
         self.run = Some(Ok(run));
         self.shown = None;
         self.pending_step = None;
-        Ok(())
+        Ok(missing)
     }
 
     /// Replaces the input and reruns, keeping the current step where the new run is long enough.
@@ -230,6 +239,13 @@ impl View {
         if fingerprint == self.fingerprint && !matches!(self.run, Some(Err(_))) {
             return false;
         }
+        self.replace_input(input, fingerprint);
+        true
+    }
+
+    /// Replaces the input and reruns, also when it reads the same (an image of the same name
+    /// opened again).
+    fn replace_input(&mut self, input: Box<dyn AnyInput>, fingerprint: Fingerprint) {
         let step = self.run().map_or(0, Run::step_index);
         self.run = Some(begin(&*input));
         self.input = input;
@@ -237,7 +253,16 @@ impl View {
         self.shown = None;
         self.pending_step = None;
         self.seek_when_built(step);
-        true
+    }
+
+    /// Makes the open image `name` the input's texture (its first texture field). Returns the
+    /// label of that field ("texture", "bump map of the pictures"), if the input takes one.
+    pub fn use_image(&mut self, name: &str) -> Option<&'static str> {
+        let mut input = self.input.clone();
+        let label = crate::images::UseImage::apply(&mut *input, name)?;
+        let fingerprint = Fingerprint::of(&mut *input);
+        self.replace_input(input, fingerprint);
+        Some(label)
     }
 
     /// The draggable points of the input.
@@ -253,11 +278,15 @@ impl View {
     }
 
     /// A click on the canvas background: sets the input's picked point (the chart's colour) when
-    /// the input then still starts. Returns whether the input changed.
-    pub fn click(&mut self, world: DVec2) -> bool {
+    /// the input then still starts. Returns whether the input changed, or why the point clicked
+    /// cannot be picked (a pixel off the textured patch), the input then unchanged.
+    pub fn click(&mut self, world: DVec2) -> Result<bool, String> {
         let mut input = self.input.clone();
-        if !Click::apply(&mut *input, world) || input.start_building().is_err() {
-            return false;
+        if !Click::apply(&mut *input, world) {
+            return Ok(false);
+        }
+        if let Err(error) = input.start_building() {
+            return Err(error.to_string());
         }
         let changed = self.set_input(input);
         // A click that picks a pixel of a ray caster opens the run at that pixel's ray, also when
@@ -265,7 +294,7 @@ impl View {
         if let Some(step) = self.input.focus_step() {
             self.seek_when_built(step);
         }
-        changed
+        Ok(changed)
     }
 
     /// The preset row and the input's fields; returns whether the input changed.

@@ -175,6 +175,15 @@ impl WebHandle {
             .map_or(0.0, |mut app| app.take_slowest_frame().as_secs_f64() * 1e3)
     }
 
+    /// The notice under the top bar (an error, "Your image ... is the texture now."), or an
+    /// empty string (the browser test drops an image and reads what the app says).
+    pub fn notice(&self) -> String {
+        self.runner
+            .app_mut::<StepwiseApp>()
+            .and_then(|app| app.notice().map(str::to_owned))
+            .unwrap_or_default()
+    }
+
     /// Steps in the run shown (built so far).
     pub fn total_steps(&self) -> f64 {
         self.runner

@@ -3,24 +3,10 @@
 use egui::Key;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable as _;
-use stepwise_app::{Settings, StepwiseApp};
+use stepwise_app::StepwiseApp;
 
-fn harness(hash: Option<&str>) -> Harness<'static, StepwiseApp> {
-    harness_at([1280.0, 800.0], hash)
-}
-
-fn harness_at(size: [f32; 2], hash: Option<&str>) -> Harness<'static, StepwiseApp> {
-    let app = StepwiseApp::new(Settings::default(), hash);
-    let mut harness = Harness::builder().with_size(size).build_state(
-        |ctx, app: &mut StepwiseApp| {
-            app.ui(ctx);
-        },
-        app,
-    );
-    stepwise_app::install_fonts(&harness.ctx);
-    harness.run();
-    harness
-}
+mod common;
+use common::{click, harness, harness_at};
 
 /// Whether the `k / n` counter shows `step`.
 fn shows_counter(harness: &Harness<'_, StepwiseApp>, step: usize) -> bool {
@@ -430,23 +416,6 @@ fn dragging_the_bsp_viewer_changes_the_drawing_order() {
     let after = order(bsp);
     assert!(before.is_array() && after.is_array());
     assert_ne!(before, after, "the order follows the viewer");
-}
-
-/// A press and release at `at` without moving (a click).
-fn click(harness: &mut Harness<'_, StepwiseApp>, at: egui::Pos2) {
-    for pressed in [true, false] {
-        harness
-            .input_mut()
-            .events
-            .push(egui::Event::PointerMoved(at));
-        harness.input_mut().events.push(egui::Event::PointerButton {
-            pos: at,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: egui::Modifiers::NONE,
-        });
-        harness.run();
-    }
 }
 
 /// The screen position of handle `index` in the last frame.

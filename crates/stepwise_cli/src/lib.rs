@@ -300,6 +300,7 @@ fn describe(id: &str, out: &mut dyn Write) -> Result<(), Failure> {
 fn link(id: &str, input: &str, step: Option<usize>, out: &mut dyn Write) -> Result<(), Failure> {
     let algorithm = find(id)?;
     let json = parse_json(input)?;
+    open_images(&json, "")?;
     let mut input = algorithm
         .input(&json)
         .map_err(|error| usage(format!("{id}: {error}")))?;
@@ -353,10 +354,58 @@ fn start(source: &Source) -> Result<(Box<dyn Run>, Option<usize>), Failure> {
     let (Some(id), Some(input)) = (&source.id, &source.input) else {
         return Err(usage("give an algorithm id and --input, or --link"));
     };
+    if let Ok(json) = serde_json::from_str::<serde_json::Value>(input) {
+        open_images(&json, "")?;
+    }
     let run = find(id)?
         .start_text(input)
         .map_err(|error| usage(format!("{id}: {error}")))?;
     Ok((run, None))
+}
+
+/// Opens the image files an input names as its textures (`{"texture": {"image": "photo.png"}}`,
+/// the path relative to the working directory), so that the input finds them open; a file that
+/// cannot be read or decoded, or is too large, is refused naming its field.
+fn open_images(json: &serde_json::Value, path: &str) -> Result<(), Failure> {
+    let child = |key: &str| {
+        if path.is_empty() {
+            key.to_owned()
+        } else {
+            format!("{path}.{key}")
+        }
+    };
+    match json {
+        serde_json::Value::Object(fields) => {
+            if let (1, Some(serde_json::Value::String(file))) = (fields.len(), fields.get("image"))
+            {
+                let field = child("image");
+                let cannot = |error: std::io::Error| {
+                    usage(format!("{field}: cannot read `{file}`: {error}"))
+                };
+                let limit = stepwise_algorithms::texture::images::MAX_FILE_BYTES;
+                if std::fs::metadata(file).map_err(cannot)?.len() > limit {
+                    return Err(usage(format!(
+                        "{field}: `{file}` is larger than {} MB, more than any image accepted needs",
+                        limit >> 20
+                    )));
+                }
+                let bytes = std::fs::read(file).map_err(cannot)?;
+                stepwise_algorithms::texture::images::load(file, &bytes)
+                    .map_err(|error| usage(format!("{field}: {error}")))?;
+                return Ok(());
+            }
+            for (key, value) in fields {
+                open_images(value, &child(key))?;
+            }
+        }
+        serde_json::Value::Array(values) => {
+            for (index, value) in values.iter().enumerate() {
+                open_images(value, &format!("{path}[{index}]"))?;
+            }
+        }
+        _ => {}
+    }
+    Ok(())
 }
 
 /// Moves the run to `step` (default: the end), refusing steps beyond the run.

@@ -595,6 +595,86 @@ fn texture_mapping_speaks_the_documented_contract() {
     assert_eq!(output["normal"], serde_json::json!([-1.0, 0.0, 2.0]));
 }
 
+#[test]
+fn a_texture_can_be_an_image_file_and_a_bad_one_is_refused_naming_the_field() {
+    let folder = std::env::temp_dir().join(format!("stepwise-cli-images-{}", std::process::id()));
+    std::fs::create_dir_all(&folder).expect("a folder");
+    let write = |name: &str, bytes: &[u8]| {
+        let path = folder.join(name);
+        std::fs::write(&path, bytes).expect("written");
+        path.to_string_lossy().into_owned()
+    };
+    // Red in the image's top half, blue below: v >= 1/2 is red.
+    let halves = image::RgbImage::from_fn(16, 8, |_, y| {
+        image::Rgb(if y < 4 { [255, 0, 0] } else { [0, 0, 255] })
+    });
+    let mut png = Vec::new();
+    halves
+        .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
+        .expect("encoded");
+    let good = write("halves.png", &png);
+    let input =
+        serde_json::json!({"texture": {"image": good}, "size": [8, 6], "method": "nearest"});
+    let output = json(&stepwise(&[
+        "run",
+        "texture.filtering",
+        "--input",
+        &input.to_string(),
+    ]));
+    assert_eq!(output["input"]["texture"]["image"], good.as_str());
+    let colours: Vec<Value> = output["output"]["image"]
+        .as_array()
+        .expect("rows")
+        .iter()
+        .flat_map(|row| row.as_array().expect("pixels").clone())
+        .collect();
+    let (red, blue) = (
+        serde_json::json!([1.0, 0.0, 0.0]),
+        serde_json::json!([0.0, 0.0, 1.0]),
+    );
+    assert!(
+        colours.contains(&red) && colours.contains(&blue),
+        "{colours:?}"
+    );
+    // Nearest sampling takes texels only (or the sky above the horizon).
+    let sky = colours.iter().filter(|c| **c != red && **c != blue).count();
+    assert!(sky <= 8 * 2, "{sky} pixels neither red nor blue");
+
+    let huge = image::RgbImage::new(2049, 1);
+    let mut huge_png = Vec::new();
+    huge.write_to(
+        &mut std::io::Cursor::new(&mut huge_png),
+        image::ImageFormat::Png,
+    )
+    .expect("encoded");
+    for (file, needle) in [
+        (
+            write("huge.png", &huge_png),
+            "2049 x 1 pixels, larger than the allowed 2048 x 2048",
+        ),
+        (write("notes.png", b"not an image"), "cannot be decoded"),
+        (
+            folder.join("missing.png").to_string_lossy().into_owned(),
+            "cannot read",
+        ),
+    ] {
+        let input = serde_json::json!({"pixel": [21, 15], "resolution": 32, "rotate_y": -45, "rotate_x": 35, "texture": {"image": file}});
+        let output = stepwise(&[
+            "run",
+            "texture.inverse_mapping",
+            "--input",
+            &input.to_string(),
+        ]);
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{stderr}");
+        assert!(
+            stderr.contains("texture.image") && stderr.contains(needle),
+            "{stderr}"
+        );
+    }
+    let _ = std::fs::remove_dir_all(&folder);
+}
+
 /// Bad command lines and a word the message must contain.
 const BAD_INPUTS: &[(&[&str], &str)] = &[
     (

@@ -554,9 +554,10 @@ pub(crate) fn chart_frame_at(chart: ChartPlacement) -> Scene {
     chart_axes(&mut scene, chart);
     scene.readout = Some(stepwise_core::Readout {
         origin: chart.origin,
-        per_unit: chart.scale,
+        per_unit: DVec2::splat(chart.scale),
         decimals: 4,
         names: ["x", "y"],
+        cells: None,
     });
     scene
 }

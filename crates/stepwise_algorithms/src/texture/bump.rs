@@ -102,6 +102,8 @@ const BUMP_FIELDS: TextureFields = TextureFields {
     count_names: ["bump_map.lines", "bump_map.checker", "bump_map.bricks"],
     count_label: "texels / squares / rows",
     count_key: "mapn",
+    image_name: "bump_map.image",
+    image_key: "mapimg",
 };
 
 impl Edit for BumpInput {
@@ -357,9 +359,11 @@ impl Snapshot for BumpState {
         ] {
             scene.add_panel(Panel::Scene(Box::new(panel.clone())));
         }
-        scene.add_panel(Panel::Scene(Box::new(self.images.map.panel(
-            "the pictures' bump map B: dark is high (twice round the sphere)",
-        ))));
+        scene.add_panel(Panel::Scene(Box::new(
+            self.images
+                .map
+                .panel("bump map B, grey: dark is high (twice round)"),
+        )));
         scene
     }
 }

@@ -16,22 +16,26 @@
 
 pub mod bump;
 pub mod filtering;
+pub mod images;
 pub mod inverse;
 pub mod mapping;
 pub mod reflection;
 pub mod render;
 pub mod subdivision;
 
+use std::sync::Arc;
+
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
-use stepwise_core::edit::{Choice, Editor, Field, Number};
+use stepwise_core::edit::{Choice, Editor, Field, Lines, Number};
 use stepwise_core::{Image, InputError, Pixels, Readout, Role, Scene, Shape, WorldRect};
 
-/// The largest procedural texture side, in texels.
+/// The largest texture side, in texels (an image larger than this is averaged down to it).
 pub const MAX_TEXELS: u32 = 512;
 
-/// A procedural texture, written in JSON as `{"lines": 64}`, `{"checker": 8}` or `{"bricks": 4}`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+/// A texture: a procedural one, written in JSON as `{"lines": 64}`, `{"checker": 8}` or
+/// `{"bricks": 4}`, or the user's own image, `{"image": "photo.png"}` (see [`images`]).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
 pub enum Texture {
     /// The script's line texture (Fig. 8.26 a): `n` x `n` texels (at least 8), one-texel lines
@@ -42,6 +46,8 @@ pub enum Texture {
     /// `n` rows of bricks, each twice as long as it is high, every other row shifted by half a
     /// brick, with mortar between them; [`BRICK_ROW`] texels a row.
     Bricks(u32),
+    /// An image opened by the user, by its name in [`images`].
+    Image(String),
 }
 
 /// Texels per side of a checkerboard's square.
@@ -59,6 +65,8 @@ pub enum TextureKind {
     Checker,
     /// [`Texture::Bricks`].
     Bricks,
+    /// [`Texture::Image`].
+    Image,
 }
 
 impl Choice for TextureKind {
@@ -66,6 +74,7 @@ impl Choice for TextureKind {
         (Self::Lines, "lines (the script's 64 x 64)"),
         (Self::Checker, "checkerboard"),
         (Self::Bricks, "bricks"),
+        (Self::Image, "your image (drop a PNG or JPEG)"),
     ];
 }
 
@@ -78,41 +87,55 @@ impl Texture {
     pub const SCRIPT: Self = Self::Lines(64);
 
     /// Its kind.
-    pub const fn kind(self) -> TextureKind {
+    pub const fn kind(&self) -> TextureKind {
         match self {
             Self::Lines(_) => TextureKind::Lines,
             Self::Checker(_) => TextureKind::Checker,
             Self::Bricks(_) => TextureKind::Bricks,
+            Self::Image(_) => TextureKind::Image,
         }
     }
 
-    /// Its count (texels, squares or rows).
-    pub const fn count(self) -> u32 {
+    /// Its count (texels, squares or rows; 0 for an image).
+    pub const fn count(&self) -> u32 {
         match self {
-            Self::Lines(n) | Self::Checker(n) | Self::Bricks(n) => n,
+            Self::Lines(n) | Self::Checker(n) | Self::Bricks(n) => *n,
+            Self::Image(_) => 0,
         }
     }
 
-    /// A texture of `kind` with `count`.
-    pub const fn of_kind(kind: TextureKind, count: u32) -> Self {
+    /// A procedural texture of `kind` with `count`, or for [`TextureKind::Image`] the image
+    /// opened last (none yet: an empty name, which validation refuses with a hint).
+    pub fn of_kind(kind: TextureKind, count: u32) -> Self {
         match kind {
             TextureKind::Lines => Self::Lines(count),
             TextureKind::Checker => Self::Checker(count),
             TextureKind::Bricks => Self::Bricks(count),
+            TextureKind::Image => Self::Image(images::latest().unwrap_or_default()),
         }
     }
 
-    /// The texels across (and up: every procedural texture is square).
-    pub const fn side(self) -> u32 {
+    /// The texels across and up of a procedural texture, which is square (0 for an image: see
+    /// [`Texture::size`]).
+    pub const fn side(&self) -> u32 {
         match self {
-            Self::Lines(n) => n,
+            Self::Lines(n) => *n,
             Self::Checker(n) => n.saturating_mul(CHECKER_SQUARE),
             Self::Bricks(n) => n.saturating_mul(BRICK_ROW),
+            Self::Image(_) => 0,
+        }
+    }
+
+    /// Its texels across and up, without building them (0 x 0 for an image that is not open).
+    pub fn size(&self) -> [usize; 2] {
+        match self {
+            Self::Image(name) => images::get(name).map_or([0; 2], |image| image.size()),
+            procedural => [procedural.side() as usize; 2],
         }
     }
 
     /// A short name for narration: `the 64 x 64 line texture`.
-    pub fn describe(self) -> String {
+    pub fn describe(&self) -> String {
         let side = self.side();
         match self {
             Self::Lines(_) => format!("the {side} x {side} line texture"),
@@ -120,15 +143,21 @@ impl Texture {
                 format!("a checkerboard of {n} x {n} squares ({side} x {side} texels)")
             }
             Self::Bricks(n) => format!("a wall of {n} rows of bricks ({side} x {side} texels)"),
+            Self::Image(name) => images::get(name).map_or_else(
+                || format!("the image {name}"),
+                |image| format!("your image {}", image.describe()),
+            ),
         }
     }
 
-    /// Checks the count against the texture's limits; `field` names it in the message.
-    pub fn validated(self, field: &str) -> Result<(), InputError> {
+    /// Checks the count against the texture's limits, or that the image named is open; `field`
+    /// names it in the message.
+    pub fn validated(&self, field: &str) -> Result<(), InputError> {
         let (least, name) = match self {
             Self::Lines(_) => (8, "texels across"),
             Self::Checker(_) => (1, "squares across"),
             Self::Bricks(_) => (1, "rows of bricks"),
+            Self::Image(name) => return image_validated(name, field),
         };
         let n = self.count();
         if n < least {
@@ -149,8 +178,16 @@ impl Texture {
         Ok(())
     }
 
-    /// Its texels.
-    pub fn texels(self) -> Texels {
+    /// Its texels (an image's are shared, not copied).
+    pub fn texels(&self) -> Arc<Texels> {
+        if let Self::Image(name) = self {
+            if let Some(image) = images::get(name) {
+                return image.texels;
+            }
+            // Not reached: a run takes its texels once, when it starts, right after validation
+            // refused an input naming an image that is not open.
+            return Self::SCRIPT.texels();
+        }
         let side = self.side().max(1) as usize;
         let mut values = Vec::with_capacity(side * side);
         for j in 0..side {
@@ -158,14 +195,14 @@ impl Texture {
                 values.push(self.texel(i, j, side));
             }
         }
-        Texels {
+        Arc::new(Texels {
             width: side,
             height: side,
             values,
-        }
+        })
     }
 
-    fn texel(self, i: usize, j: usize, side: usize) -> [f32; 3] {
+    fn texel(&self, i: usize, j: usize, side: usize) -> [f32; 3] {
         const PAPER: [f32; 3] = [0.96, 0.94, 0.86];
         const INK: [f32; 3] = [0.12, 0.14, 0.32];
         match self {
@@ -198,11 +235,13 @@ impl Texture {
                     [0.66 + shade, 0.25 + shade * 0.5, 0.16]
                 }
             }
+            // Never reached: `texels` takes an image's texels from the store.
+            Self::Image(_) => [0.5; 3],
         }
     }
 
-    /// Visits the texture's fields: its kind and its count. `name` is its JSON path, `key` its
-    /// link key.
+    /// Visits the texture's fields: its kind, then its count or the image's name (the field
+    /// names and keys are `field`'s).
     pub fn edit(&mut self, e: &mut dyn Editor, field: &TextureFields) {
         let mut kind = self.kind();
         e.choose(
@@ -215,15 +254,22 @@ impl Texture {
                 match kind {
                     TextureKind::Lines => 64,
                     TextureKind::Checker => 8,
-                    TextureKind::Bricks => 4,
+                    TextureKind::Bricks | TextureKind::Image => 4,
                 },
             );
+        }
+        if let Self::Image(name) = self {
+            e.lines(
+                &Field::new(field.image_name, "image").key(field.image_key),
+                &mut ImageName(name),
+            );
+            return;
         }
         let mut count = self.count();
         let name = match kind {
             TextureKind::Lines => field.count_names[0],
             TextureKind::Checker => field.count_names[1],
-            TextureKind::Bricks => field.count_names[2],
+            TextureKind::Bricks | TextureKind::Image => field.count_names[2],
         };
         e.size(
             &Field::new(name, field.count_label).key(field.count_key),
@@ -249,6 +295,56 @@ pub struct TextureFields {
     pub count_label: &'static str,
     /// The count's link key.
     pub count_key: &'static str,
+    /// The image name's JSON path.
+    pub image_name: &'static str,
+    /// The image name's link key.
+    pub image_key: &'static str,
+}
+
+/// An image's name as a one-line text field (a link carries the name, never the pixels).
+struct ImageName<'a>(&'a mut String);
+
+impl Lines for ImageName<'_> {
+    fn syntax(&self) -> &'static str {
+        "the image's name as opened in the app (dropped, or with Open image); for the CLI, an image file"
+    }
+
+    fn lines(&self) -> Vec<String> {
+        vec![self.0.clone()]
+    }
+
+    fn set_lines(&mut self, lines: &[&str]) -> Result<(), String> {
+        // A name typed over two lines is one name with a space (names keep single spaces).
+        *self.0 = lines
+            .iter()
+            .map(|line| line.trim())
+            .filter(|line| !line.is_empty())
+            .collect::<Vec<_>>()
+            .join(" ");
+        Ok(())
+    }
+}
+
+/// An input's image must be open: a link or a JSON file names it, but cannot carry it.
+fn image_validated(name: &str, field: &str) -> Result<(), InputError> {
+    if name.is_empty() {
+        return Err(InputError::field(
+            field,
+            "no image is open: drop a PNG or JPEG on the app (or use Open image) to use it as the \
+             texture",
+        ));
+    }
+    if images::get(name).is_none() {
+        return Err(InputError::field(
+            format!("{field}.image"),
+            format!(
+                "the image `{name}` is not open here (a link names an image but cannot carry \
+                 it): drop it on the app or use Open image; with the CLI, name the image file in \
+                 the input"
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// The fields of an input's `texture`.
@@ -259,6 +355,8 @@ pub const TEXTURE_FIELDS: TextureFields = TextureFields {
     count_names: ["texture.lines", "texture.checker", "texture.bricks"],
     count_label: "texels / squares / rows",
     count_key: "texn",
+    image_name: "texture.image",
+    image_key: "teximg",
 };
 
 /// A raster of texels, row 0 at v = 0.
@@ -406,9 +504,10 @@ impl Texels {
         )));
         scene.readout = Some(Readout {
             origin: DVec2::splat(-0.5),
-            per_unit: w,
+            per_unit: DVec2::new(w, h),
             decimals: 3,
             names: ["u", "v"],
+            cells: Some([self.width, self.height]),
         });
         scene
     }

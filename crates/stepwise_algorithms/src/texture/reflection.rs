@@ -241,6 +241,8 @@ pub struct ReflectionState {
     pub colour: Option<[f64; 3]>,
     /// The image, rendered once.
     pub image: Rc<[[u8; 4]]>,
+    /// The texture's texels, as the run was started with (an image opened since changes no run).
+    pub texels: std::sync::Arc<Texels>,
 }
 
 impl Snapshot for ReflectionState {
@@ -348,7 +350,7 @@ impl ReflectionState {
 
     /// The texture in latitude and longitude, with Q's (u, v).
     fn texture_panel(&self) -> Scene {
-        let texels = self.input.texture.texels();
+        let texels = &self.texels;
         let mut scene = texels.panel("the virtual sphere's texture (u = longitude, v = latitude)");
         if self.reached > 5 {
             let [u, v] = self.reflection.uv;
@@ -408,6 +410,7 @@ pub fn run(input: &ReflectionInput, reflection: Reflection) -> TraceStepper<Refl
         reached: 0,
         colour: None,
         image: rendered(input, &texels).into(),
+        texels: std::sync::Arc::clone(&texels),
     };
     let r = reflection;
     let [px, py] = input.pixel;

@@ -8,6 +8,7 @@
 //! are about as wide as they are high there.
 
 use std::f64::consts::{PI, TAU};
+use std::sync::Arc;
 
 use glam::DVec2;
 use stepwise_core::{Image, Pixels, Role, Scene, Shape, WorldRect};
@@ -32,13 +33,26 @@ pub struct SphereImages {
     pub bumped: Scene,
     /// The points moved by B along the normal, lit with the moved surface's normal.
     pub displaced: Scene,
-    /// The bump map.
-    pub map: Texels,
+    /// The bump map in grey (its luminance, of which the heights are made).
+    pub map: Arc<Texels>,
+}
+
+/// The map in grey, its luminance: what the heights are made of, so that a colour image shows
+/// as the heights it gives.
+fn luminance(map: &Texels) -> Texels {
+    Texels {
+        values: map
+            .values
+            .iter()
+            .map(|&[r, g, b]| [0.3 * r + 0.59 * g + 0.11 * b; 3])
+            .collect(),
+        ..*map
+    }
 }
 
 /// The bump height B(u, v) on the sphere: `amplitude` where the map is black, 0 where white.
 struct Heights {
-    map: Texels,
+    map: Arc<Texels>,
     amplitude: f64,
 }
 
@@ -102,7 +116,7 @@ fn shade(point: [f64; 3], normal: [f64; 3]) -> [f64; 3] {
 /// The three pictures for `bump_map` raised by up to `amplitude`.
 pub fn sphere_images(bump_map: &Texture, amplitude: f64) -> SphereImages {
     let heights = Heights {
-        map: bump_map.texels(),
+        map: Arc::new(luminance(&bump_map.texels())),
         amplitude,
     };
     let mut smooth = vec![[0u8; 4]; SIDE * SIDE];

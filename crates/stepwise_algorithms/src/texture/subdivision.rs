@@ -254,6 +254,8 @@ pub struct SubdivisionState {
     pub value: Option<(Rc<[Tap]>, [f64; 3])>,
     /// The octant's image, rendered once.
     pub image: Rc<[[u8; 4]]>,
+    /// The texture's texels, as the run was started with (an image opened since changes no run).
+    pub texels: std::sync::Arc<Texels>,
 }
 
 impl Snapshot for SubdivisionState {
@@ -339,9 +341,9 @@ impl Snapshot for SubdivisionState {
     }
 
     fn scene(&self, _items: &[[f64; 3]]) -> Scene {
-        let texels = self.input.texture.texels();
+        let texels = &self.texels;
         let mut scene = self.screen();
-        scene.add_panel(Panel::Scene(Box::new(self.texture_panel(&texels))));
+        scene.add_panel(Panel::Scene(Box::new(self.texture_panel(texels))));
         scene
     }
 }
@@ -469,6 +471,7 @@ pub fn run(input: &InverseInput, levels: &[Patch]) -> TraceStepper<SubdivisionSt
         mapped: false,
         value: None,
         image: rendered(input, &texels).into(),
+        texels: std::sync::Arc::clone(&texels),
     };
     let mut rec = Recorder::new(
         format!(

@@ -22,8 +22,30 @@ pub struct Candidate {
 /// How many times the distance to a refused extreme is halved.
 const HALVINGS: usize = 12;
 
+/// The name of the largest image allowed, opened for the extremes that choose an image texture.
+pub const LARGEST_IMAGE: &str = "largest allowed.png";
+
+/// Opens a 2048 x 2048 image (the largest allowed), so that an extreme choosing the image texture
+/// (the last option of a texture's kind) runs with it rather than being refused.
+fn open_largest_image() {
+    static OPENED: std::sync::Once = std::sync::Once::new();
+    OPENED.call_once(|| {
+        let side = stepwise_algorithms::texture::images::MAX_IMAGE_SIDE;
+        let rgba: Vec<u8> = (0..side * side)
+            .flat_map(|k| {
+                let (x, y) = (k % side, k / side);
+                [(x % 256) as u8, (y % 256) as u8, ((x ^ y) % 256) as u8, 255]
+            })
+            .collect();
+        let opened =
+            stepwise_algorithms::texture::images::load_rgba(LARGEST_IMAGE, [side, side], &rgba);
+        assert!(opened.is_ok(), "{opened:?}");
+    });
+}
+
 /// The inputs to try for `algorithm`.
 pub fn candidates(algorithm: &dyn Algorithm) -> Vec<Candidate> {
+    open_largest_image();
     let mut found = vec![Candidate {
         name: "example".to_owned(),
         tries: vec![(1.0, algorithm.example())],

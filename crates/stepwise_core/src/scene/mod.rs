@@ -263,25 +263,44 @@ impl Panel {
 pub struct Readout {
     /// Where the coordinates are zero, in world units.
     pub origin: DVec2,
-    /// World units per coordinate unit.
-    pub per_unit: f64,
+    /// World units per coordinate unit, along x and along y.
+    pub per_unit: DVec2,
     /// Decimals shown.
     pub decimals: usize,
     /// Names of the two coordinates, e.g. `x` and `y`.
     pub names: [&'static str; 2],
+    /// A grid of texels `[columns, rows]`, texel `(i, j)` centred on world `(i, j)`: the texel
+    /// under the pointer is named after the coordinates.
+    pub cells: Option<[usize; 2]>,
 }
 
 impl Readout {
     /// The text for a world point, e.g. `x = 0.313, y = 0.329`.
     pub fn text(&self, world: DVec2) -> String {
         let value = (world - self.origin) / self.per_unit;
-        format!(
+        let text = format!(
             "{} = {}, {} = {}",
             self.names[0],
             fixed_text(value.x, self.decimals),
             self.names[1],
             fixed_text(value.y, self.decimals)
-        )
+        );
+        // Cell k spans [k - 1/2, k + 1/2); the floor, not `round`, which gives -0 left of 0.
+        #[allow(
+            clippy::cast_possible_truncation,
+            reason = "checked to lie within the grid first"
+        )]
+        let cell = |x: f64, n: usize| {
+            let k = (x + 0.5).floor();
+            (k >= 0.0 && k < n as f64).then_some(k as usize)
+        };
+        match self.cells {
+            Some([columns, rows]) => match (cell(world.x, columns), cell(world.y, rows)) {
+                (Some(i), Some(j)) => format!("{text}, texel ({i}, {j})"),
+                _ => text,
+            },
+            None => text,
+        }
     }
 }
 
@@ -694,15 +713,31 @@ mod tests {
     fn the_pointer_readout_never_prints_minus_zero() {
         let readout = Readout {
             origin: DVec2::ZERO,
-            per_unit: 10.0,
+            per_unit: DVec2::splat(10.0),
             decimals: 2,
             names: ["x", "y"],
+            cells: None,
         };
         assert_eq!(
             readout.text(DVec2::new(-0.0001, -0.04)),
             "x = 0.00, y = 0.00"
         );
         assert_eq!(readout.text(DVec2::new(-0.06, 12.5)), "x = -0.01, y = 1.25");
+        // Over a grid of 4 x 2 cells, the cell under the point is named; beside it, none.
+        let grid = Readout {
+            cells: Some([4, 2]),
+            ..readout
+        };
+        assert_eq!(
+            grid.text(DVec2::new(2.6, 0.4)),
+            "x = 0.26, y = 0.04, texel (3, 0)"
+        );
+        assert_eq!(grid.text(DVec2::new(2.6, 1.6)), "x = 0.26, y = 0.16");
+        // Left of texel 0's centre is still texel 0, never -0.
+        assert_eq!(
+            grid.text(DVec2::new(-0.3, -0.2)),
+            "x = -0.03, y = -0.02, texel (0, 0)"
+        );
         assert_eq!(fixed_text(-0.4, 0), "0");
         assert_eq!(fixed_text(-0.6, 0), "-1");
     }

@@ -238,7 +238,7 @@ impl FilterInput {
 pub struct Footprint {
     /// The point hit on the plane, (x, z).
     pub hit: [f64; 2],
-    /// The pixel centre's texture point, in texels (u · side, v · side), not wrapped.
+    /// The pixel centre's texture point, in texels (u · width, v · height), not wrapped.
     pub texel: [f64; 2],
     /// J: the texels moved per pixel along x (first column) and along y (second), if both
     /// neighbours' half-pixel offsets still meet the plane.
@@ -256,8 +256,8 @@ pub struct Footprint {
 pub struct Scene3 {
     /// Image size.
     pub size: [u32; 2],
-    /// Texels per side of the texture.
-    pub side: f64,
+    /// The texture's texels across and up.
+    pub texels: [usize; 2],
     forward: [f64; 3],
     up: [f64; 3],
     half_height: f64,
@@ -269,7 +269,7 @@ impl Scene3 {
         let (sin, cos) = input.tilt.to_radians().sin_cos();
         Self {
             size: input.size,
-            side: f64::from(input.texture.side()),
+            texels: input.texture.size(),
             forward: [0.0, -sin, -cos],
             up: [0.0, cos, -sin],
             half_height: (FIELD_OF_VIEW / 2.0).to_radians().tan(),
@@ -294,7 +294,9 @@ impl Scene3 {
 
     /// The texture point of plane point (x, z), in texels.
     pub fn texel_of(&self, [x, z]: [f64; 2]) -> [f64; 2] {
-        [x / TILE * self.side, -z / TILE * self.side]
+        // The longer side spans one tile; texels stay square, so a wide image is not squeezed.
+        let per_unit = self.texels[0].max(self.texels[1]) as f64 / TILE;
+        [x * per_unit, -z * per_unit]
     }
 
     /// Pixel (i, j)'s footprint, if its centre sees the plane.
@@ -351,6 +353,20 @@ impl Pyramid {
         Self { levels }
     }
 
+    /// Texels of the texture per texel of `level`, across and up: 2^level while the sides halve
+    /// evenly, otherwise the sides' ratio (a side shrunk to 1 stops halving).
+    pub fn span(&self, level: usize) -> [f64; 2] {
+        let (Some(base), Some(texels)) = (self.levels.first(), self.levels.get(level)) else {
+            return [1.0; 2];
+        };
+        {
+            [
+                base.width as f64 / texels.width.max(1) as f64,
+                base.height as f64 / texels.height.max(1) as f64,
+            ]
+        }
+    }
+
     /// The coarsest level's index.
     pub fn top(&self) -> usize {
         self.levels.len() - 1
@@ -392,7 +408,7 @@ pub fn half(level: &Texels) -> Texels {
 /// and a column of zeros in front, so that any box's sum is four lookups.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SummedArea {
-    /// (side + 1) x (side + 1) sums per channel, row by row.
+    /// (width + 1) x (height + 1) sums per channel, row by row.
     pub sums: Vec<[f64; 3]>,
     /// Texels across.
     pub width: usize,

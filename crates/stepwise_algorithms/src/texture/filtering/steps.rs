@@ -220,10 +220,12 @@ impl Stepper for FilterStepper {
         match located {
             Located::Build(Build::Level(level)) => {
                 let texels = &record.filters.pyramid.levels[level];
+                let [across, up] = record.filters.pyramid.span(level).map(num);
                 StepInfo::new(format!(
                     "Mip level {level}: {} x {} texels, each the mean of the 2 x 2 texels of level \
-                     {} under it. A texel of level d stands for 2^d x 2^d texels of the texture, \
-                     so a pixel that covers ρ texels reads level log2 ρ.",
+                     {} under it (of those left, where a side is odd or has shrunk to 1). A texel \
+                     of this level stands for {across} x {up} texels of the texture, about 2^{level} \
+                     each way, so a pixel that covers ρ texels reads level log2 ρ.",
                     texels.width,
                     texels.height,
                     level - 1
@@ -340,8 +342,8 @@ impl FilterStepper {
             ))
             .var("pixel", VarValue::Text(format!("({x}, {y})")));
         };
-        let side = record.camera.side;
-        let (u, v) = (f.texel[0] / side, f.texel[1] / side);
+        let [across, up] = record.camera.texels.map(|n| n as f64);
+        let (u, v) = (f.texel[0] / across, f.texel[1] / up);
         let rho_text = if f.rho.is_finite() {
             num(f.rho)
         } else {
@@ -420,13 +422,11 @@ impl FilterStepper {
             }
             Sampled::Bilinear { level, .. } => {
                 let level_texels = &record.filters.pyramid.levels[level];
+                let [across, up] = record.filters.pyramid.span(level).map(num);
                 format!(
                     "λ = {lambda_text} rounds to level d = {level} ({} x {} texels, each the mean \
-                     of {} x {} texels); bilinear in it.",
-                    level_texels.width,
-                    level_texels.height,
-                    1 << level,
-                    1 << level
+                     of {across} x {up} texels); bilinear in it.",
+                    level_texels.width, level_texels.height,
                 )
             }
             Sampled::Trilinear { .. } if f.lambda <= 0.0 => format!(
@@ -488,7 +488,8 @@ impl FilterStepper {
             _ => 0,
         };
         let texels = &record.filters.pyramid.levels[level];
-        let scale = 1.0 / f64::from(1u32 << level.min(30));
+        // Texture texels per texel of the level, each way (2^level while the sides halve evenly).
+        let [across, up] = record.filters.pyramid.span(level);
         let mut scene = texels.panel(&format!(
             "the footprint in texture space (level {level}, {} x {})",
             texels.width, texels.height
@@ -496,11 +497,12 @@ impl FilterStepper {
         // The footprint's centre, wrapped into the texture shown, in the level's texels.
         let (w, h) = (texels.width as f64, texels.height as f64);
         let centre = DVec2::new(
-            (f.texel[0] * scale).rem_euclid(w) - 0.5,
-            (f.texel[1] * scale).rem_euclid(h) - 0.5,
+            (f.texel[0] / across).rem_euclid(w) - 0.5,
+            (f.texel[1] / up).rem_euclid(h) - 0.5,
         );
         if let Some([ex, ey]) = f.jacobian {
-            let (ex, ey) = (DVec2::from(ex) * scale, DVec2::from(ey) * scale);
+            let span = DVec2::new(across, up);
+            let (ex, ey) = (DVec2::from(ex) / span, DVec2::from(ey) / span);
             let ellipse = (0..=48)
                 .map(|k| {
                     let a = f64::from(k) * std::f64::consts::TAU / 48.0;
@@ -618,11 +620,11 @@ impl FilterStepper {
         let record = &self.record;
         let (order, _) = self.current()?;
         let [x, _] = record.pixel_of(order);
-        let side = record.camera.side;
+        let up = record.camera.texels[1] as f64;
         let column: Vec<(f64, f64, f64)> = (0..record.input.size[1])
             .filter_map(|y| {
                 let f = record.camera.footprint(x, y)?;
-                Some((f64::from(y), f.texel[1] / side, f.depth))
+                Some((f64::from(y), f.texel[1] / up, f.depth))
             })
             .collect();
         let (&(y0, v0, w0), &(y1, v1, w1)) = (column.first()?, column.last()?);

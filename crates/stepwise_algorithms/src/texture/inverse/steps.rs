@@ -56,6 +56,8 @@ pub struct InverseState {
     pub filtered: Option<std::rc::Rc<Filtered>>,
     /// The whole image, rendered once.
     pub image: std::rc::Rc<[[u8; 4]]>,
+    /// The texture's texels, as the run was started with (an image opened since changes no run).
+    pub texels: std::sync::Arc<Texels>,
 }
 
 const SCREEN: u8 = 1;
@@ -207,9 +209,9 @@ impl Snapshot for InverseState {
     }
 
     fn scene(&self, _items: &[[f64; 3]]) -> Scene {
-        let texels = self.input.texture.texels();
+        let texels = &self.texels;
         let mut scene = self.image();
-        scene.add_panel(Panel::Scene(Box::new(self.texture_panel(&texels))));
+        scene.add_panel(Panel::Scene(Box::new(self.texture_panel(texels))));
         scene.add_panel(Panel::Scene(Box::new(self.space())));
         scene
     }
@@ -376,6 +378,7 @@ pub fn run(input: &InverseInput, corners: [Corner; 4]) -> TraceStepper<InverseSt
         current: None,
         filtered: None,
         image: rendered(input, &texels).into(),
+        texels: std::sync::Arc::clone(&texels),
     };
     let n = input.resolution;
     let [px, py] = input.pixel;

@@ -115,7 +115,7 @@ impl Edit for MappingInput {
         );
         if self.surface != before {
             // A new surface starts from its first preset's points.
-            let texture = self.texture;
+            let texture = std::mem::replace(&mut self.texture, Texture::SCRIPT);
             if let Some((_, preset)) = presets::all()
                 .into_iter()
                 .find(|(_, preset)| preset.surface == self.surface)

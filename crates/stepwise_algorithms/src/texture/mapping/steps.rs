@@ -82,6 +82,8 @@ pub struct MappingState {
     pub rows: Vec<Row>,
     /// The point being mapped.
     pub current: Option<usize>,
+    /// The texture's texels, as the run was started with (an image opened since changes no run).
+    pub texels: std::sync::Arc<Texels>,
 }
 
 /// What the run writes: a surface point (octant) or texture coordinates (cylinder).
@@ -235,13 +237,13 @@ impl Snapshot for MappingState {
     }
 
     fn scene(&self, _items: &[Written]) -> Scene {
-        let texels = self.input.texture.texels();
+        let texels = &self.texels;
         let mut scene = match self.input.surface {
-            Surface::Octant => self.octant_space(&texels),
-            Surface::Cylinder => self.cylinder_space(&texels),
+            Surface::Octant => self.octant_space(texels),
+            Surface::Cylinder => self.cylinder_space(texels),
         };
         scene.add_panel(stepwise_core::Panel::Scene(Box::new(
-            self.texture_panel(&texels),
+            self.texture_panel(texels),
         )));
         scene
     }
@@ -432,6 +434,7 @@ pub fn run(input: &MappingInput) -> TraceStepper<MappingState> {
             })
             .collect(),
         current: None,
+        texels: input.texture.texels(),
     };
     match input.surface {
         Surface::Octant => record_octant(input, st),
