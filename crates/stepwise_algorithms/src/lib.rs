@@ -25,6 +25,7 @@ pub mod polygon;
 pub mod projection;
 pub mod raster;
 pub mod ray;
+pub mod signal;
 #[cfg(test)]
 pub(crate) mod testing;
 pub mod texture;
@@ -149,6 +150,7 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<ray::sphere::RaySphere>::boxed(),
         Registered::<ray::tree::RayTrace>::boxed(),
         Registered::<ray::slab::RayBox>::boxed(),
+        Registered::<signal::convolution::Convolution>::boxed(),
         Registered::<texture::filtering::TextureFiltering>::boxed(),
     ]
 }

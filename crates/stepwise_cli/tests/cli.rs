@@ -41,7 +41,7 @@ fn list_shows_every_algorithm_with_its_title() {
     assert_eq!(ids, self::ids());
     assert_eq!(
         ids.len(),
-        60,
+        61,
         "the algorithms of chapters 2 to 8, 10 and 11"
     );
     assert!(
@@ -675,8 +675,41 @@ fn a_texture_can_be_an_image_file_and_a_bad_one_is_refused_naming_the_field() {
     let _ = std::fs::remove_dir_all(&folder);
 }
 
+#[test]
+fn signal_convolution_speaks_the_documented_contract() {
+    let output = json(&stepwise(&[
+        "run",
+        "signal.convolution",
+        "--input",
+        r#"{"f": [1, 2], "g": [1, 1, 1]}"#,
+    ]));
+    // The full convolution, len(f) + len(g) - 1 samples, index 0 first.
+    assert_eq!(
+        output["output"]["result"],
+        serde_json::json!([1.0, 3.0, 3.0, 2.0])
+    );
+}
+
 /// Bad command lines and a word the message must contain.
 const BAD_INPUTS: &[(&[&str], &str)] = &[
+    (
+        &[
+            "run",
+            "signal.convolution",
+            "--input",
+            r#"{"f": [], "g": [1, 1]}"#,
+        ],
+        "`f`",
+    ),
+    (
+        &[
+            "run",
+            "signal.convolution",
+            "--input",
+            r#"{"f": [1, 1], "g": [1, "x"]}"#,
+        ],
+        "g",
+    ),
     (
         &[
             "run",

@@ -1,0 +1,404 @@
+//! The listing, the state after each line, the recorded run with its narration, and the picture:
+//! f, g mirrored and shifted, their products and h so far, one band each over a shared m axis.
+
+use std::rc::Rc;
+
+use glam::DVec2;
+use stepwise_core::{Anchor, Milestone, Role, Scene, StepInfo, Table, VarValue, WorldRect};
+
+use super::{ConvolutionInput, convolve, overlap};
+use crate::color::num;
+use crate::trace::{Recorder, Snapshot, TraceStepper};
+
+stepwise_core::listing! {
+    /// The lines of the convolution.
+    pub enum Line {
+        /// The result's length.
+        Start => "n = len(f) + len(g) - 1;   h(0 .. n-1) = 0       -- the full convolution",
+        /// g mirrored and shifted.
+        Shift => "for x = 0 .. n-1:   mirror g and move its sample 0 to m = x: g(x - m) lies under f(m)",
+        /// The products over the overlap.
+        Product => "    p(m) = f(m) · g(x - m)   for every m where both have a sample",
+        /// Their sum, (11.2) corrected.
+        Sum => "    h(x) = Σ_m p(m)        -- (11.2), corrected: g(x - m), printed g(xm)",
+        /// The result.
+        Return => "return h",
+    }
+}
+
+/// What is written for good: a sample of the result.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Written {
+    /// `h(x)`.
+    Sample(usize, f64),
+}
+
+/// How far the current x has got.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    /// g is mirrored and shifted to x.
+    Shifted,
+    /// The products are known.
+    Multiplied,
+    /// h(x) is summed.
+    Summed,
+}
+
+/// The values known after a line.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ConvolutionState {
+    /// f.
+    pub f: Rc<[f64]>,
+    /// g.
+    pub g: Rc<[f64]>,
+    /// The whole result, for the picture's scale (the picture shows only what is summed).
+    pub full: Rc<[f64]>,
+    /// The x being computed, and how far.
+    pub at: Option<(usize, Phase)>,
+    /// h(0), h(1), ... as far as summed.
+    pub h: Vec<f64>,
+    /// Whether h was returned.
+    pub done: bool,
+}
+
+impl ConvolutionState {
+    fn products(&self, x: usize) -> Vec<(usize, f64, f64)> {
+        overlap(x, self.f.len(), self.g.len())
+            .map(|m| (m, self.f[m], self.g[x - m]))
+            .collect()
+    }
+}
+
+impl Snapshot for ConvolutionState {
+    type Item = Written;
+
+    fn vars(&self, info: StepInfo) -> StepInfo {
+        let n = self.full.len();
+        let info = info.var("n", VarValue::Text(n.to_string()));
+        match self.at {
+            Some((x, phase)) => {
+                let range = overlap(x, self.f.len(), self.g.len());
+                let info = info.var("x", VarValue::Text(x.to_string())).var(
+                    "m",
+                    VarValue::Text(format!("{} .. {}", range.start(), range.end())),
+                );
+                match phase {
+                    Phase::Summed => info.var("h(x)", VarValue::Text(num(self.h[x]))),
+                    _ => info.var("h(x)", VarValue::Text("-".to_owned())),
+                }
+            }
+            None => info
+                .var("x", VarValue::Text("-".to_owned()))
+                .var("m", VarValue::Text("-".to_owned()))
+                .var("h(x)", VarValue::Text("-".to_owned())),
+        }
+    }
+
+    fn tables(&self) -> Vec<Table> {
+        let mut tables = Vec::new();
+        if let Some((x, phase)) = self.at
+            && phase != Phase::Shifted
+        {
+            let mut rows: Vec<Vec<String>> = self
+                .products(x)
+                .iter()
+                .map(|&(m, f, g)| vec![m.to_string(), num(f), num(g), num(f * g)])
+                .collect();
+            if phase == Phase::Summed {
+                rows.push(vec![
+                    "Σ".to_owned(),
+                    String::new(),
+                    String::new(),
+                    num(self.h[x]),
+                ]);
+            }
+            tables.push(Table {
+                title: format!("the products at x = {x}"),
+                columns: vec!["m", "f(m)", "g(x - m)", "f(m) g(x - m)"],
+                rows,
+                highlight: None,
+            });
+        }
+        if !self.h.is_empty() {
+            tables.push(Table {
+                title: "h so far".to_owned(),
+                columns: vec!["x", "h(x)"],
+                rows: self
+                    .h
+                    .iter()
+                    .enumerate()
+                    .map(|(x, h)| vec![x.to_string(), num(*h)])
+                    .collect(),
+                highlight: self.at.map(|(x, _)| x).filter(|&x| x < self.h.len()),
+            });
+        }
+        tables
+    }
+
+    fn scene(&self, _items: &[Written]) -> Scene {
+        draw(self)
+    }
+}
+
+/// Band height and the gap between bands, in world units (one unit per sample along m).
+const BAND: f64 = 3.0;
+const GAP: f64 = 1.6;
+
+/// One band: a baseline at `base`, stems scaled so that the largest `extent` reaches the band's
+/// edge (half the band each way when there are negative values).
+struct Band {
+    base: f64,
+    scale: f64,
+}
+
+impl Band {
+    fn new(top: f64, values: &[f64]) -> Self {
+        let extent = values.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
+        let negative = values.iter().any(|v| *v < 0.0);
+        let reach = if negative { BAND / 2.0 } else { BAND };
+        Self {
+            base: if negative {
+                top - BAND / 2.0
+            } else {
+                top - BAND
+            },
+            scale: if extent > 0.0 { reach / extent } else { 0.0 },
+        }
+    }
+
+    fn at(&self, m: f64, value: f64) -> DVec2 {
+        DVec2::new(m, self.base + value * self.scale)
+    }
+}
+
+fn stems(scene: &mut Scene, band: &Band, samples: impl Iterator<Item = (f64, f64)>, role: Role) {
+    for (m, value) in samples {
+        let top = band.at(m, value);
+        scene.segment(DVec2::new(m, band.base), top, role);
+        scene.point(top, "", role);
+    }
+}
+
+/// Each band's baseline and name, and the sample indices of f under the first.
+fn axes(scene: &mut Scene, bands: &[Band; 4], [left, right]: [f64; 2], f_len: usize) {
+    let names = ["f(m)", "g(x - m)", "f(m) g(x - m)", "h(x)"];
+    for (band, name) in bands.iter().zip(names) {
+        scene.segment(
+            DVec2::new(left, band.base),
+            DVec2::new(right, band.base),
+            Role::Guide,
+        );
+        scene.text(
+            DVec2::new(left - 0.4, band.base),
+            name,
+            Anchor::Right,
+            Role::Label,
+        );
+    }
+    for m in (0..f_len).step_by((f_len / 8).max(1)) {
+        scene.text(
+            DVec2::new(m as f64, bands[0].base - 0.5),
+            m.to_string(),
+            Anchor::Center,
+            Role::Label,
+        );
+    }
+}
+
+/// The four bands: f(m); g(x - m); their products; h so far.
+fn draw(st: &ConvolutionState) -> Scene {
+    let (f_len, g_len) = (st.f.len(), st.g.len());
+    let n = st.full.len();
+    let left = -(g_len as f64) + 0.5;
+    let right = n as f64 - 0.5;
+    let title = match st.at {
+        Some((x, _)) => format!("f, g mirrored and moved to x = {x}, their products, h so far"),
+        None => "f and g, and their convolution h".to_owned(),
+    };
+    let height = 4.0 * BAND + 3.0 * GAP;
+    let mut scene = Scene::new(WorldRect::from_corners(
+        DVec2::new(left - 4.5, -1.2),
+        DVec2::new(right + 0.8, height + 1.5),
+    ))
+    .titled(title);
+    let top = |k: f64| height - k * (BAND + GAP);
+    // Every product that can occur, so that the band's scale stays the same for every x.
+    let products: Vec<f64> =
+        st.f.iter()
+            .flat_map(|a| st.g.iter().map(move |b| a * b))
+            .collect();
+    let bands = [
+        Band::new(top(0.0), &st.f),
+        Band::new(top(1.0), &st.g),
+        Band::new(top(2.0), &products),
+        Band::new(top(3.0), &st.full),
+    ];
+    axes(&mut scene, &bands, [left, right], f_len);
+    stems(
+        &mut scene,
+        &bands[0],
+        st.f.iter().enumerate().map(|(m, v)| (m as f64, *v)),
+        Role::Series(0),
+    );
+    match st.at {
+        Some((x, phase)) => {
+            // g(x - m) at m: sample k of g sits at m = x - k.
+            stems(
+                &mut scene,
+                &bands[1],
+                st.g.iter()
+                    .enumerate()
+                    .map(|(k, v)| (x as f64 - k as f64, *v)),
+                Role::Series(1),
+            );
+            scene.text(
+                DVec2::new(x as f64, bands[1].base - 0.5),
+                format!("m = x = {x}"),
+                Anchor::Center,
+                Role::Current,
+            );
+            if phase != Phase::Shifted {
+                stems(
+                    &mut scene,
+                    &bands[2],
+                    st.products(x)
+                        .into_iter()
+                        .map(|(m, f, g)| (m as f64, f * g)),
+                    Role::Current,
+                );
+            }
+        }
+        None => stems(
+            &mut scene,
+            &bands[1],
+            st.g.iter().enumerate().map(|(k, v)| (k as f64, *v)),
+            Role::Series(1),
+        ),
+    }
+    stems(
+        &mut scene,
+        &bands[3],
+        st.h.iter().enumerate().map(|(x, v)| (x as f64, *v)),
+        Role::Chosen,
+    );
+    if let Some((x, Phase::Summed)) = st.at {
+        scene.point(
+            bands[3].at(x as f64, st.h[x]),
+            format!("h({x})"),
+            Role::Current,
+        );
+    }
+    scene
+}
+
+/// `f(m)·g(x - m)` terms as the narration writes them, at most `shown` of them.
+fn terms(st: &ConvolutionState, x: usize, shown: usize) -> String {
+    let products = st.products(x);
+    let mut text: Vec<String> = products
+        .iter()
+        .take(shown)
+        .map(|&(m, f, g)| {
+            format!(
+                "f({m}) g({}) = {} · {} = {}",
+                x - m,
+                num(f),
+                num(g),
+                num(f * g)
+            )
+        })
+        .collect();
+    if products.len() > shown {
+        text.push(format!("… ({} more)", products.len() - shown));
+    }
+    text.join(", ")
+}
+
+/// Records the convolution, three lines per x.
+pub fn run(input: &ConvolutionInput) -> TraceStepper<ConvolutionState> {
+    let (f, g) = (&input.f.0, &input.g.0);
+    let full = convolve(f, g);
+    let n = full.len();
+    let mut st = ConvolutionState {
+        f: f.as_slice().into(),
+        g: g.as_slice().into(),
+        full: full.as_slice().into(),
+        at: None,
+        h: Vec::new(),
+        done: false,
+    };
+    let mut rec = Recorder::new(
+        format!(
+            "f has {} samples and g {}. Convolution slides g, mirrored, along f: at each x the \
+             samples on top of each other are multiplied and the products summed into h(x).",
+            f.len(),
+            g.len()
+        ),
+        &st,
+    );
+    rec.line(
+        Line::Start,
+        format!(
+            "The full convolution has len(f) + len(g) - 1 = {} + {} - 1 = {n} samples, h(0) to \
+             h({}): beyond them g no longer overlaps f.",
+            f.len(),
+            g.len(),
+            n - 1
+        ),
+        &st,
+    );
+    for x in 0..n {
+        let range = overlap(x, f.len(), g.len());
+        st.at = Some((x, Phase::Shifted));
+        rec.line(
+            Line::Shift,
+            format!(
+                "x = {x}: g is mirrored (its sample k goes to -k) and moved by {x}, so g({x} - m) \
+                 lies under f(m). They overlap for m = {} to {}: {} product{}.",
+                range.start(),
+                range.end(),
+                range.clone().count(),
+                if range.clone().count() == 1 { "" } else { "s" }
+            ),
+            &st,
+        );
+        st.at = Some((x, Phase::Multiplied));
+        rec.line(Line::Product, format!("{}.", terms(&st, x, 8)), &st);
+        let sum: f64 = st.products(x).iter().map(|(_, f, g)| f * g).sum();
+        st.h.push(sum);
+        st.at = Some((x, Phase::Summed));
+        let values: Vec<String> = st
+            .products(x)
+            .iter()
+            .take(8)
+            .map(|(_, f, g)| num(f * g))
+            .collect();
+        let more = if range.clone().count() > 8 {
+            " + …"
+        } else {
+            ""
+        };
+        rec.write(
+            Line::Sum,
+            Milestone::Write,
+            format!("h({x}) = {}{more} = {}.", values.join(" + "), num(sum)),
+            &st,
+            vec![Written::Sample(x, sum)],
+        );
+    }
+    st.done = true;
+    let shown: Vec<String> = full.iter().take(16).map(|v| num(*v)).collect();
+    let more = if n > 16 { ", …" } else { "" };
+    rec.line(
+        Line::Return,
+        format!(
+            "h = ({}{more}). Its sum is the product of the sums of f and g ({} · {} = {}): \
+             convolving with a kernel that sums to 1 keeps the total and only spreads it.",
+            shown.join(", "),
+            num(f.iter().sum()),
+            num(g.iter().sum()),
+            num(full.iter().sum())
+        ),
+        &st,
+    );
+    rec.finish()
+}
