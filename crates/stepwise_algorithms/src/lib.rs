@@ -151,6 +151,7 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<ray::tree::RayTrace>::boxed(),
         Registered::<ray::slab::RayBox>::boxed(),
         Registered::<signal::convolution::Convolution>::boxed(),
+        Registered::<signal::fourier::Fourier>::boxed(),
         Registered::<texture::filtering::TextureFiltering>::boxed(),
     ]
 }

@@ -1,6 +1,9 @@
 //! Signals (11.1) against references written here: the convolution as the outer sum of every
 //! product `f(i) g(j)` into `h(i + j)` (not the overlap the stepper walks), and the laws a
-//! convolution obeys (commutativity, sums and variances that add).
+//! convolution obeys (commutativity, sums and variances that add); the discrete Fourier
+//! transform against a direct sum of cosines and sines written here, Parseval's theorem, the
+//! closed forms of the script's Fourier pairs, and the convolution theorem against a circular
+//! convolution summed here.
 
 #![allow(
     clippy::float_cmp,
@@ -10,6 +13,7 @@
 use serde_json::{Value, json};
 use stepwise_algorithms::find;
 use stepwise_algorithms::signal::convolution::{convolve, presets};
+use stepwise_algorithms::signal::fourier;
 
 /// A xorshift generator: the random inputs, the same on every run.
 struct Rng(u64);
@@ -134,6 +138,256 @@ fn bad_signals_are_refused_naming_the_field() {
         (json!({ "f": [], "g": [1] }), "`f`"),
         (json!({ "f": [1], "g": vec![1; 65] }), "`g`"),
         (json!({ "f": [1, 2e7], "g": [1] }), "`f[1]`"),
+    ] {
+        let error = algorithm
+            .input(&input)
+            .and_then(|input| input.start())
+            .err()
+            .map(|error| error.to_string())
+            .unwrap_or_default();
+        assert!(error.contains(field), "{input}: {error}");
+    }
+}
+
+/// Runs `signal.fourier` on `input` to its end: the output and the number of steps.
+fn fourier_run(input: &Value) -> (Value, usize) {
+    let algorithm = find("signal.fourier").expect("registered");
+    let mut run = algorithm
+        .input(input)
+        .and_then(|input| input.start())
+        .expect("a valid input");
+    let steps = run.total_steps();
+    run.seek(steps);
+    (run.output(), steps)
+}
+
+/// `[re, im]` pairs from the output field `field`.
+fn pairs(output: &Value, field: &str) -> Vec<[f64; 2]> {
+    output[field]
+        .as_array()
+        .expect("an array")
+        .iter()
+        .map(|pair| [pair[0].as_f64().expect("re"), pair[1].as_f64().expect("im")])
+        .collect()
+}
+
+/// The transform written out: `X(k) = Σ x(n) (cos θ - i sin θ)`, θ = 2π k n / N.
+fn direct_dft(x: &[[f64; 2]]) -> Vec<[f64; 2]> {
+    let len = x.len() as f64;
+    (0..x.len())
+        .map(|k| {
+            x.iter()
+                .enumerate()
+                .fold([0.0, 0.0], |[re, im], (n, [a, b])| {
+                    let theta = std::f64::consts::TAU * (k * n) as f64 / len;
+                    let (c, s) = (theta.cos(), theta.sin());
+                    // (a + ib)(c - is) = (ac + bs) + i(bc - as)
+                    [re + a * c + b * s, im + b * c - a * s]
+                })
+        })
+        .collect()
+}
+
+fn close(a: &[[f64; 2]], b: &[[f64; 2]], tolerance: f64) -> bool {
+    a.len() == b.len()
+        && a.iter()
+            .zip(b)
+            .all(|(p, q)| (p[0] - q[0]).hypot(p[1] - q[1]) <= tolerance)
+}
+
+#[test]
+fn random_spectra_equal_the_direct_sum_and_keep_parsevals_energy() {
+    let mut rng = Rng(0xf0f0_1234);
+    for round in 0..120 {
+        let len = 1 + rng.below(40);
+        let complex = round % 2 == 1;
+        let x: Vec<[f64; 2]> = (0..len)
+            .map(|_| [rng.quarter(), if complex { rng.quarter() } else { 0.0 }])
+            .collect();
+        let input = if complex {
+            json!({ "samples": x })
+        } else {
+            json!({ "samples": x.iter().map(|v| v[0]).collect::<Vec<_>>() })
+        };
+        let (output, steps) = fourier_run(&input);
+        let spectrum = pairs(&output, "spectrum");
+        assert!(close(&spectrum, &direct_dft(&x), 1e-9), "{input}");
+        // One step to start, three per bin, the comparison with the FFT, the return.
+        assert_eq!(steps, 3 * len + 3);
+        // Parseval: Σ |x(n)|² = (1/N) Σ |X(k)|².
+        let energy: f64 = x.iter().map(|[a, b]| a * a + b * b).sum();
+        let spectral: f64 = spectrum.iter().map(|[a, b]| a * a + b * b).sum::<f64>() / len as f64;
+        assert!(
+            (energy - spectral).abs() < 1e-9 * energy.max(1.0),
+            "{input}"
+        );
+        // The FFT and its inverse agree with the direct sums.
+        let values: Vec<fourier::Complex64> = x
+            .iter()
+            .map(|[a, b]| fourier::Complex64::new(*a, *b))
+            .collect();
+        let fast: Vec<[f64; 2]> = fourier::fft(&values).iter().map(|v| [v.re, v.im]).collect();
+        assert!(close(&fast, &spectrum, 1e-9), "{input}");
+        let back = fourier::inverse_fft(&fourier::fft(&values));
+        assert!(
+            back.iter().zip(&values).all(|(a, b)| (a - b).norm() < 1e-9),
+            "{input}"
+        );
+        // A real signal's spectrum is conjugate symmetric: X(N - k) = conj X(k).
+        if !complex {
+            for k in 1..len {
+                let (a, b) = (spectrum[k], spectrum[len - k]);
+                assert!((a[0] - b[0]).abs() < 1e-9 && (a[1] + b[1]).abs() < 1e-9);
+            }
+        }
+    }
+}
+
+#[test]
+fn the_script_pairs_have_their_closed_forms() {
+    let magnitudes = |input: &fourier::FourierInput| -> Vec<f64> {
+        let (output, _) = fourier_run(&serde_json::to_value(input).expect("json"));
+        pairs(&output, "spectrum")
+            .iter()
+            .map(|[a, b]| a.hypot(*b))
+            .collect()
+    };
+    let n = 32.0;
+    let periodic_sinc = |width: f64, k: usize| {
+        let angle = std::f64::consts::PI * k as f64 / n;
+        if k == 0 {
+            width
+        } else {
+            ((width * angle).sin() / angle.sin()).abs()
+        }
+    };
+    // Box of 7 <-> |sin(7πk/N) / sin(πk/N)|.
+    for (k, size) in magnitudes(&fourier::presets::box_sinc()).iter().enumerate() {
+        assert!((size - periodic_sinc(7.0, k)).abs() < 1e-9, "box, k = {k}");
+    }
+    // The tent is box4 * box4 / 4, so its spectrum is the square of box4's, over 4.
+    for (k, size) in magnitudes(&fourier::presets::tent_sinc2())
+        .iter()
+        .enumerate()
+    {
+        let expected = periodic_sinc(4.0, k).powi(2) / 4.0;
+        assert!((size - expected).abs() < 1e-9, "tent, k = {k}");
+    }
+    // A Gaussian of σ = 2 samples <-> √(2π) σ e^(-2π² σ² f²) at the frequency f = k'/N
+    // (k' = k or k - N): a Gaussian of σ = N / 4π bins. Samples rounded to 4 decimals.
+    for (k, size) in magnitudes(&fourier::presets::gaussian()).iter().enumerate() {
+        let f = if k > 16 { k as f64 - n } else { k as f64 } / n;
+        let sigma = 2.0;
+        let expected = (std::f64::consts::TAU).sqrt()
+            * sigma
+            * (-2.0 * std::f64::consts::PI.powi(2) * sigma * sigma * f * f).exp();
+        assert!(
+            (size - expected).abs() < 2e-3,
+            "Gaussian, k = {k}: {size} {expected}"
+        );
+    }
+    // cos(2π 3n/N): N/2 at k = 3 and k = N - 3, nothing elsewhere.
+    for (k, size) in magnitudes(&fourier::presets::cosine()).iter().enumerate() {
+        let expected = if k == 3 || k == 29 { 16.0 } else { 0.0 };
+        assert!((size - expected).abs() < 1e-2, "cosine, k = {k}: {size}");
+    }
+    // e^(2πi 5n/N): N at k = 5 only (the minus sign of (11.7) puts it at +5).
+    for (k, size) in magnitudes(&fourier::presets::complex_wave())
+        .iter()
+        .enumerate()
+    {
+        let expected = if k == 5 { 32.0 } else { 0.0 };
+        assert!(
+            (size - expected).abs() < 1e-2,
+            "complex wave, k = {k}: {size}"
+        );
+    }
+    // A spike: every bin exactly 1.
+    let (output, _) = fourier_run(&serde_json::to_value(fourier::presets::spike()).expect("json"));
+    assert!(pairs(&output, "spectrum").iter().all(|v| *v == [1.0, 0.0]));
+}
+
+#[test]
+fn spectra_multiplied_give_the_circular_convolution() {
+    let (output, steps) =
+        fourier_run(&serde_json::to_value(fourier::presets::convolution_theorem()).expect("json"));
+    // One more step each for G, Y = X G and the inverse.
+    assert_eq!(steps, 3 * 16 + 6);
+    let mut tent = [0.0; 16];
+    tent[..7].copy_from_slice(&[1.0, 2.0, 3.0, 4.0, 3.0, 2.0, 1.0]);
+    let expected: Vec<[f64; 2]> = tent.iter().map(|v| [*v, 0.0]).collect();
+    assert!(close(&pairs(&output, "convolution"), &expected, 1e-9));
+    let mut rng = Rng(0xabcd_ef01);
+    for _ in 0..60 {
+        let len = 1 + rng.below(24);
+        let kernel_len = 1 + rng.below(len as u64);
+        let x: Vec<f64> = (0..len).map(|_| rng.quarter()).collect();
+        let g: Vec<f64> = (0..kernel_len).map(|_| rng.quarter()).collect();
+        let (output, _) = fourier_run(&json!({ "samples": x, "kernel": g }));
+        // Σ_m x(m) g((n - m) mod N), g zero beyond its own length.
+        let circular: Vec<[f64; 2]> = (0..len)
+            .map(|n| {
+                let sum = (0..len)
+                    .map(|m| x[m] * g.get((n + len - m) % len).copied().unwrap_or(0.0))
+                    .sum::<f64>();
+                [sum, 0.0]
+            })
+            .collect();
+        assert!(
+            close(&pairs(&output, "convolution"), &circular, 1e-9),
+            "x = {x:?}, g = {g:?}"
+        );
+    }
+}
+
+#[test]
+fn a_fourier_run_keeps_its_views_and_bands_at_every_step() {
+    // The app fits each panel once per input: a view that moved between steps would leave
+    // bands or the complex plane off screen.
+    let algorithm = find("signal.fourier").expect("registered");
+    for input in [
+        fourier::presets::complex_wave(),
+        fourier::presets::convolution_theorem(),
+    ] {
+        let mut run = algorithm
+            .input(&serde_json::to_value(&input).expect("json"))
+            .and_then(|input| input.start())
+            .expect("a valid input");
+        let first = run.scene();
+        for step in 0..=run.total_steps() {
+            run.seek(step);
+            let scene = run.scene();
+            assert_eq!(scene.view, first.view, "step {step}");
+            // The complex plane beside the bands while the bins are summed, then neither panel.
+            let summing = step < 2 + 3 * input.samples.0.len();
+            assert_eq!(scene.panels.len(), usize::from(summing), "step {step}");
+            for (panel, first_panel) in scene.panels.iter().zip(&first.panels) {
+                let (stepwise_core::Panel::Scene(a), stepwise_core::Panel::Scene(b)) =
+                    (panel, first_panel)
+                else {
+                    panic!("scene panels");
+                };
+                assert_eq!(a.view, b.view, "step {step}");
+            }
+        }
+    }
+}
+
+#[test]
+fn bad_samples_are_refused_naming_the_field() {
+    let algorithm = find("signal.fourier").expect("registered");
+    for (input, field) in [
+        (json!({ "samples": [] }), "`samples`"),
+        (json!({ "samples": vec![1; 257] }), "`samples`"),
+        (json!({ "samples": [1, 2e7] }), "`samples[1]`"),
+        (json!({ "samples": [1, [1, 2e7]] }), "`samples[1]`"),
+        (json!({ "samples": [1, "one"] }), "`samples[1]`"),
+        (
+            json!({ "samples": [1, 2], "kernel": [1, 2, 3] }),
+            "`kernel`",
+        ),
+        (json!({ "samples": [1, 2], "kernel": [] }), "`kernel`"),
+        (json!({ "samples": [1], "window": 3 }), "window"),
     ] {
         let error = algorithm
             .input(&input)

@@ -41,7 +41,7 @@ fn list_shows_every_algorithm_with_its_title() {
     assert_eq!(ids, self::ids());
     assert_eq!(
         ids.len(),
-        61,
+        62,
         "the algorithms of chapters 2 to 8, 10 and 11"
     );
     assert!(
@@ -690,8 +690,68 @@ fn signal_convolution_speaks_the_documented_contract() {
     );
 }
 
+#[test]
+fn signal_fourier_speaks_the_documented_contract() {
+    // A spike has a flat spectrum, as [re, im] pairs, unnormalized.
+    let output = json(&stepwise(&[
+        "run",
+        "signal.fourier",
+        "--input",
+        r#"{"samples": [1, 0, 0, 0]}"#,
+    ]));
+    assert_eq!(
+        output["output"]["spectrum"],
+        serde_json::json!([[1.0, 0.0], [1.0, 0.0], [1.0, 0.0], [1.0, 0.0]])
+    );
+    // Complex samples as [re, im]: e^(2πi n/4) is a single spike of height N at k = 1, and the
+    // minus sign in the exponent puts it there rather than at k = 3.
+    let output = json(&stepwise(&[
+        "run",
+        "signal.fourier",
+        "--input",
+        r#"{"samples": [[1, 0], [0, 1], [-1, 0], [0, -1]]}"#,
+    ]));
+    assert_eq!(
+        output["output"]["spectrum"],
+        serde_json::json!([[0.0, 0.0], [4.0, 0.0], [0.0, 0.0], [0.0, 0.0]])
+    );
+    // A real ramp: X(0) is the sum, X(2) the alternating sum.
+    let output = json(&stepwise(&[
+        "run",
+        "signal.fourier",
+        "--input",
+        r#"{"samples": [0, 1, 2, 3]}"#,
+    ]));
+    assert_eq!(
+        output["output"]["spectrum"],
+        serde_json::json!([[6.0, 0.0], [-2.0, 2.0], [-2.0, 0.0], [-2.0, -2.0]])
+    );
+}
+
 /// Bad command lines and a word the message must contain.
 const BAD_INPUTS: &[(&[&str], &str)] = &[
+    (
+        &["run", "signal.fourier", "--input", r#"{"samples": []}"#],
+        "`samples`",
+    ),
+    (
+        &[
+            "run",
+            "signal.fourier",
+            "--input",
+            r#"{"samples": [1, [0, 1, 2]]}"#,
+        ],
+        "samples[1]",
+    ),
+    (
+        &[
+            "run",
+            "signal.fourier",
+            "--input",
+            r#"{"samples": [1, 2], "kernel": [1, 1, 1]}"#,
+        ],
+        "`kernel`",
+    ),
     (
         &[
             "run",

@@ -1,5 +1,8 @@
 //! Signals (script 11.1): what antialiasing is built from. Convolution (11.1.1) slides one
-//! signal, mirrored, over another and sums the products; the Fourier transform (11.1.2) and the
-//! filters of 11.3.1 come after it.
+//! signal, mirrored, over another and sums the products; the discrete Fourier transform (11.1.2)
+//! takes a signal apart into waves, and turns convolution into multiplication (11.15). Both are
+//! drawn as stems in bands over a shared axis ([`stems`]).
 
 pub mod convolution;
+pub mod fourier;
+pub mod stems;

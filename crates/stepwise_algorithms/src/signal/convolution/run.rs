@@ -8,6 +8,7 @@ use stepwise_core::{Anchor, Milestone, Role, Scene, StepInfo, Table, VarValue, W
 
 use super::{ConvolutionInput, convolve, overlap};
 use crate::color::num;
+use crate::signal::stems::{Band, band_top, bands_height, baselines, stems, ticks};
 use crate::trace::{Recorder, Snapshot, TraceStepper};
 
 stepwise_core::listing! {
@@ -140,69 +141,15 @@ impl Snapshot for ConvolutionState {
     }
 }
 
-/// Band height and the gap between bands, in world units (one unit per sample along m).
-const BAND: f64 = 3.0;
-const GAP: f64 = 1.6;
-
-/// One band: a baseline at `base`, stems scaled so that the largest `extent` reaches the band's
-/// edge (half the band each way when there are negative values).
-struct Band {
-    base: f64,
-    scale: f64,
-}
-
-impl Band {
-    fn new(top: f64, values: &[f64]) -> Self {
-        let extent = values.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
-        let negative = values.iter().any(|v| *v < 0.0);
-        let reach = if negative { BAND / 2.0 } else { BAND };
-        Self {
-            base: if negative {
-                top - BAND / 2.0
-            } else {
-                top - BAND
-            },
-            scale: if extent > 0.0 { reach / extent } else { 0.0 },
-        }
-    }
-
-    fn at(&self, m: f64, value: f64) -> DVec2 {
-        DVec2::new(m, self.base + value * self.scale)
-    }
-}
-
-fn stems(scene: &mut Scene, band: &Band, samples: impl Iterator<Item = (f64, f64)>, role: Role) {
-    for (m, value) in samples {
-        let top = band.at(m, value);
-        scene.segment(DVec2::new(m, band.base), top, role);
-        scene.point(top, "", role);
-    }
-}
-
 /// Each band's baseline and name, and the sample indices of f under the first.
-fn axes(scene: &mut Scene, bands: &[Band; 4], [left, right]: [f64; 2], f_len: usize) {
-    let names = ["f(m)", "g(x - m)", "f(m) g(x - m)", "h(x)"];
-    for (band, name) in bands.iter().zip(names) {
-        scene.segment(
-            DVec2::new(left, band.base),
-            DVec2::new(right, band.base),
-            Role::Guide,
-        );
-        scene.text(
-            DVec2::new(left - 0.4, band.base),
-            name,
-            Anchor::Right,
-            Role::Label,
-        );
-    }
-    for m in (0..f_len).step_by((f_len / 8).max(1)) {
-        scene.text(
-            DVec2::new(m as f64, bands[0].base - 0.5),
-            m.to_string(),
-            Anchor::Center,
-            Role::Label,
-        );
-    }
+fn axes(scene: &mut Scene, bands: &[Band; 4], left_right: [f64; 2], f_len: usize) {
+    baselines(
+        scene,
+        bands,
+        &["f(m)", "g(x - m)", "f(m) g(x - m)", "h(x)"],
+        left_right,
+    );
+    ticks(scene, &bands[0], f_len);
 }
 
 /// The four bands: f(m); g(x - m); their products; h so far.
@@ -215,23 +162,22 @@ fn draw(st: &ConvolutionState) -> Scene {
         Some((x, _)) => format!("f, g mirrored and moved to x = {x}, their products, h so far"),
         None => "f and g, and their convolution h".to_owned(),
     };
-    let height = 4.0 * BAND + 3.0 * GAP;
+    let height = bands_height(4);
     let mut scene = Scene::new(WorldRect::from_corners(
         DVec2::new(left - 4.5, -1.2),
         DVec2::new(right + 0.8, height + 1.5),
     ))
     .titled(title);
-    let top = |k: f64| height - k * (BAND + GAP);
     // Every product that can occur, so that the band's scale stays the same for every x.
     let products: Vec<f64> =
         st.f.iter()
             .flat_map(|a| st.g.iter().map(move |b| a * b))
             .collect();
     let bands = [
-        Band::new(top(0.0), &st.f),
-        Band::new(top(1.0), &st.g),
-        Band::new(top(2.0), &products),
-        Band::new(top(3.0), &st.full),
+        Band::new(band_top(height, 0), &st.f),
+        Band::new(band_top(height, 1), &st.g),
+        Band::new(band_top(height, 2), &products),
+        Band::new(band_top(height, 3), &st.full),
     ];
     axes(&mut scene, &bands, [left, right], f_len);
     stems(

@@ -1,0 +1,96 @@
+//! Stem plots in bands, the picture every discrete signal of this chapter is drawn as: one band
+//! per signal, stacked over a shared sample axis, each with its baseline and its name.
+
+use glam::DVec2;
+use stepwise_core::{Anchor, Role, Scene};
+
+/// Band height in world units (one unit per sample along the axis).
+pub const BAND: f64 = 3.0;
+/// The gap between two bands.
+pub const GAP: f64 = 1.6;
+
+/// One band: a baseline at `base`, stems scaled so that the largest value in size reaches the
+/// band's edge (half the band each way when there are negative values).
+#[derive(Debug, Clone, Copy)]
+pub struct Band {
+    /// The baseline's height.
+    pub base: f64,
+    /// World units per unit of value.
+    pub scale: f64,
+}
+
+impl Band {
+    /// A band whose top edge is at `top`, scaled to hold every value of `values`.
+    pub fn new(top: f64, values: &[f64]) -> Self {
+        let extent = values.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
+        // A rounding residue (-1e-16 for a zero bin) does not make a band signed.
+        let negative = values.iter().any(|v| *v < -1e-9 * extent);
+        let reach = if negative { BAND / 2.0 } else { BAND };
+        Self {
+            base: if negative {
+                top - BAND / 2.0
+            } else {
+                top - BAND
+            },
+            scale: if extent > 0.0 { reach / extent } else { 0.0 },
+        }
+    }
+
+    /// The point of value `value` above sample position `m`.
+    pub fn at(&self, m: f64, value: f64) -> DVec2 {
+        DVec2::new(m, self.base + value * self.scale)
+    }
+}
+
+/// The top edge of band `k` (0 at the top) of a picture `height` high.
+pub fn band_top(height: f64, k: usize) -> f64 {
+    height - k as f64 * (BAND + GAP)
+}
+
+/// The height of `count` bands with the gaps between them.
+pub fn bands_height(count: usize) -> f64 {
+    count as f64 * BAND + count.saturating_sub(1) as f64 * GAP
+}
+
+/// A stem (a segment up from the baseline and a dot) for each `(position, value)`.
+pub fn stems(
+    scene: &mut Scene,
+    band: &Band,
+    samples: impl Iterator<Item = (f64, f64)>,
+    role: Role,
+) {
+    for (m, value) in samples {
+        let top = band.at(m, value);
+        scene.segment(DVec2::new(m, band.base), top, role);
+        scene.point(top, "", role);
+    }
+}
+
+/// Each band's baseline from `left` to `right` and its name left of it.
+pub fn baselines(scene: &mut Scene, bands: &[Band], names: &[&str], [left, right]: [f64; 2]) {
+    for (band, name) in bands.iter().zip(names) {
+        scene.segment(
+            DVec2::new(left, band.base),
+            DVec2::new(right, band.base),
+            Role::Guide,
+        );
+        scene.text(
+            DVec2::new(left - 0.4, band.base),
+            *name,
+            Anchor::Right,
+            Role::Label,
+        );
+    }
+}
+
+/// Sample numbers under `band`, about eight of them over `0..count`.
+pub fn ticks(scene: &mut Scene, band: &Band, count: usize) {
+    for m in (0..count).step_by((count / 8).max(1)) {
+        scene.text(
+            DVec2::new(m as f64, band.base - 0.5),
+            m.to_string(),
+            Anchor::Center,
+            Role::Label,
+        );
+    }
+}
