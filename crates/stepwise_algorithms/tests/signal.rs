@@ -398,3 +398,71 @@ fn bad_samples_are_refused_naming_the_field() {
         assert!(error.contains(field), "{input}: {error}");
     }
 }
+
+#[test]
+fn finely_sampled_functions_approach_the_integral() {
+    // Two unit boxes sampled every 1/8: the Riemann sums meet the tent of width 2 and height 1
+    // at its samples (binary fractions, so exactly).
+    let (output, _) = run(&serde_json::to_value(presets::fine_boxes()).expect("json"));
+    let tent: Vec<f64> = (0..15_i32)
+        .map(|j| f64::from(8 - (j - 7).abs()) / 8.0)
+        .collect();
+    assert_eq!(result(&output), tent);
+    // e^(-t²/2) on -3 ..= 3 with itself, h(j) at x = -6 + j/8: near the middle √π e^(-x²/4);
+    // everywhere the integral of the two truncated Gaussians, by Simpson's rule on 2,000
+    // intervals.
+    let (output, _) = run(&serde_json::to_value(presets::fine_gaussians()).expect("json"));
+    let h = result(&output);
+    assert_eq!(h.len(), 97);
+    let truncated = |x: f64| {
+        let (a, b) = ((x - 3.0).max(-3.0), (x + 3.0).min(3.0));
+        let integrand = |t: f64| (-t * t / 2.0 - (x - t) * (x - t) / 2.0).exp();
+        let n = 2000;
+        let width = (b - a) / f64::from(n);
+        (0..=n)
+            .map(|i| {
+                let weight = if i == 0 || i == n {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                weight * integrand(a + f64::from(i) * width)
+            })
+            .sum::<f64>()
+            * width
+            / 3.0
+    };
+    for (j, value) in h.iter().enumerate() {
+        let x = -6.0 + j as f64 / 8.0;
+        let expected = truncated(x);
+        assert!(
+            (value - expected).abs() < 2e-3,
+            "x = {x}: {value} {expected}"
+        );
+        if x.abs() <= 1.0 {
+            let closed = std::f64::consts::PI.sqrt() * (-x * x / 4.0).exp();
+            assert!((value - closed).abs() < 2e-3, "x = {x}: {value} {closed}");
+        }
+    }
+    // dx scales every sum, nothing else: the discrete result times dx.
+    let mut rng = Rng(0x0dd_ba11);
+    for _ in 0..50 {
+        let f: Vec<f64> = (0..=rng.below(20)).map(|_| rng.quarter()).collect();
+        let g: Vec<f64> = (0..=rng.below(12)).map(|_| rng.quarter()).collect();
+        let (output, _) = run(&json!({ "f": f, "g": g, "dx": 0.25 }));
+        let scaled: Vec<f64> = outer_sum(&f, &g).iter().map(|v| v * 0.25).collect();
+        assert_eq!(result(&output), scaled);
+    }
+    let algorithm = find("signal.convolution").expect("registered");
+    for dx in [json!(0), json!(-0.5), json!(1.5), json!("fine")] {
+        let error = algorithm
+            .input(&json!({ "f": [1], "g": [1], "dx": dx }))
+            .and_then(|input| input.start())
+            .err()
+            .map(|error| error.to_string())
+            .unwrap_or_default();
+        assert!(error.contains("`dx`"), "{dx}: {error}");
+    }
+}

@@ -688,6 +688,17 @@ fn signal_convolution_speaks_the_documented_contract() {
         output["output"]["result"],
         serde_json::json!([1.0, 3.0, 3.0, 2.0])
     );
+    // Functions sampled every dx: each sum times dx.
+    let output = json(&stepwise(&[
+        "run",
+        "signal.convolution",
+        "--input",
+        r#"{"f": [1, 1], "g": [1, 1], "dx": 0.5}"#,
+    ]));
+    assert_eq!(
+        output["output"]["result"],
+        serde_json::json!([0.5, 1.0, 0.5])
+    );
 }
 
 #[test]

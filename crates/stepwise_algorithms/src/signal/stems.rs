@@ -1,8 +1,9 @@
 //! Stem plots in bands, the picture every discrete signal of this chapter is drawn as: one band
-//! per signal, stacked over a shared sample axis, each with its baseline and its name.
+//! per signal, stacked over a shared sample axis, each with its baseline and its name; a finely
+//! sampled function is drawn as a curve instead.
 
 use glam::DVec2;
-use stepwise_core::{Anchor, Role, Scene};
+use stepwise_core::{Anchor, Role, Scene, Shape};
 
 /// Band height in world units (one unit per sample along the axis).
 pub const BAND: f64 = 3.0;
@@ -17,6 +18,9 @@ pub struct Band {
     pub base: f64,
     /// World units per unit of value.
     pub scale: f64,
+    /// World units from one sample to the next along the axis (1, or less for a function
+    /// sampled finely, which would otherwise be very wide).
+    pub step: f64,
 }
 
 impl Band {
@@ -33,12 +37,19 @@ impl Band {
                 top - BAND
             },
             scale: if extent > 0.0 { reach / extent } else { 0.0 },
+            step: 1.0,
         }
+    }
+
+    /// The band with `step` world units between samples.
+    #[must_use]
+    pub fn stepped(self, step: f64) -> Self {
+        Self { step, ..self }
     }
 
     /// The point of value `value` above sample position `m`.
     pub fn at(&self, m: f64, value: f64) -> DVec2 {
-        DVec2::new(m, self.base + value * self.scale)
+        DVec2::new(m * self.step, self.base + value * self.scale)
     }
 }
 
@@ -61,12 +72,12 @@ pub fn stems(
 ) {
     for (m, value) in samples {
         let top = band.at(m, value);
-        scene.segment(DVec2::new(m, band.base), top, role);
+        scene.segment(band.at(m, 0.0), top, role);
         scene.point(top, "", role);
     }
 }
 
-/// Each band's baseline from `left` to `right` and its name left of it.
+/// Each band's baseline from `left` to `right` (world units) and its name left of it.
 pub fn baselines(scene: &mut Scene, bands: &[Band], names: &[&str], [left, right]: [f64; 2]) {
     for (band, name) in bands.iter().zip(names) {
         scene.segment(
@@ -83,14 +94,51 @@ pub fn baselines(scene: &mut Scene, bands: &[Band], names: &[&str], [left, right
     }
 }
 
-/// Sample numbers under `band`, about eight of them over `0..count`.
-pub fn ticks(scene: &mut Scene, band: &Band, count: usize) {
+/// Sample positions under `band`, about eight of them over `0..count`: the sample numbers, or
+/// with a spacing other than 1 the positions `m · spacing` of a sampled function.
+pub fn ticks(scene: &mut Scene, band: &Band, count: usize, spacing: f64) {
     for m in (0..count).step_by((count / 8).max(1)) {
         scene.text(
-            DVec2::new(m as f64, band.base - 0.5),
-            m.to_string(),
+            band.at(m as f64, 0.0) - DVec2::Y * 0.5,
+            stepwise_core::edit::real_text(m as f64 * spacing),
             Anchor::Center,
             Role::Label,
         );
     }
+}
+
+/// A sampled function: a curve through `(position, value)`.
+pub fn curve(
+    scene: &mut Scene,
+    band: &Band,
+    samples: impl Iterator<Item = (f64, f64)>,
+    role: Role,
+) {
+    let points: Vec<DVec2> = samples.map(|(m, value)| band.at(m, value)).collect();
+    if points.len() == 1 {
+        scene.point(points[0], "", role);
+    } else {
+        scene.push(Shape::Polyline {
+            points,
+            role,
+            dashed: false,
+        });
+    }
+}
+
+/// The area between the baseline and a sampled function (an integrand), filled.
+pub fn area(scene: &mut Scene, band: &Band, samples: impl Iterator<Item = (f64, f64)>, role: Role) {
+    let tops: Vec<DVec2> = samples.map(|(m, value)| band.at(m, value)).collect();
+    let (Some(first), Some(last)) = (tops.first(), tops.last()) else {
+        return;
+    };
+    let mut points = vec![DVec2::new(first.x, band.base)];
+    points.extend(tops.iter().copied());
+    points.push(DVec2::new(last.x, band.base));
+    scene.push(Shape::Polygon { points, role });
+    scene.push(Shape::Polyline {
+        points: tops,
+        role,
+        dashed: false,
+    });
 }

@@ -3,6 +3,10 @@
 //! is mirrored and its sample 0 moved to `m = x`; the products `f(m) g(x - m)` over the overlap
 //! are summed into `h(x)`.
 //!
+//! With a sample spacing `dx` the signals stand for functions sampled every `dx`, and
+//! `h(x) = Σ_m f(m) g(x - m) dx` is the Riemann sum of the integral (11.1): the continuous form,
+//! sampled finely.
+//!
 //! The script prints (11.2) and (11.4) with `g_e(xm)` where `g_e(x - m)` is meant (see the errata).
 //!
 //! ```
@@ -21,7 +25,7 @@ mod run;
 
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
-use stepwise_core::edit::{Editor, Field, Lines, real_text};
+use stepwise_core::edit::{Editor, Field, Lines, Number, real_text};
 use stepwise_core::{AlgorithmSpec, Edit, InputError, Listing, Meta};
 
 use crate::trace::TraceStepper;
@@ -78,6 +82,20 @@ pub struct ConvolutionInput {
     pub f: Signal,
     /// The signal mirrored and slid along `f` (the filter kernel).
     pub g: Signal,
+    /// The sample spacing of functions sampled finely: each sum is multiplied by it, so that
+    /// `h` approximates the integral (11.1). Absent: discrete signals (dx = 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dx: Option<f64>,
+}
+
+/// The smallest sample spacing: 64 samples then still span 1/16.
+pub const MIN_DX: f64 = 1e-3;
+
+impl ConvolutionInput {
+    /// The sample spacing, 1 for discrete signals.
+    pub fn spacing(&self) -> f64 {
+        self.dx.unwrap_or(1.0)
+    }
 }
 
 impl Edit for ConvolutionInput {
@@ -87,13 +105,36 @@ impl Edit for ConvolutionInput {
             &Field::new("g", "g, the kernel (sample 0 first)"),
             &mut self.g,
         );
+        e.option(
+            &Field::new("dx", "sampled functions: the spacing dx"),
+            &mut self.dx,
+            || 0.125,
+            |e, field, dx| {
+                e.real(
+                    field,
+                    dx,
+                    &Number {
+                        decimals: 4,
+                        ..Number::range(MIN_DX, 1.0)
+                    },
+                );
+            },
+        );
     }
 }
 
 impl ConvolutionInput {
     /// Checks that each signal has 1 to [`MAX_SAMPLES`] finite samples, at most [`MAX_VALUE`]
-    /// in size.
+    /// in size, and that `dx`, if given, lies in [`MIN_DX`] ..= 1.
     pub fn validated(&self) -> Result<(), InputError> {
+        if let Some(dx) = self.dx
+            && !(MIN_DX..=1.0).contains(&dx)
+        {
+            return Err(InputError::field(
+                "dx",
+                format!("{dx} is not a sample spacing from {MIN_DX} to 1"),
+            ));
+        }
         for (name, signal) in [("f", &self.f), ("g", &self.g)] {
             let samples = &signal.0;
             if samples.is_empty() {
@@ -175,6 +216,11 @@ impl AlgorithmSpec for Convolution {
                 presets::gaussians(),
             ),
             ("a sinc smoothed by a tent", presets::sinc_tent()),
+            ("sampled finely: box * box, dx = 1/8", presets::fine_boxes()),
+            (
+                "sampled finely: Gaussian * Gaussian, dx = 1/8",
+                presets::fine_gaussians(),
+            ),
         ]
     }
 
@@ -201,6 +247,34 @@ pub mod presets {
         ConvolutionInput {
             f: Signal(f),
             g: Signal(g),
+            dx: None,
+        }
+    }
+
+    /// The spacing of the finely sampled presets.
+    const FINE: f64 = 0.125;
+
+    /// Two unit boxes (width 1, height 1) sampled every 1/8: the integral is the tent of width 2
+    /// and height 1, which the Riemann sum meets at its samples.
+    pub fn fine_boxes() -> ConvolutionInput {
+        ConvolutionInput {
+            dx: Some(FINE),
+            ..input(vec![1.0; 8], vec![1.0; 8])
+        }
+    }
+
+    /// e^(-t²/2) sampled every 1/8 over -3 ..= 3, convolved with itself: the integral is
+    /// √π e^(-x²/4), a Gaussian √2 times as wide.
+    pub fn fine_gaussians() -> ConvolutionInput {
+        let samples: Vec<f64> = (-24_i32..=24)
+            .map(|k| {
+                let t = f64::from(k) * FINE;
+                round((-t * t / 2.0).exp())
+            })
+            .collect();
+        ConvolutionInput {
+            dx: Some(FINE),
+            ..input(samples.clone(), samples)
         }
     }
 

@@ -8,7 +8,7 @@ use stepwise_core::{Anchor, Milestone, Role, Scene, StepInfo, Table, VarValue, W
 
 use super::{ConvolutionInput, convolve, overlap};
 use crate::color::num;
-use crate::signal::stems::{Band, band_top, bands_height, baselines, stems, ticks};
+use crate::signal::stems::{Band, area, band_top, bands_height, baselines, curve, stems, ticks};
 use crate::trace::{Recorder, Snapshot, TraceStepper};
 
 stepwise_core::listing! {
@@ -21,7 +21,7 @@ stepwise_core::listing! {
         /// The products over the overlap.
         Product => "    p(m) = f(m) · g(x - m)   for every m where both have a sample",
         /// Their sum, (11.2) corrected.
-        Sum => "    h(x) = Σ_m p(m)        -- (11.2), corrected: g(x - m), printed g(xm)",
+        Sum => "    h(x) = Σ_m p(m) · dx   -- (11.2), corrected: g(x - m), printed g(xm); dx = 1 for samples",
         /// The result.
         Return => "return h",
     }
@@ -52,6 +52,8 @@ pub struct ConvolutionState {
     pub f: Rc<[f64]>,
     /// g.
     pub g: Rc<[f64]>,
+    /// The sample spacing: 1 for discrete signals, smaller for functions sampled finely.
+    pub dx: f64,
     /// The whole result, for the picture's scale (the picture shows only what is summed).
     pub full: Rc<[f64]>,
     /// The x being computed, and how far.
@@ -63,6 +65,21 @@ pub struct ConvolutionState {
 }
 
 impl ConvolutionState {
+    /// Whether the signals stand for functions sampled finely (a spacing below 1).
+    pub fn is_sampled_function(&self) -> bool {
+        self.dx < 1.0
+    }
+
+    /// World units between samples in the picture: a function sampled finely is drawn four
+    /// samples to a unit, so that its bands keep the proportions of a discrete signal's.
+    fn step(&self) -> f64 {
+        if self.is_sampled_function() {
+            0.25
+        } else {
+            1.0
+        }
+    }
+
     fn products(&self, x: usize) -> Vec<(usize, f64, f64)> {
         overlap(x, self.f.len(), self.g.len())
             .map(|m| (m, self.f[m], self.g[x - m]))
@@ -142,22 +159,53 @@ impl Snapshot for ConvolutionState {
 }
 
 /// Each band's baseline and name, and the sample indices of f under the first.
-fn axes(scene: &mut Scene, bands: &[Band; 4], left_right: [f64; 2], f_len: usize) {
-    baselines(
-        scene,
-        bands,
-        &["f(m)", "g(x - m)", "f(m) g(x - m)", "h(x)"],
-        left_right,
-    );
-    ticks(scene, &bands[0], f_len);
+fn axes(scene: &mut Scene, bands: &[Band; 4], left_right: [f64; 2], f_len: usize, dx: f64) {
+    let names = if dx < 1.0 {
+        ["f(τ)", "g(x - τ)", "f(τ) g(x - τ)", "h(x)"]
+    } else {
+        ["f(m)", "g(x - m)", "f(m) g(x - m)", "h(x)"]
+    };
+    baselines(scene, bands, &names, left_right);
+    ticks(scene, &bands[0], f_len, dx);
+}
+
+/// Stems for samples; a curve for a function sampled finely.
+fn marks(
+    st: &ConvolutionState,
+    scene: &mut Scene,
+    band: &Band,
+    samples: impl Iterator<Item = (f64, f64)>,
+    role: Role,
+) {
+    if st.is_sampled_function() {
+        curve(scene, band, samples, role);
+    } else {
+        stems(scene, band, samples, role);
+    }
+}
+
+/// The products: stems, or for a function the integrand's area, which h(x) measures.
+fn product_marks(
+    st: &ConvolutionState,
+    scene: &mut Scene,
+    band: &Band,
+    samples: impl Iterator<Item = (f64, f64)>,
+    role: Role,
+) {
+    if st.is_sampled_function() {
+        area(scene, band, samples, role);
+    } else {
+        stems(scene, band, samples, role);
+    }
 }
 
 /// The four bands: f(m); g(x - m); their products; h so far.
 fn draw(st: &ConvolutionState) -> Scene {
     let (f_len, g_len) = (st.f.len(), st.g.len());
     let n = st.full.len();
-    let left = -(g_len as f64) + 0.5;
-    let right = n as f64 - 0.5;
+    let step = st.step();
+    let left = (-(g_len as f64) + 0.5) * step;
+    let right = (n as f64 - 0.5) * step;
     let title = match st.at {
         Some((x, _)) => format!("f, g mirrored and moved to x = {x}, their products, h so far"),
         None => "f and g, and their convolution h".to_owned(),
@@ -174,13 +222,14 @@ fn draw(st: &ConvolutionState) -> Scene {
             .flat_map(|a| st.g.iter().map(move |b| a * b))
             .collect();
     let bands = [
-        Band::new(band_top(height, 0), &st.f),
-        Band::new(band_top(height, 1), &st.g),
-        Band::new(band_top(height, 2), &products),
-        Band::new(band_top(height, 3), &st.full),
+        Band::new(band_top(height, 0), &st.f).stepped(step),
+        Band::new(band_top(height, 1), &st.g).stepped(step),
+        Band::new(band_top(height, 2), &products).stepped(step),
+        Band::new(band_top(height, 3), &st.full).stepped(step),
     ];
-    axes(&mut scene, &bands, [left, right], f_len);
-    stems(
+    axes(&mut scene, &bands, [left, right], f_len, st.dx);
+    marks(
+        st,
         &mut scene,
         &bands[0],
         st.f.iter().enumerate().map(|(m, v)| (m as f64, *v)),
@@ -189,7 +238,8 @@ fn draw(st: &ConvolutionState) -> Scene {
     match st.at {
         Some((x, phase)) => {
             // g(x - m) at m: sample k of g sits at m = x - k.
-            stems(
+            marks(
+                st,
                 &mut scene,
                 &bands[1],
                 st.g.iter()
@@ -198,13 +248,18 @@ fn draw(st: &ConvolutionState) -> Scene {
                 Role::Series(1),
             );
             scene.text(
-                DVec2::new(x as f64, bands[1].base - 0.5),
-                format!("m = x = {x}"),
+                bands[1].at(x as f64, 0.0) - DVec2::Y * 0.5,
+                if st.is_sampled_function() {
+                    format!("τ = x = {}", num(x as f64 * st.dx))
+                } else {
+                    format!("m = x = {x}")
+                },
                 Anchor::Center,
                 Role::Current,
             );
             if phase != Phase::Shifted {
-                stems(
+                product_marks(
+                    st,
                     &mut scene,
                     &bands[2],
                     st.products(x)
@@ -214,14 +269,16 @@ fn draw(st: &ConvolutionState) -> Scene {
                 );
             }
         }
-        None => stems(
+        None => marks(
+            st,
             &mut scene,
             &bands[1],
             st.g.iter().enumerate().map(|(k, v)| (k as f64, *v)),
             Role::Series(1),
         ),
     }
-    stems(
+    marks(
+        st,
         &mut scene,
         &bands[3],
         st.h.iter().enumerate().map(|(x, v)| (x as f64, *v)),
@@ -262,9 +319,11 @@ fn terms(st: &ConvolutionState, x: usize, shown: usize) -> String {
 /// Records the convolution, three lines per x.
 pub fn run(input: &ConvolutionInput) -> TraceStepper<ConvolutionState> {
     let (f, g) = (&input.f.0, &input.g.0);
-    let full = convolve(f, g);
+    let dx = input.spacing();
+    let full: Vec<f64> = convolve(f, g).iter().map(|h| h * dx).collect();
     let n = full.len();
     let mut st = ConvolutionState {
+        dx,
         f: f.as_slice().into(),
         g: g.as_slice().into(),
         full: full.as_slice().into(),
@@ -272,10 +331,20 @@ pub fn run(input: &ConvolutionInput) -> TraceStepper<ConvolutionState> {
         h: Vec::new(),
         done: false,
     };
+    let sampled = if st.is_sampled_function() {
+        format!(
+            " They are functions sampled every dx = {}: each sum times dx is a Riemann sum of \
+             the integral (11.1), h(x) ≈ ∫ f(τ) g(x - τ) dτ.",
+            num(dx)
+        )
+    } else {
+        String::new()
+    };
     let mut rec = Recorder::new(
         format!(
             "f has {} samples and g {}. Convolution slides g, mirrored, along f: at each x the \
-             samples on top of each other are multiplied and the products summed into h(x).",
+             samples on top of each other are multiplied and the products summed into h(x).\
+             {sampled}",
             f.len(),
             g.len()
         ),
@@ -309,42 +378,68 @@ pub fn run(input: &ConvolutionInput) -> TraceStepper<ConvolutionState> {
         );
         st.at = Some((x, Phase::Multiplied));
         rec.line(Line::Product, format!("{}.", terms(&st, x, 8)), &st);
-        let sum: f64 = st.products(x).iter().map(|(_, f, g)| f * g).sum();
+        let sum: f64 = st.products(x).iter().map(|(_, f, g)| f * g).sum::<f64>() * dx;
         st.h.push(sum);
         st.at = Some((x, Phase::Summed));
-        let values: Vec<String> = st
-            .products(x)
-            .iter()
-            .take(8)
-            .map(|(_, f, g)| num(f * g))
-            .collect();
-        let more = if range.clone().count() > 8 {
-            " + …"
-        } else {
-            ""
-        };
         rec.write(
             Line::Sum,
             Milestone::Write,
-            format!("h({x}) = {}{more} = {}.", values.join(" + "), num(sum)),
+            sum_text(&st, x),
             &st,
             vec![Written::Sample(x, sum)],
         );
     }
     st.done = true;
-    let shown: Vec<String> = full.iter().take(16).map(|v| num(*v)).collect();
-    let more = if n > 16 { ", …" } else { "" };
-    rec.line(
-        Line::Return,
+    rec.line(Line::Return, return_text(&st), &st);
+    rec.finish()
+}
+
+/// The sum at `x` (already in `st.h`), for the narration.
+fn sum_text(st: &ConvolutionState, x: usize) -> String {
+    let products = st.products(x);
+    let values: Vec<String> = products
+        .iter()
+        .take(8)
+        .map(|(_, f, g)| num(f * g))
+        .collect();
+    let more = if products.len() > 8 { " + …" } else { "" };
+    let sum = st.h[x];
+    if st.is_sampled_function() {
+        format!(
+            "h({x}) = ({}{more}) · {} = {}: the area under the products, h at position {}.",
+            values.join(" + "),
+            num(st.dx),
+            num(sum),
+            num(x as f64 * st.dx)
+        )
+    } else {
+        format!("h({x}) = {}{more} = {}.", values.join(" + "), num(sum))
+    }
+}
+
+/// The result and its total, for the narration.
+fn return_text(st: &ConvolutionState) -> String {
+    let shown: Vec<String> = st.full.iter().take(16).map(|v| num(*v)).collect();
+    let more = if st.full.len() > 16 { ", …" } else { "" };
+    let total = |samples: &[f64]| samples.iter().sum::<f64>() * st.dx;
+    let (f, g, h) = (total(&st.f), total(&st.g), total(&st.full));
+    if st.is_sampled_function() {
+        format!(
+            "h = ({}{more}). Its area is the product of the areas of f and g ({} · {} = {}), as \
+             for the integral: a kernel of area 1 keeps the total and only spreads it.",
+            shown.join(", "),
+            num(f),
+            num(g),
+            num(h)
+        )
+    } else {
         format!(
             "h = ({}{more}). Its sum is the product of the sums of f and g ({} · {} = {}): \
              convolving with a kernel that sums to 1 keeps the total and only spreads it.",
             shown.join(", "),
-            num(f.iter().sum()),
-            num(g.iter().sum()),
-            num(full.iter().sum())
-        ),
-        &st,
-    );
-    rec.finish()
+            num(f),
+            num(g),
+            num(h)
+        )
+    }
 }

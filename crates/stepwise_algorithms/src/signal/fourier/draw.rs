@@ -119,13 +119,15 @@ pub(super) fn draw(st: &FourierState) -> Scene {
     let below = |band: &Band, top: f64| Band {
         base: band.base.min(top - BAND),
         scale: 0.0,
+        step: 1.0,
     };
-    ticks(&mut scene, &below(&bands[0], top(0)), len);
+    ticks(&mut scene, &below(&bands[0], top(0)), len, 1.0);
     let spectrum_index = count - 1 - usize::from(st.theorem.is_some());
     ticks(
         &mut scene,
         &below(&bands[spectrum_index], top(spectrum_index)),
         len,
+        1.0,
     );
     // The complex plane belongs to the bins; once they are summed the bands get the room.
     if st.stage == Stage::Bins {

@@ -23,7 +23,11 @@
 mod draw;
 mod run;
 
+use std::sync::Arc;
+
+use rustfft::algorithm::{BluesteinsAlgorithm, Radix4};
 pub use rustfft::num_complex::Complex64;
+use rustfft::{Fft, FftDirection};
 use serde::{Deserialize, Serialize};
 use serde_json::{Value, json};
 use stepwise_core::edit::{Editor, Field, Lines, real_text};
@@ -313,13 +317,27 @@ pub fn dft(x: &[Complex64]) -> Vec<Complex64> {
     (0..x.len()).map(|k| bin(x, k)).collect()
 }
 
+/// A fast transform of `len` samples: rustfft's radix-4 for a power of two, otherwise
+/// Bluestein's algorithm over a radix-4 transform of at least 2N - 1. Built by hand rather than by
+/// rustfft's planner, which links a butterfly for every small prime and the mixed-radix
+/// algorithms: 150 KB more web module for the few hundred samples a lecture transforms.
+fn plan(len: usize, direction: FftDirection) -> Arc<dyn Fft<f64>> {
+    if len.is_power_of_two() {
+        Arc::new(Radix4::new(len, direction))
+    } else {
+        let inner = (2 * len - 1).next_power_of_two();
+        Arc::new(BluesteinsAlgorithm::new(
+            len,
+            Arc::new(Radix4::new(inner, direction)),
+        ))
+    }
+}
+
 /// The spectrum by the fast Fourier transform (rustfft), unnormalized like [`dft`].
 pub fn fft(x: &[Complex64]) -> Vec<Complex64> {
     let mut buffer = x.to_vec();
     if !buffer.is_empty() {
-        rustfft::FftPlanner::new()
-            .plan_fft_forward(buffer.len())
-            .process(&mut buffer);
+        plan(buffer.len(), FftDirection::Forward).process(&mut buffer);
     }
     buffer
 }
@@ -328,9 +346,7 @@ pub fn fft(x: &[Complex64]) -> Vec<Complex64> {
 pub fn inverse_fft(spectrum: &[Complex64]) -> Vec<Complex64> {
     let mut buffer = spectrum.to_vec();
     if !buffer.is_empty() {
-        rustfft::FftPlanner::new()
-            .plan_fft_inverse(buffer.len())
-            .process(&mut buffer);
+        plan(buffer.len(), FftDirection::Inverse).process(&mut buffer);
     }
     let scale = 1.0 / buffer.len().max(1) as f64;
     buffer.iter().map(|v| v * scale).collect()
