@@ -97,7 +97,26 @@ pub fn baselines(scene: &mut Scene, bands: &[Band], names: &[&str], [left, right
 /// Sample positions under `band`, about eight of them over `0..count`: the sample numbers, or
 /// with a spacing other than 1 the positions `m · spacing` of a sampled function.
 pub fn ticks(scene: &mut Scene, band: &Band, count: usize, spacing: f64) {
-    for m in (0..count).step_by((count / 8).max(1)) {
+    // At least two world units apart, so that labels like 0.875 do not run into each other,
+    // and for a sampled function at round positions (multiples of 1, 2 or 5 times a power of
+    // ten) when the spacing allows.
+    let mut every = (count / 8).max(1);
+    if spacing < 1.0 {
+        every = every.max((2.0 / band.step).ceil() as usize);
+        let least = every as f64 * spacing;
+        let decade = 10_f64.powf(least.log10().floor());
+        if let Some(round) = [1.0, 2.0, 5.0, 10.0]
+            .iter()
+            .map(|factor| factor * decade)
+            .find(|round| *round >= least - 1e-9)
+        {
+            let samples = round / spacing;
+            if (samples - samples.round()).abs() < 1e-9 {
+                every = samples.round() as usize;
+            }
+        }
+    }
+    for m in (0..count).step_by(every.max(1)) {
         scene.text(
             band.at(m as f64, 0.0) - DVec2::Y * 0.5,
             stepwise_core::edit::real_text(m as f64 * spacing),
@@ -107,14 +126,29 @@ pub fn ticks(scene: &mut Scene, band: &Band, count: usize, spacing: f64) {
     }
 }
 
-/// A sampled function: a curve through `(position, value)`.
+/// A sampled function: a curve through `(position, value)` in order of position; with
+/// `zero_beyond` down to zero one sample beyond each end (the function is zero where it has no
+/// samples, so a box keeps its edges), otherwise ending at its last sample (a result so far).
 pub fn curve(
     scene: &mut Scene,
     band: &Band,
     samples: impl Iterator<Item = (f64, f64)>,
     role: Role,
+    zero_beyond: bool,
 ) {
-    let points: Vec<DVec2> = samples.map(|(m, value)| band.at(m, value)).collect();
+    let mut samples: Vec<(f64, f64)> = samples.collect();
+    stepwise_core::sort_by_number(&mut samples, |&(m, _)| m);
+    let (Some(&(first, _)), Some(&(last, _))) = (samples.first(), samples.last()) else {
+        return;
+    };
+    let mut points: Vec<DVec2> = samples
+        .iter()
+        .map(|&(m, value)| band.at(m, value))
+        .collect();
+    if zero_beyond {
+        points.insert(0, band.at(first - 1.0, 0.0));
+        points.push(band.at(last + 1.0, 0.0));
+    }
     if points.len() == 1 {
         scene.point(points[0], "", role);
     } else {

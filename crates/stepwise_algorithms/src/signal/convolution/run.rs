@@ -70,11 +70,12 @@ impl ConvolutionState {
         self.dx < 1.0
     }
 
-    /// World units between samples in the picture: a function sampled finely is drawn four
-    /// samples to a unit, so that its bands keep the proportions of a discrete signal's.
+    /// World units between samples in the picture: a function sampled finely gets about 32
+    /// units in all (at most four samples to a unit), so that its bands keep the proportions of
+    /// a discrete signal's.
     fn step(&self) -> f64 {
         if self.is_sampled_function() {
-            0.25
+            (32.0 / self.full.len() as f64).clamp(0.25, 1.0)
         } else {
             1.0
         }
@@ -169,7 +170,7 @@ fn axes(scene: &mut Scene, bands: &[Band; 4], left_right: [f64; 2], f_len: usize
     ticks(scene, &bands[0], f_len, dx);
 }
 
-/// Stems for samples; a curve for a function sampled finely.
+/// Stems for samples; a curve for a function sampled finely, zero beyond its ends.
 fn marks(
     st: &ConvolutionState,
     scene: &mut Scene,
@@ -178,7 +179,7 @@ fn marks(
     role: Role,
 ) {
     if st.is_sampled_function() {
-        curve(scene, band, samples, role);
+        curve(scene, band, samples, role, true);
     } else {
         stems(scene, band, samples, role);
     }
@@ -277,13 +278,13 @@ fn draw(st: &ConvolutionState) -> Scene {
             Role::Series(1),
         ),
     }
-    marks(
-        st,
-        &mut scene,
-        &bands[3],
-        st.h.iter().enumerate().map(|(x, v)| (x as f64, *v)),
-        Role::Chosen,
-    );
+    // h so far: a curve that ends at the last sum, since the rest is not known yet.
+    let h = st.h.iter().enumerate().map(|(x, v)| (x as f64, *v));
+    if st.is_sampled_function() {
+        curve(&mut scene, &bands[3], h, Role::Chosen, false);
+    } else {
+        stems(&mut scene, &bands[3], h, Role::Chosen);
+    }
     if let Some((x, Phase::Summed)) = st.at {
         scene.point(
             bands[3].at(x as f64, st.h[x]),

@@ -441,13 +441,20 @@ fn sum_text(st: &FourierState, k: usize) -> String {
 fn compare_text(st: &FourierState) -> String {
     let len = st.len();
     let log = (len as f64).log2().ceil().max(1.0);
+    let difference = st.fft_difference();
+    let agreement = if difference == 0.0 {
+        "they agree to the last bit".to_owned()
+    } else {
+        format!(
+            "they differ by at most {}, rounding only",
+            compact(difference)
+        )
+    };
     format!(
         "The fast Fourier transform (rustfft) gives the same {len} bins in about N log2(N) = {} \
-         operations instead of the N² = {} products just walked: they differ by at most {}, \
-         rounding only.",
+         operations instead of the N² = {} products just walked: {agreement}.",
         num((len as f64 * log).round()),
         len * len,
-        compact(st.fft_difference())
     )
 }
 
@@ -587,8 +594,15 @@ fn return_text(st: &FourierState) -> String {
         " The signal is real, so X(N - k) is the conjugate of X(k): the spectrum is mirrored \
          about N/2."
     };
+    // Parseval (11.13) in the discrete form of an unnormalized transform.
+    let energy: f64 = st.x.iter().map(Complex64::norm_sqr).sum();
+    let spectral: f64 = st.spectrum.iter().map(Complex64::norm_sqr).sum::<f64>() / st.len() as f64;
     format!(
-        "X is returned. Its largest bin is X({peak}), |X({peak})| = {}.{symmetry}",
-        num(value)
+        "X is returned. Its largest bin is X({peak}), |X({peak})| = {}.{symmetry} The energy is \
+         the same in both domains (Parseval, (11.13) corrected): Σ |x(n)|² = {} and \
+         (1/N) Σ |X(k)|² = {}.",
+        num(value),
+        num(energy),
+        num(spectral)
     )
 }
