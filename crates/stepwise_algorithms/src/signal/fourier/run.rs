@@ -427,6 +427,10 @@ fn sum_text(st: &FourierState, k: usize) -> String {
     let size = value.norm();
     let why = if size < 1e-9 * st.reach {
         " The products cancel: the signal holds none of this frequency."
+    } else if size < 1e-3 * st.reach {
+        // A preset's samples are rounded to four decimals, which leaves such crumbs.
+        " The products all but cancel: next to nothing of this frequency (samples rounded to \
+         a few decimals leave crumbs like this)."
     } else {
         ""
     };
