@@ -47,9 +47,9 @@ fn outer_sum(f: &[f64], g: &[f64]) -> Vec<f64> {
     h
 }
 
-/// Runs `signal.convolution` on `input` to its end: the output and the number of steps.
-fn run(input: &Value) -> (Value, usize) {
-    let algorithm = find("signal.convolution").expect("registered");
+/// Runs algorithm `id` on `input` to its end: the output and the number of steps.
+fn run_to_end(id: &str, input: &Value) -> (Value, usize) {
+    let algorithm = find(id).expect("registered");
     let mut run = algorithm
         .input(input)
         .and_then(|input| input.start())
@@ -57,6 +57,22 @@ fn run(input: &Value) -> (Value, usize) {
     let steps = run.total_steps();
     run.seek(steps);
     (run.output(), steps)
+}
+
+/// The message algorithm `id` refuses `input` with (empty if it takes it).
+fn refusal(id: &str, input: &Value) -> String {
+    find(id)
+        .expect("registered")
+        .input(input)
+        .and_then(|input| input.start())
+        .err()
+        .map(|error| error.to_string())
+        .unwrap_or_default()
+}
+
+/// Runs `signal.convolution` on `input` to its end: the output and the number of steps.
+fn run(input: &Value) -> (Value, usize) {
+    run_to_end("signal.convolution", input)
 }
 
 fn result(output: &Value) -> Vec<f64> {
@@ -133,32 +149,19 @@ fn a_spike_copies_the_kernel_to_its_place() {
 
 #[test]
 fn bad_signals_are_refused_naming_the_field() {
-    let algorithm = find("signal.convolution").expect("registered");
     for (input, field) in [
         (json!({ "f": [], "g": [1] }), "`f`"),
         (json!({ "f": [1], "g": vec![1; 65] }), "`g`"),
         (json!({ "f": [1, 2e7], "g": [1] }), "`f[1]`"),
     ] {
-        let error = algorithm
-            .input(&input)
-            .and_then(|input| input.start())
-            .err()
-            .map(|error| error.to_string())
-            .unwrap_or_default();
+        let error = refusal("signal.convolution", &input);
         assert!(error.contains(field), "{input}: {error}");
     }
 }
 
 /// Runs `signal.fourier` on `input` to its end: the output and the number of steps.
 fn fourier_run(input: &Value) -> (Value, usize) {
-    let algorithm = find("signal.fourier").expect("registered");
-    let mut run = algorithm
-        .input(input)
-        .and_then(|input| input.start())
-        .expect("a valid input");
-    let steps = run.total_steps();
-    run.seek(steps);
-    (run.output(), steps)
+    run_to_end("signal.fourier", input)
 }
 
 /// `[re, im]` pairs from the output field `field`.
@@ -375,7 +378,6 @@ fn a_fourier_run_keeps_its_views_and_bands_at_every_step() {
 
 #[test]
 fn bad_samples_are_refused_naming_the_field() {
-    let algorithm = find("signal.fourier").expect("registered");
     for (input, field) in [
         (json!({ "samples": [] }), "`samples`"),
         (json!({ "samples": vec![1; 257] }), "`samples`"),
@@ -389,12 +391,7 @@ fn bad_samples_are_refused_naming_the_field() {
         (json!({ "samples": [1, 2], "kernel": [] }), "`kernel`"),
         (json!({ "samples": [1], "window": 3 }), "window"),
     ] {
-        let error = algorithm
-            .input(&input)
-            .and_then(|input| input.start())
-            .err()
-            .map(|error| error.to_string())
-            .unwrap_or_default();
+        let error = refusal("signal.fourier", &input);
         assert!(error.contains(field), "{input}: {error}");
     }
 }
@@ -455,14 +452,11 @@ fn finely_sampled_functions_approach_the_integral() {
         let scaled: Vec<f64> = outer_sum(&f, &g).iter().map(|v| v * 0.25).collect();
         assert_eq!(result(&output), scaled);
     }
-    let algorithm = find("signal.convolution").expect("registered");
     for dx in [json!(0), json!(-0.5), json!(1.5), json!("fine")] {
-        let error = algorithm
-            .input(&json!({ "f": [1], "g": [1], "dx": dx }))
-            .and_then(|input| input.start())
-            .err()
-            .map(|error| error.to_string())
-            .unwrap_or_default();
+        let error = refusal(
+            "signal.convolution",
+            &json!({ "f": [1], "g": [1], "dx": dx }),
+        );
         assert!(error.contains("`dx`"), "{dx}: {error}");
     }
 }
