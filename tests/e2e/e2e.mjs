@@ -221,18 +221,49 @@ await check("a copied link opened in a new page restores the same step", async (
   return `step ${step}`;
 });
 
-await check("exports download a PNG, an SVG and an animated GIF", async () => {
+await check("exports download a PNG, an SVG and an animated GIF; the page's PNG matches the CLI's", async () => {
   const sizes = [];
   for (const [format, magic] of [["png", "\x89PNG"], ["svg", "<svg"], ["gif", "GIF89a"]]) {
     const download = page.waitForEvent("download", { timeout: 30000 });
     const message = await page.evaluate((f) => window.stepwise.export(f), format);
+    // The page draws the SVG into a canvas, so the download starts when that is done.
+    assert(message.startsWith("Exporting"), message);
     const file = await download;
     const path = join(shots, file.suggestedFilename());
     await file.saveAs(path);
     const bytes = readFileSync(path);
     assert(bytes.subarray(0, magic.length).toString("latin1") === magic, `${format}: not a ${format} file`);
-    assert(message.startsWith("Downloaded"), message);
     let note = "";
+    if (format === "png") {
+      // The browser rasterizes the SVG with the embedded font; the CLI draws with tiny-skia. Both
+      // share one layout, so the pictures have one size and differ only at antialiased edges.
+      const hash = decodeURIComponent(new URL(page.url()).hash);
+      const cliPath = join(shots, "export-cli.png");
+      stepwise("export", "--link", hash, "--out", cliPath);
+      const [web, cli] = [PNG.sync.read(bytes), PNG.sync.read(readFileSync(cliPath))];
+      assert(web.width === cli.width && web.height === cli.height,
+        `png: ${web.width} x ${web.height} from the page, ${cli.width} x ${cli.height} from the CLI`);
+      // A pixel is off when no pixel of the CLI's picture within one pixel of it is near its
+      // colour (the two rasterizers place antialiased edges up to a pixel apart).
+      const near = (i, j) => [0, 1, 2].every((c) => Math.abs(web.data[i + c] - cli.data[j + c]) <= 64);
+      let differing = 0;
+      for (let y = 0; y < web.height; y += 1) {
+        for (let x = 0; x < web.width; x += 1) {
+          const i = (y * web.width + x) * 4;
+          let found = false;
+          for (let dy = -1; dy <= 1 && !found; dy += 1) {
+            for (let dx = -1; dx <= 1 && !found; dx += 1) {
+              const [u, v] = [x + dx, y + dy];
+              if (u >= 0 && v >= 0 && u < web.width && v < web.height) found = near(i, (v * web.width + u) * 4);
+            }
+          }
+          if (!found) differing += 1;
+        }
+      }
+      const share = differing / (web.width * web.height);
+      assert(share < 0.01, `png: ${(share * 100).toFixed(2)} % of the pixels differ from the CLI's picture`);
+      note = `, ${(share * 100).toFixed(2)} % of pixels off the CLI's`;
+    }
     if (format === "gif") {
       // One frame per milestone of the run (the export's default range covers them all).
       const hash = decodeURIComponent(new URL(page.url()).hash);

@@ -1,10 +1,15 @@
 //! Exporting the current step as PNG or SVG, or a milestone range as an animated GIF, through the
-//! same renderer as the CLI.
+//! same renderer as the CLI. In the browser the page draws the SVG into a canvas for PNG and GIF
+//! (`browser.rs`), a frame at a time without blocking the app, so that the web module carries no
+//! rasterizer.
 
-use stepwise_core::{Palette, Run};
-use stepwise_render::{RenderOptions, render_gif, render_png, render_svg};
+#[cfg(target_arch = "wasm32")]
+mod browser;
 
-/// Most frames an animation exported from the app may have (rendering is synchronous).
+use stepwise_core::{Palette, Run, Scene};
+use stepwise_render::RenderOptions;
+
+/// Most frames an animation exported from the app may have.
 pub const MAX_GIF_FRAMES: usize = 300;
 
 /// The picture formats.
@@ -27,6 +32,10 @@ impl Format {
         }
     }
 
+    #[cfg_attr(
+        not(target_arch = "wasm32"),
+        expect(dead_code, reason = "only the browser names the type of a download")
+    )]
     fn mime(self) -> &'static str {
         match self {
             Self::Png => "image/png",
@@ -50,6 +59,12 @@ pub struct Export {
     tables: bool,
     #[cfg(not(target_arch = "wasm32"))]
     dialog: Option<(egui_file::FileDialog, Vec<u8>)>,
+    /// The export running in the browser.
+    #[cfg(target_arch = "wasm32")]
+    progress: browser::Shared,
+    /// For the browser's export task to ask for frames (kept from the last frame drawn).
+    #[cfg(target_arch = "wasm32")]
+    repaint: Option<egui::Context>,
 }
 
 impl Default for Export {
@@ -64,6 +79,10 @@ impl Default for Export {
             tables: false,
             #[cfg(not(target_arch = "wasm32"))]
             dialog: None,
+            #[cfg(target_arch = "wasm32")]
+            progress: browser::Shared::default(),
+            #[cfg(target_arch = "wasm32")]
+            repaint: None,
         }
     }
 }
@@ -76,7 +95,7 @@ pub struct Contents {
 }
 
 /// The scene to draw for the current step.
-fn scene(run: &dyn Run, contents: Contents) -> stepwise_core::Scene {
+fn scene(run: &dyn Run, contents: Contents) -> Scene {
     if contents.tables {
         run.scene_with_tables()
     } else {
@@ -84,41 +103,57 @@ fn scene(run: &dyn Run, contents: Contents) -> stepwise_core::Scene {
     }
 }
 
-/// Renders the chosen picture. The run's cursor is restored for GIFs.
+/// The scenes the chosen picture is drawn from: the current step, or for a GIF one per milestone in
+/// `milestones` (1-based, inclusive; at most [`MAX_GIF_FRAMES`]). The run's cursor is restored.
+pub fn scenes(
+    run: &mut dyn Run,
+    format: Format,
+    (milestones, contents): ((usize, usize), Contents),
+) -> Result<Vec<Scene>, String> {
+    if format != Format::Gif {
+        return Ok(vec![scene(run, contents)]);
+    }
+    let here = run.step_index();
+    let steps: Vec<usize> = run
+        .milestones()
+        .in_range(1, run.total_steps())
+        .map(|(step, _)| step)
+        .skip(milestones.0.saturating_sub(1))
+        .take(milestones.1.saturating_sub(milestones.0) + 1)
+        .take(MAX_GIF_FRAMES)
+        .collect();
+    if steps.is_empty() {
+        return Err("the range holds no milestones".to_owned());
+    }
+    let scenes = steps
+        .into_iter()
+        .map(|step| {
+            run.seek(step);
+            scene(run, contents)
+        })
+        .collect();
+    run.seek(here);
+    Ok(scenes)
+}
+
+/// Renders the chosen picture on the CPU, as the CLI does. The run's cursor is restored for GIFs.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn render(
     run: &mut dyn Run,
     format: Format,
     options: &RenderOptions,
-    (milestones, contents): ((usize, usize), Contents),
+    selection: ((usize, usize), Contents),
     frame_ms: u32,
 ) -> Result<Vec<u8>, String> {
+    let scenes = scenes(run, format, selection)?;
+    let first = scenes.first().ok_or("nothing to draw")?;
     match format {
-        Format::Png => render_png(&scene(run, contents), options).map_err(|e| e.to_string()),
-        Format::Svg => render_svg(&scene(run, contents), options)
+        Format::Png => stepwise_render::render_png(first, options).map_err(|e| e.to_string()),
+        Format::Svg => stepwise_render::render_svg(first, options)
             .map(String::into_bytes)
             .map_err(|e| e.to_string()),
         Format::Gif => {
-            let here = run.step_index();
-            let steps: Vec<usize> = run
-                .milestones()
-                .in_range(1, run.total_steps())
-                .map(|(step, _)| step)
-                .skip(milestones.0.saturating_sub(1))
-                .take(milestones.1.saturating_sub(milestones.0) + 1)
-                .take(MAX_GIF_FRAMES)
-                .collect();
-            if steps.is_empty() {
-                return Err("the range holds no milestones".to_owned());
-            }
-            let scenes: Vec<_> = steps
-                .into_iter()
-                .map(|step| {
-                    run.seek(step);
-                    scene(run, contents)
-                })
-                .collect();
-            run.seek(here);
-            render_gif(&scenes, options, frame_ms).map_err(|e| e.to_string())
+            stepwise_render::render_gif(&scenes, options, frame_ms).map_err(|e| e.to_string())
         }
     }
 }
@@ -145,6 +180,11 @@ impl Export {
             } else if !dialog.visible() {
                 self.dialog = None;
             }
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            self.repaint = Some(ctx.clone());
+            notice = self.progress.borrow_mut().finished.take().or(notice);
         }
         if !self.open {
             return notice;
@@ -181,8 +221,18 @@ impl Export {
                         ));
                     }
                 }
-                if ui.button("Save").clicked() {
-                    notice = Some(self.save(run, self.format, palette));
+                match self.running() {
+                    Some(status) => {
+                        ui.horizontal(|ui| {
+                            ui.spinner();
+                            ui.label(status);
+                        });
+                    }
+                    None => {
+                        if ui.button("Save").clicked() {
+                            notice = Some(self.save(run, self.format, palette));
+                        }
+                    }
                 }
             });
         self.open = open;
@@ -201,7 +251,32 @@ impl Export {
         }
     }
 
+    /// What the export running in the browser is doing, if one is (natively exports are done at
+    /// once).
+    #[cfg_attr(
+        not(target_arch = "wasm32"),
+        expect(clippy::unused_self, reason = "natively nothing runs beside the app")
+    )]
+    fn running(&self) -> Option<String> {
+        #[cfg(target_arch = "wasm32")]
+        {
+            let progress = self.progress.borrow();
+            progress.running.then(|| {
+                if progress.total > 1 {
+                    format!("drawing frame {} of {}", progress.drawn + 1, progress.total)
+                } else {
+                    "drawing the picture".to_owned()
+                }
+            })
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            None
+        }
+    }
+
     /// Renders `format` with the window's settings and hands it to the platform; returns the status.
+    /// In the browser the page draws it a frame at a time and the download starts when it is done.
     pub fn save(&mut self, run: &mut dyn Run, format: Format, palette: Palette) -> String {
         self.format = format;
         let options = RenderOptions {
@@ -217,9 +292,34 @@ impl Export {
         let contents = Contents {
             tables: self.tables,
         };
-        match render(run, self.format, &options, (range, contents), self.frame_ms) {
-            Ok(bytes) => self.deliver(run, bytes),
-            Err(error) => format!("Export failed: {error}"),
+        #[cfg(not(target_arch = "wasm32"))]
+        {
+            match render(run, self.format, &options, (range, contents), self.frame_ms) {
+                Ok(bytes) => self.deliver(run, bytes),
+                Err(error) => format!("Export failed: {error}"),
+            }
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            if let Some(status) = self.running() {
+                return format!("An export is still {status}.");
+            }
+            match scenes(run, self.format, (range, contents)) {
+                Ok(scenes) => {
+                    let file_name = self.file_name(run);
+                    let message = format!("Exporting {file_name}");
+                    let job = browser::Job {
+                        scenes,
+                        format: self.format,
+                        options,
+                        frame_ms: self.frame_ms,
+                        file_name,
+                    };
+                    browser::start(job, &self.progress, self.repaint.clone());
+                    message
+                }
+                Err(error) => format!("Export failed: {error}"),
+            }
         }
     }
 
@@ -232,31 +332,14 @@ impl Export {
         )
     }
 
-    /// Hands the bytes to the platform: a download in the browser, a save dialog natively.
-    #[cfg_attr(
-        target_arch = "wasm32",
-        expect(
-            clippy::needless_pass_by_value,
-            reason = "natively the dialog keeps the bytes"
-        )
-    )]
+    /// Hands the bytes to a save dialog.
+    #[cfg(not(target_arch = "wasm32"))]
     fn deliver(&mut self, run: &dyn Run, bytes: Vec<u8>) -> String {
         let name = self.file_name(run);
-        #[cfg(target_arch = "wasm32")]
-        {
-            match crate::platform::download(&name, self.format.mime(), &bytes) {
-                Ok(()) => format!("Downloaded {name}"),
-                Err(error) => error,
-            }
-        }
-        #[cfg(not(target_arch = "wasm32"))]
-        {
-            let _ = self.format.mime();
-            let mut dialog = egui_file::FileDialog::save_file(std::env::current_dir().ok())
-                .default_filename(&name);
-            dialog.open();
-            self.dialog = Some((dialog, bytes));
-            format!("Choose where to save {name}")
-        }
+        let mut dialog =
+            egui_file::FileDialog::save_file(std::env::current_dir().ok()).default_filename(&name);
+        dialog.open();
+        self.dialog = Some((dialog, bytes));
+        format!("Choose where to save {name}")
     }
 }

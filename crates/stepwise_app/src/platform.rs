@@ -35,10 +35,7 @@ pub fn current_hash() -> Option<String> {
 /// Offers `bytes` as a download named `file_name` (the browser only).
 #[cfg(target_arch = "wasm32")]
 pub fn download(file_name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
-    use wasm_bindgen::JsCast as _;
     let fail = |what: &str| format!("the browser refused the download ({what})");
-    let window = web_sys::window().ok_or_else(|| fail("no window"))?;
-    let document = window.document().ok_or_else(|| fail("no document"))?;
     let array = js_sys::Uint8Array::from(bytes);
     let parts = js_sys::Array::of1(&array);
     let options = web_sys::BlobPropertyBag::new();
@@ -46,14 +43,25 @@ pub fn download(file_name: &str, mime: &str, bytes: &[u8]) -> Result<(), String>
     let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)
         .map_err(|_| fail("blob"))?;
     let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|_| fail("object URL"))?;
+    let saved = download_url(file_name, &url);
+    let _ = web_sys::Url::revoke_object_url(&url);
+    saved
+}
+
+/// Starts the download of what `url` (an object or data URL) holds as `file_name`.
+#[cfg(target_arch = "wasm32")]
+pub fn download_url(file_name: &str, url: &str) -> Result<(), String> {
+    use wasm_bindgen::JsCast as _;
+    let fail = |what: &str| format!("the browser refused the download ({what})");
+    let window = web_sys::window().ok_or_else(|| fail("no window"))?;
+    let document = window.document().ok_or_else(|| fail("no document"))?;
     let anchor: web_sys::HtmlAnchorElement = document
         .create_element("a")
         .map_err(|_| fail("anchor"))?
         .dyn_into()
         .map_err(|_| fail("anchor type"))?;
-    anchor.set_href(&url);
+    anchor.set_href(url);
     anchor.set_download(file_name);
     anchor.click();
-    let _ = web_sys::Url::revoke_object_url(&url);
     Ok(())
 }

@@ -9,3 +9,6 @@ pub static HACK: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/hack-subset.t
 /// Stepwise" as its licence asks of a modified font, as a TrueType file.
 pub static UBUNTU_LIGHT: &[u8] =
     include_bytes!(concat!(env!("OUT_DIR"), "/ubuntu-light-subset.ttf"));
+
+/// The font family of labels and captions in SVG pictures (the raster pictures draw [`HACK`]).
+pub const FONT_FAMILY: &str = "Hack, DejaVu Sans Mono, monospace";

@@ -1,4 +1,6 @@
-//! Scene to pictures: PNG and GIF through `tiny-skia`, and SVG text.
+//! Scene to pictures: PNG and GIF through `tiny-skia` (the `raster` feature, on by default), and SVG
+//! text. Without `raster` (the web module) the browser rasterizes the SVG and this crate encodes
+//! the GIF from its frames.
 //!
 //! This is the one CPU renderer of Stepwise: the CLI's exports, the app's export buttons and the
 //! golden-image tests all go through it, so a slide looks like a golden test and like the screen.
@@ -16,16 +18,25 @@
 
 mod compose;
 pub mod fonts;
+mod gif;
+#[cfg(feature = "raster")]
 mod golden;
 mod layout;
+#[cfg(feature = "raster")]
 mod raster;
 mod svg;
+#[cfg(feature = "raster")]
 mod text;
 
+pub use gif::{RgbaFrame, encode_gif};
+#[cfg(feature = "raster")]
 pub use golden::{Mismatch, compare_images};
 pub use layout::{Layout, RenderOptions};
+#[cfg(feature = "raster")]
 pub use raster::{render_gif, render_pixmap, render_png, render_rgba};
+#[cfg(feature = "raster")]
 pub use svg::render_svg;
+pub use svg::{EncodeImage, render_svg_with, with_embedded_font};
 
 /// Why a picture could not be made.
 #[derive(Debug, thiserror::Error)]

@@ -1,12 +1,13 @@
 //! The tiny-skia backend: Scene -> Pixmap -> PNG, and frames -> GIF.
 
-use image::{Delay, Frame, RgbaImage, codecs::gif::GifEncoder};
+use image::RgbaImage;
 use stepwise_core::{Anchor, DVec2, Image, Palette, Rgba, Role, Scene, Shape};
 use tiny_skia::{
     Color, ColorU8, FillRule, FilterQuality, LineCap, Paint, PathBuilder, Pixmap, PixmapPaint,
     PremultipliedColorU8, Rect, Stroke, StrokeDash, Transform,
 };
 
+use crate::gif::{RgbaFrame, encode_gif};
 use crate::layout::{arrowhead, dot_px, stroke_px};
 use crate::text::TextPainter;
 use crate::{Layout, RenderError, RenderOptions};
@@ -140,32 +141,18 @@ pub fn render_gif(
     options: &RenderOptions,
     frame_ms: u32,
 ) -> Result<Vec<u8>, RenderError> {
-    let first = scenes.first().ok_or(RenderError::NoFrames)?;
-    let size = render_rgba(first, options)?.dimensions();
-    let mut bytes = Vec::new();
-    {
-        // Speed 10 of 30: good colours for the few flat colours of a scene, still fast.
-        let mut encoder = GifEncoder::new_with_speed(&mut bytes, 10);
-        encoder
-            .set_repeat(image::codecs::gif::Repeat::Infinite)
-            .map_err(|error| RenderError::Encode(error.to_string()))?;
-        for scene in scenes {
+    let frames = scenes
+        .iter()
+        .map(|scene| {
             let image = render_rgba(scene, options)?;
-            let image = if image.dimensions() == size {
-                image
-            } else {
-                let mut framed =
-                    RgbaImage::from_pixel(size.0, size.1, image::Rgba(options.palette.background));
-                image::imageops::overlay(&mut framed, &image, 0, 0);
-                framed
-            };
-            let frame = Frame::from_parts(image, 0, 0, Delay::from_numer_denom_ms(frame_ms, 1));
-            encoder
-                .encode_frame(frame)
-                .map_err(|error| RenderError::Encode(error.to_string()))?;
-        }
-    }
-    Ok(bytes)
+            Ok(RgbaFrame {
+                width: image.width(),
+                height: image.height(),
+                pixels: image.into_raw(),
+            })
+        })
+        .collect::<Result<Vec<_>, RenderError>>()?;
+    encode_gif(&frames, frame_ms, options.palette.background)
 }
 
 fn color(rgba: Rgba) -> Color {

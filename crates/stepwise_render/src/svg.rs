@@ -5,15 +5,45 @@ use std::fmt::Write as _;
 use base64::Engine as _;
 use stepwise_core::{Anchor, DVec2, Image, Palette, Rgba, Role, Scene, Shape};
 
+use crate::fonts::FONT_FAMILY;
 use crate::layout::{arrowhead, dot_px, stroke_px};
-use crate::text::FONT_FAMILY;
 use crate::{Layout, RenderError, RenderOptions};
 
+/// Turns an image's pixels (width, height, 4 bytes RGBA per pixel, top row first) into the URL of
+/// an image file, normally `data:image/png;base64,...`; `None` leaves the image out.
+pub type EncodeImage<'a> = &'a dyn Fn(u32, u32, &[u8]) -> Option<String>;
+
 /// Writes `scene` as a standalone SVG document with the geometry of the PNG at the same options:
-/// its panels side by side (each a nested `<svg>`), the caption under them.
+/// its panels side by side (each a nested `<svg>`), the caption under them. Raster images are
+/// embedded as PNGs encoded by `tiny-skia`.
+#[cfg(feature = "raster")]
 pub fn render_svg(scene: &Scene, options: &RenderOptions) -> Result<String, RenderError> {
+    render_svg_with(scene, options, &png_data_url)
+}
+
+/// A PNG data URL of the pixels, encoded by `tiny-skia`.
+#[cfg(feature = "raster")]
+fn png_data_url(width: u32, height: u32, rgba: &[u8]) -> Option<String> {
+    let mut source = tiny_skia::Pixmap::new(width, height)?;
+    for (pixel, rgba) in source.pixels_mut().iter_mut().zip(rgba.chunks_exact(4)) {
+        *pixel = tiny_skia::ColorU8::from_rgba(rgba[0], rgba[1], rgba[2], rgba[3]).premultiply();
+    }
+    let png = source.encode_png().ok()?;
+    Some(format!(
+        "data:image/png;base64,{}",
+        base64::engine::general_purpose::STANDARD.encode(png)
+    ))
+}
+
+/// [`render_svg`] with raster images embedded by `encode_image` (in the browser the page's canvas
+/// encodes them, so that the web module needs no PNG encoder).
+pub fn render_svg_with(
+    scene: &Scene,
+    options: &RenderOptions,
+    encode_image: EncodeImage<'_>,
+) -> Result<String, RenderError> {
     if scene.panels.is_empty() {
-        return render_panel(scene, options).map(|(svg, _)| svg);
+        return render_panel(scene, options, encode_image).map(|(svg, _)| svg);
     }
     let no_caption = RenderOptions {
         caption: false,
@@ -21,7 +51,7 @@ pub fn render_svg(scene: &Scene, options: &RenderOptions) -> Result<String, Rend
     };
     let parts = crate::compose::parts(scene)
         .iter()
-        .map(|part| render_panel(part, &no_caption))
+        .map(|part| render_panel(part, &no_caption, encode_image))
         .collect::<Result<Vec<_>, _>>()?;
     let sizes: Vec<(u32, u32)> = parts.iter().map(|(_, size)| *size).collect();
     let frame = crate::compose::Frame::new(&sizes, &scene.caption, options)?;
@@ -49,7 +79,7 @@ pub fn render_svg(scene: &Scene, options: &RenderOptions) -> Result<String, Rend
         let y = frame.caption_top + i as f64 * frame.caption_font_px * 1.35;
         let _ = writeln!(
             out,
-            r#"<text x="{:.2}" y="{y:.2}" font-family="{FONT_FAMILY}" font-size="{:.1}" fill="{}" dominant-baseline="central">{}</text>"#,
+            r#"<text xml:space="preserve" x="{:.2}" y="{y:.2}" font-family="{FONT_FAMILY}" font-size="{:.1}" fill="{}" dominant-baseline="central">{}</text>"#,
             frame.caption_left,
             frame.caption_font_px,
             css(options.palette.color(Role::Label)),
@@ -64,6 +94,7 @@ pub fn render_svg(scene: &Scene, options: &RenderOptions) -> Result<String, Rend
 fn render_panel(
     scene: &Scene,
     options: &RenderOptions,
+    encode_image: EncodeImage<'_>,
 ) -> Result<(String, (u32, u32)), RenderError> {
     // Shapes in space are drawn from the scene's own orbit.
     let flat = scene.flattened(None);
@@ -73,6 +104,7 @@ fn render_panel(
         out: String::new(),
         layout: &layout,
         palette: options.palette,
+        encode_image,
     };
     writer.begin();
     for shape in &scene.shapes {
@@ -121,6 +153,7 @@ struct SvgWriter<'a> {
     out: String,
     layout: &'a Layout,
     palette: Palette,
+    encode_image: EncodeImage<'a>,
 }
 
 impl SvgWriter<'_> {
@@ -251,18 +284,12 @@ impl SvgWriter<'_> {
         else {
             return;
         };
-        let Some(mut source) = tiny_skia::Pixmap::new(width, height) else {
-            return;
-        };
-        for (pixel, rgba) in source
-            .pixels_mut()
-            .iter_mut()
-            .zip(image.rows_from_top(&self.palette))
-        {
-            *pixel =
-                tiny_skia::ColorU8::from_rgba(rgba[0], rgba[1], rgba[2], rgba[3]).premultiply();
-        }
-        let Ok(png) = source.encode_png() else {
+        let rgba: Vec<u8> = image
+            .rows_from_top(&self.palette)
+            .into_iter()
+            .flatten()
+            .collect();
+        let Some(url) = (self.encode_image)(width, height, &rgba) else {
             return;
         };
         let bounds = image.bounds();
@@ -270,10 +297,9 @@ impl SvgWriter<'_> {
             .layout
             .to_picture(DVec2::new(bounds.min.x, bounds.max.y));
         let size = bounds.size() * self.layout.scale;
-        let data = base64::engine::general_purpose::STANDARD.encode(png);
         let _ = writeln!(
             self.out,
-            r#"<image x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" preserveAspectRatio="none" image-rendering="pixelated" style="image-rendering:pixelated" href="data:image/png;base64,{data}"/>"#,
+            r#"<image x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" preserveAspectRatio="none" image-rendering="pixelated" style="image-rendering:pixelated" href="{url}"/>"#,
             top_left.x, top_left.y, size.x, size.y
         );
     }
@@ -371,11 +397,26 @@ impl SvgWriter<'_> {
         };
         let _ = writeln!(
             self.out,
-            r#"<text x="{:.2}" y="{:.2}" font-family="{FONT_FAMILY}" font-size="{size_px:.1}" fill="{}" text-anchor="{anchor}" dominant-baseline="central">{}</text>"#,
+            r#"<text xml:space="preserve" x="{:.2}" y="{:.2}" font-family="{FONT_FAMILY}" font-size="{size_px:.1}" fill="{}" text-anchor="{anchor}" dominant-baseline="central">{}</text>"#,
             at.x,
             at.y,
             css(self.palette.color(role)),
             escape(text)
         );
     }
+}
+
+/// `svg` with the labels' font (Hack, cut down as the app ships it) embedded as a data URL, for
+/// rasterizing the SVG where Hack is not installed: the browser draws an SVG image without the
+/// page's fonts, and the picture should look like the CLI's PNG.
+pub fn with_embedded_font(svg: &str) -> String {
+    let Some(end_of_root) = svg.find('>') else {
+        return svg.to_owned();
+    };
+    let font = base64::engine::general_purpose::STANDARD.encode(crate::fonts::HACK);
+    format!(
+        "{}<style>@font-face{{font-family:Hack;src:url(data:font/ttf;base64,{font})}}</style>{}",
+        &svg[..=end_of_root],
+        &svg[end_of_root + 1..]
+    )
 }

@@ -3,9 +3,6 @@
 use ab_glyph::{Font, FontRef, PxScale, ScaleFont, point};
 use stepwise_core::{Anchor, DVec2};
 
-/// The font used for labels and captions. SVG output names the same family.
-pub const FONT_FAMILY: &str = "Hack, DejaVu Sans Mono, monospace";
-
 /// A loaded font.
 pub(crate) struct TextPainter {
     font: Option<FontRef<'static>>,
@@ -19,12 +16,20 @@ impl TextPainter {
         }
     }
 
+    /// `ab_glyph` scales a font to the height from its descender to its ascender; SVG and CSS
+    /// sizes (and the layout's 0.6 em per character) count the em square. The same `size_px`
+    /// thus draws the same text as the SVG export, and as the browser's PNG drawn from it.
+    fn px_scale(font: &FontRef<'_>, size_px: f64) -> PxScale {
+        let em = font.units_per_em().unwrap_or(1.0);
+        PxScale::from(size_px as f32 * font.height_unscaled() / em)
+    }
+
     /// Width of `text` at `size_px`.
     pub fn width(&self, text: &str, size_px: f64) -> f64 {
         let Some(font) = &self.font else {
             return 0.0;
         };
-        let scaled = font.as_scaled(PxScale::from(size_px as f32));
+        let scaled = font.as_scaled(Self::px_scale(font, size_px));
         text.chars()
             .map(|c| f64::from(scaled.h_advance(font.glyph_id(c))))
             .sum()
@@ -43,7 +48,7 @@ impl TextPainter {
         let Some(font) = &self.font else {
             return;
         };
-        let px_scale = PxScale::from(size_px as f32);
+        let px_scale = Self::px_scale(font, size_px);
         let scaled = font.as_scaled(px_scale);
         let width = self.width(text, size_px);
         let left = match anchor {
