@@ -25,6 +25,7 @@ pub mod polygon;
 pub mod projection;
 pub mod raster;
 pub mod ray;
+pub mod sampling;
 pub mod signal;
 #[cfg(test)]
 pub(crate) mod testing;
@@ -152,6 +153,9 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<ray::slab::RayBox>::boxed(),
         Registered::<signal::convolution::Convolution>::boxed(),
         Registered::<signal::fourier::Fourier>::boxed(),
+        Registered::<sampling::poisson_disk::PoissonDisk>::boxed(),
+        Registered::<sampling::jitter::Jitter>::boxed(),
+        Registered::<sampling::spectrum::Spectrum>::boxed(),
         Registered::<texture::filtering::TextureFiltering>::boxed(),
     ]
 }

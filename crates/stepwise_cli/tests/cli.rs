@@ -41,7 +41,7 @@ fn list_shows_every_algorithm_with_its_title() {
     assert_eq!(ids, self::ids());
     assert_eq!(
         ids.len(),
-        62,
+        65,
         "the algorithms of chapters 2 to 8, 10 and 11"
     );
     assert!(
@@ -739,8 +739,110 @@ fn signal_fourier_speaks_the_documented_contract() {
     );
 }
 
+#[test]
+fn sampling_patterns_speak_the_documented_contracts() {
+    let points = |output: &Value| -> Vec<[f64; 2]> {
+        serde_json::from_value(output["output"]["points"].clone()).expect("[[x, y], ...]")
+    };
+    let poisson = r#"{"width": 8, "height": 5, "r": 1, "k": 30, "seed": 11}"#;
+    let first = json(&stepwise(&[
+        "run",
+        "sampling.poisson_disk",
+        "--input",
+        poisson,
+    ]));
+    let again = json(&stepwise(&[
+        "run",
+        "sampling.poisson_disk",
+        "--input",
+        poisson,
+    ]));
+    let samples = points(&first);
+    assert!(samples.len() > 10, "{} samples", samples.len());
+    assert_eq!(samples, points(&again), "a seed gives the same samples");
+    assert!(
+        samples
+            .iter()
+            .all(|p| (0.0..8.0).contains(&p[0]) && (0.0..5.0).contains(&p[1]))
+    );
+    let jitter = json(&stepwise(&[
+        "run",
+        "sampling.jitter",
+        "--input",
+        r#"{"cells": [4, 2], "width": 8, "height": 2, "alpha": 1, "seed": 3}"#,
+    ]));
+    let jittered = points(&jitter);
+    assert_eq!(jittered.len(), 8);
+    for (index, p) in jittered.iter().enumerate() {
+        let (i, j) = ((index % 4) as f64, (index / 4) as f64);
+        assert!((2.0 * i..2.0 * i + 2.0).contains(&p[0]) && (j..j + 1.0).contains(&p[1]));
+    }
+    // Four points on a 2 x 2 grid: n at DC (the centre) and at the grid's frequencies, 0 between.
+    let output = json(&stepwise(&[
+        "run",
+        "sampling.periodogram",
+        "--input",
+        r#"{"points": [[0.25, 0.25], [0.75, 0.25], [0.25, 0.75], [0.75, 0.75]], "width": 1, "height": 1, "size": 4}"#,
+    ]));
+    let power: Vec<Vec<f64>> =
+        serde_json::from_value(output["output"]["power"].clone()).expect("n x n numbers");
+    assert_eq!(power.len(), 4);
+    for (j, row) in power.iter().enumerate() {
+        assert_eq!(row.len(), 4);
+        for (i, value) in row.iter().enumerate() {
+            let expected = if i % 2 == 0 && j % 2 == 0 { 4.0 } else { 0.0 };
+            assert!((value - expected).abs() < 1e-9, "P[{j}][{i}] = {value}");
+        }
+    }
+}
+
 /// Bad command lines and a word the message must contain.
 const BAD_INPUTS: &[(&[&str], &str)] = &[
+    (
+        &[
+            "run",
+            "sampling.poisson_disk",
+            "--input",
+            r#"{"width": 8, "height": 5, "r": 0, "k": 30, "seed": 1}"#,
+        ],
+        "`r`",
+    ),
+    (
+        &[
+            "run",
+            "sampling.poisson_disk",
+            "--input",
+            r#"{"width": 40, "height": 40, "r": 0.2, "k": 30, "seed": 1}"#,
+        ],
+        "1500 allowed",
+    ),
+    (
+        &[
+            "run",
+            "sampling.jitter",
+            "--input",
+            r#"{"cells": [100, 100], "width": 8, "height": 8, "alpha": 1, "seed": 1}"#,
+        ],
+        "`cells`",
+    ),
+    (
+        &[
+            "run",
+            "sampling.periodogram",
+            "--input",
+            r#"{"points": [], "width": 1, "height": 1, "size": 8}"#,
+        ],
+        "`points`",
+    ),
+    (
+        &[
+            "run",
+            "sampling.periodogram",
+            "--input",
+            r#"{"points": [[0.5, 2]], "width": 1, "height": 1, "size": 8}"#,
+        ],
+        "points[0]",
+    ),
     (
         &["run", "signal.fourier", "--input", r#"{"samples": []}"#],
         "`samples`",
