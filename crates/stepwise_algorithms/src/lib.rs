@@ -17,6 +17,7 @@
 //! );
 //! ```
 
+pub mod aa;
 pub mod clip;
 pub mod color;
 pub mod hidden;
@@ -153,6 +154,8 @@ pub fn registry() -> Vec<Box<dyn Algorithm>> {
         Registered::<ray::slab::RayBox>::boxed(),
         Registered::<signal::convolution::Convolution>::boxed(),
         Registered::<signal::fourier::Fourier>::boxed(),
+        Registered::<aa::supersample::Supersample>::boxed(),
+        Registered::<aa::adaptive::Adaptive>::boxed(),
         Registered::<sampling::poisson_disk::PoissonDisk>::boxed(),
         Registered::<sampling::jitter::Jitter>::boxed(),
         Registered::<sampling::spectrum::Spectrum>::boxed(),

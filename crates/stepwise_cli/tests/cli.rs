@@ -41,7 +41,7 @@ fn list_shows_every_algorithm_with_its_title() {
     assert_eq!(ids, self::ids());
     assert_eq!(
         ids.len(),
-        65,
+        67,
         "the algorithms of chapters 2 to 8, 10 and 11"
     );
     assert!(
@@ -740,6 +740,47 @@ fn signal_fourier_speaks_the_documented_contract() {
 }
 
 #[test]
+fn aa_adaptive_speaks_the_documented_contract() {
+    let output = json(&stepwise(&[
+        "run",
+        "aa.adaptive",
+        "--input",
+        r#"{"preset": "script", "pixel": [0, 0], "threshold": 0.5, "max_depth": 3}"#,
+    ]));
+    let rays = output["output"]["rays"].as_array().expect("rays");
+    let names: String = rays
+        .iter()
+        .map(|ray| ray["name"].as_str().expect("a name"))
+        .collect();
+    assert_eq!(names, "ABCDEFGHJKLMNPQR");
+    assert_eq!(
+        rays[4]["at"],
+        serde_json::json!([0.0, 0.0]),
+        "E is the centre"
+    );
+    assert!(
+        rays.iter()
+            .all(|ray| ray["color"].as_array().is_some_and(|c| c.len() == 3))
+    );
+    assert_eq!(output["output"]["color"].as_array().map(Vec::len), Some(3));
+    // A scene, as ray.cast takes it.
+    let scene = json(&stepwise(&["describe", "ray.cast"]))["example_input"]["scene"].clone();
+    let input =
+        serde_json::json!({"scene": scene, "pixel": [3, 2], "threshold": 1, "max_depth": 2});
+    let output = json(&stepwise(&[
+        "run",
+        "aa.adaptive",
+        "--input",
+        &input.to_string(),
+    ]));
+    assert_eq!(
+        output["output"]["rays"].as_array().map(Vec::len),
+        Some(5),
+        "nothing differs by more than 1"
+    );
+}
+
+#[test]
 fn sampling_patterns_speak_the_documented_contracts() {
     let points = |output: &Value| -> Vec<[f64; 2]> {
         serde_json::from_value(output["output"]["points"].clone()).expect("[[x, y], ...]")
@@ -798,6 +839,24 @@ fn sampling_patterns_speak_the_documented_contracts() {
 
 /// Bad command lines and a word the message must contain.
 const BAD_INPUTS: &[(&[&str], &str)] = &[
+    (
+        &[
+            "run",
+            "aa.adaptive",
+            "--input",
+            r#"{"preset": "script", "pixel": [0, 0], "threshold": 0.5, "max_depth": 7}"#,
+        ],
+        "`max_depth`",
+    ),
+    (
+        &[
+            "run",
+            "aa.adaptive",
+            "--input",
+            r#"{"preset": "script", "pixel": [2, 0], "threshold": 0.5, "max_depth": 2}"#,
+        ],
+        "`pixel`",
+    ),
     (
         &[
             "run",

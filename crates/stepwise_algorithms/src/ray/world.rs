@@ -670,12 +670,19 @@ impl World {
     /// The unit direction of the primary ray through the centre of pixel (x, y) of a
     /// `width` x `height` image, y counted upwards from the bottom row.
     pub fn primary(&self, width: u32, height: u32, x: u32, y: u32) -> [f64; 3] {
+        self.primary_at(width, height, f64::from(x), f64::from(y))
+    }
+
+    /// The unit direction of the primary ray through image point `(x, y)` of a `width` x
+    /// `height` image (pixel (i, j) centred on (i, j), y upwards): any point of a pixel, for
+    /// supersampling.
+    pub fn primary_at(&self, width: u32, height: u32, x: f64, y: f64) -> [f64; 3] {
         let camera = &self.camera;
         let [forward, right, up] = self.basis();
         let half_height = (camera.fov.to_radians() / 2.0).tan();
         let half_width = half_height * f64::from(width) / f64::from(height.max(1));
-        let sx = ((f64::from(x) + 0.5) / f64::from(width.max(1)) * 2.0 - 1.0) * half_width;
-        let sy = ((f64::from(y) + 0.5) / f64::from(height.max(1)) * 2.0 - 1.0) * half_height;
+        let sx = ((x + 0.5) / f64::from(width.max(1)) * 2.0 - 1.0) * half_width;
+        let sy = ((y + 0.5) / f64::from(height.max(1)) * 2.0 - 1.0) * half_height;
         normalized(add(add(forward, scale(sx, right)), scale(sy, up))).unwrap_or(forward)
     }
 

@@ -279,6 +279,17 @@ fn draw(st: &JitterState) -> Scene {
         let y = f64::from(j) * cell.y;
         scene.segment(DVec2::new(0.0, y), DVec2::new(input.width, y), Role::Grid);
     }
+    scene.push(Shape::Polyline {
+        points: vec![
+            DVec2::ZERO,
+            DVec2::new(input.width, 0.0),
+            DVec2::new(input.width, input.height),
+            DVec2::new(0.0, input.height),
+            DVec2::ZERO,
+        ],
+        role: Role::Label,
+        dashed: false,
+    });
     let nx = nx as usize;
     for (index, p) in st.points[..st.placed].iter().enumerate() {
         let at = DVec2::new(p[0], p[1]);

@@ -218,7 +218,9 @@ pub fn bridson(input: &PoissonDiskInput) -> Record {
     events.push(Event::Seed);
     let mut active = vec![0usize];
     while !active.is_empty() {
-        let slot = rng.usize(..active.len());
+        // `u32`, not `usize`: the stream must be the same in the 32-bit web module as in the
+        // CLI, or a link would open another set of samples.
+        let slot = rng.u32(..u32::try_from(active.len()).unwrap_or(u32::MAX)) as usize;
         let around = active[slot];
         events.push(Event::Pick {
             sample: around,

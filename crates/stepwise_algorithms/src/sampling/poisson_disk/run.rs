@@ -7,7 +7,7 @@ use std::rc::Rc;
 
 use glam::DVec2;
 use spade::{DelaunayTriangulation, Point2, Triangulation as _};
-use stepwise_core::{Milestone, Panel, Role, Scene, Shape, StepInfo, VarValue, WorldRect};
+use stepwise_core::{Milestone, Role, Scene, Shape, StepInfo, VarValue, WorldRect};
 
 use super::{Event, PoissonDiskInput, Record, Verdict, bridson, cell_size};
 use crate::color::num;
@@ -164,6 +164,29 @@ fn draw(st: &PoissonDiskState) -> Scene {
         st.samples(),
         num(r)
     ));
+    if let Some(analysis) = &st.analysis {
+        // The finished set: its Delaunay triangulation and Voronoi cells over the samples.
+        scene.title = format!(
+            "{} samples: Delaunay triangulation (dashed) and Voronoi cells",
+            st.samples()
+        );
+        domain_and_grid(&mut scene, width, height, width.max(height) * 2.0);
+        for [a, b] in &analysis.delaunay {
+            scene.dashed(*a, *b, Role::Guide);
+        }
+        for [a, b] in &analysis.voronoi {
+            scene.segment(*a, *b, Role::Series(1));
+        }
+        for p in &st.record.points {
+            scene.push(Shape::Point {
+                at: pt(*p),
+                label: None,
+                role: Role::Label,
+            });
+        }
+        panels(&mut scene, st, analysis);
+        return scene;
+    }
     domain_and_grid(&mut scene, width, height, cell_size(r));
     let active = st.active();
     let points = &st.record.points[..st.samples()];
@@ -220,9 +243,6 @@ fn draw(st: &PoissonDiskState) -> Scene {
             );
         }
         _ => {}
-    }
-    if let Some(analysis) = &st.analysis {
-        panels(&mut scene, st, analysis);
     }
     scene
 }
@@ -285,7 +305,7 @@ fn neighbourhood(scene: &mut Scene, width: f64, height: f64, r: f64, at: [f64; 2
     });
 }
 
-/// The periodogram, its radial average and the Delaunay/Voronoi diagram, beside the samples.
+/// The periodogram and its radial average beside the samples.
 fn panels(scene: &mut Scene, st: &PoissonDiskState, analysis: &Analysis) {
     let ring = st.input.width.max(st.input.height) / st.input.r;
     add_panels(
@@ -297,27 +317,6 @@ fn panels(scene: &mut Scene, st: &PoissonDiskState, analysis: &Analysis) {
         ),
         white_noise(analysis.power.len()),
     );
-    let (w, h, r) = (st.input.width, st.input.height, st.input.r);
-    let mut diagram = Scene::new(WorldRect::from_corners(
-        DVec2::splat(-r),
-        DVec2::new(w + r, h + r),
-    ))
-    .titled("Delaunay triangulation (dashed) and Voronoi cells");
-    domain_and_grid(&mut diagram, w, h, w.max(h) * 2.0);
-    for [a, b] in &analysis.delaunay {
-        diagram.dashed(*a, *b, Role::Guide);
-    }
-    for [a, b] in &analysis.voronoi {
-        diagram.segment(*a, *b, Role::Series(1));
-    }
-    for p in &st.record.points {
-        diagram.push(Shape::Point {
-            at: pt(*p),
-            label: None,
-            role: Role::Label,
-        });
-    }
-    scene.add_panel(Panel::Scene(Box::new(diagram)));
 }
 
 /// The periodogram and the diagrams of the finished set.
