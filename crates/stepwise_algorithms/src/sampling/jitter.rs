@@ -28,6 +28,7 @@ use stepwise_core::{
 };
 
 use crate::color::num;
+use crate::sampling::outline;
 use crate::sampling::periodogram::{add_panels, periodogram, radial_average};
 use crate::trace::{Recorder, Snapshot, TraceStepper};
 
@@ -279,17 +280,7 @@ fn draw(st: &JitterState) -> Scene {
         let y = f64::from(j) * cell.y;
         scene.segment(DVec2::new(0.0, y), DVec2::new(input.width, y), Role::Grid);
     }
-    scene.push(Shape::Polyline {
-        points: vec![
-            DVec2::ZERO,
-            DVec2::new(input.width, 0.0),
-            DVec2::new(input.width, input.height),
-            DVec2::new(0.0, input.height),
-            DVec2::ZERO,
-        ],
-        role: Role::Label,
-        dashed: false,
-    });
+    outline(&mut scene, input.width, input.height);
     let nx = nx as usize;
     for (index, p) in st.points[..st.placed].iter().enumerate() {
         let at = DVec2::new(p[0], p[1]);
@@ -298,8 +289,8 @@ fn draw(st: &JitterState) -> Scene {
             ((index / nx) as f64 + 0.5) * cell.y,
         );
         let current = index + 1 == st.placed && st.power.is_none();
-        if current && !st.moved {
-            // Only the centre so far, and the square the jitter may move it within.
+        if current {
+            // The square the jitter may move the sample within: α of the cell around its centre.
             let half = cell * input.alpha / 2.0;
             scene.push(Shape::Polygon {
                 points: vec![
@@ -310,21 +301,13 @@ fn draw(st: &JitterState) -> Scene {
                 ],
                 role: Role::Candidate,
             });
+        }
+        if current && !st.moved {
+            // Only the centre so far.
             scene.point(centre, "y", Role::Current);
             continue;
         }
         if current {
-            // The square the sample could have gone to: α of the cell around its centre.
-            let half = cell * input.alpha / 2.0;
-            scene.push(Shape::Polygon {
-                points: vec![
-                    centre - half,
-                    centre + DVec2::new(half.x, -half.y),
-                    centre + half,
-                    centre + DVec2::new(-half.x, half.y),
-                ],
-                role: Role::Candidate,
-            });
             scene.push(Shape::Point {
                 at: centre,
                 label: Some("centre".to_owned()),

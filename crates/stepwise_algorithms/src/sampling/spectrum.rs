@@ -21,6 +21,7 @@ use stepwise_core::{
 };
 
 use crate::color::num;
+use crate::sampling::outline;
 use crate::sampling::periodogram::{
     MAX_SIZE, add_panels, image, periodogram, radial_average, white_noise,
 };
@@ -189,17 +190,7 @@ impl Snapshot for SpectrumState {
             DVec2::new(input.width + margin, input.height + margin),
         ))
         .titled(format!("{} points", input.points.len()));
-        scene.push(Shape::Polyline {
-            points: vec![
-                DVec2::ZERO,
-                DVec2::new(input.width, 0.0),
-                DVec2::new(input.width, input.height),
-                DVec2::new(0.0, input.height),
-                DVec2::ZERO,
-            ],
-            role: Role::Label,
-            dashed: false,
-        });
+        outline(&mut scene, input.width, input.height);
         for p in &input.points {
             scene.push(Shape::Point {
                 at: DVec2::new(p[0], p[1]),

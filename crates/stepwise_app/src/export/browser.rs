@@ -83,7 +83,7 @@ async fn run(job: Job, progress: &Shared, repaint: Option<&egui::Context>) -> Re
         }
         Format::Png => {
             let svg = svgs.first().ok_or("nothing to draw")?;
-            let canvas = rasterize(svg).await?;
+            let (canvas, _) = rasterize(svg).await?;
             let url = canvas
                 .to_data_url()
                 .map_err(|_| "the browser could not encode the PNG")?;
@@ -92,8 +92,8 @@ async fn run(job: Job, progress: &Shared, repaint: Option<&egui::Context>) -> Re
         Format::Gif => {
             let mut frames = Vec::with_capacity(svgs.len());
             for svg in &svgs {
-                let canvas = rasterize(svg).await?;
-                frames.push(pixels(&canvas)?);
+                let (canvas, context) = rasterize(svg).await?;
+                frames.push(pixels(&canvas, &context)?);
                 progress.borrow_mut().drawn += 1;
                 if let Some(ctx) = repaint {
                     ctx.request_repaint();
@@ -159,7 +159,15 @@ fn png_data_url(width: u32, height: u32, rgba: &[u8]) -> Option<String> {
 
 /// The SVG drawn into a canvas of its own size, with the labels' font embedded (an SVG image
 /// cannot use the page's fonts).
-async fn rasterize(svg: &str) -> Result<web_sys::HtmlCanvasElement, String> {
+async fn rasterize(
+    svg: &str,
+) -> Result<
+    (
+        web_sys::HtmlCanvasElement,
+        web_sys::CanvasRenderingContext2d,
+    ),
+    String,
+> {
     let svg = stepwise_render::with_embedded_font(svg);
     let options = web_sys::BlobPropertyBag::new();
     options.set_type("image/svg+xml");
@@ -178,19 +186,15 @@ async fn rasterize(svg: &str) -> Result<web_sys::HtmlCanvasElement, String> {
     context
         .draw_image_with_html_image_element(&image, 0.0, 0.0)
         .map_err(|_| fail("drawing"))?;
-    Ok(canvas)
+    Ok((canvas, context))
 }
 
-/// The canvas's pixels for the GIF encoder.
-fn pixels(canvas: &web_sys::HtmlCanvasElement) -> Result<RgbaFrame, String> {
+/// The canvas's pixels (through the context it was drawn with) for the GIF encoder.
+fn pixels(
+    canvas: &web_sys::HtmlCanvasElement,
+    context: &web_sys::CanvasRenderingContext2d,
+) -> Result<RgbaFrame, String> {
     let (width, height) = (canvas.width(), canvas.height());
-    let context: web_sys::CanvasRenderingContext2d = canvas
-        .get_context("2d")
-        .ok()
-        .flatten()
-        .ok_or_else(|| fail("2d context"))?
-        .dyn_into()
-        .map_err(|_| fail("2d context type"))?;
     let data = context
         .get_image_data(0.0, 0.0, f64::from(width), f64::from(height))
         .map_err(|_| fail("reading the pixels back"))?;

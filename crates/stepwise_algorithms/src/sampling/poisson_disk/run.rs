@@ -11,6 +11,7 @@ use stepwise_core::{Milestone, Role, Scene, Shape, StepInfo, VarValue, WorldRect
 
 use super::{Event, PoissonDiskInput, Record, Verdict, bridson, cell_size};
 use crate::color::num;
+use crate::sampling::outline;
 use crate::sampling::periodogram::{add_panels, periodogram, white_noise};
 use crate::trace::{Recorder, Snapshot, TraceStepper};
 
@@ -259,17 +260,7 @@ fn domain_and_grid(scene: &mut Scene, width: f64, height: f64, cell: f64) {
         let y = j as f64 * cell;
         scene.segment(DVec2::new(0.0, y), DVec2::new(width, y), Role::Grid);
     }
-    scene.push(Shape::Polyline {
-        points: vec![
-            DVec2::ZERO,
-            DVec2::new(width, 0.0),
-            DVec2::new(width, height),
-            DVec2::new(0.0, height),
-            DVec2::ZERO,
-        ],
-        role: Role::Label,
-        dashed: false,
-    });
+    outline(scene, width, height);
 }
 
 /// The picked sample and its annulus r ≤ d < 2r.
