@@ -796,6 +796,7 @@ fn every_algorithm_that_takes_a_texture_takes_an_image() {
             "texture.subdivision",
             "texture.inverse_mapping",
             "texture.bump",
+            "aa.filter",
             "texture.filtering"
         ]
     );

@@ -41,7 +41,7 @@ fn list_shows_every_algorithm_with_its_title() {
     assert_eq!(ids, self::ids());
     assert_eq!(
         ids.len(),
-        67,
+        70,
         "the algorithms of chapters 2 to 8, 10 and 11"
     );
     assert!(
@@ -839,6 +839,33 @@ fn sampling_patterns_speak_the_documented_contracts() {
 
 /// Bad command lines and a word the message must contain.
 const BAD_INPUTS: &[(&[&str], &str)] = &[
+    (
+        &[
+            "run",
+            "sampling.aliasing",
+            "--input",
+            r#"{"frequencies": [], "rate": 2, "filter": "sinc"}"#,
+        ],
+        "`frequencies`",
+    ),
+    (
+        &[
+            "run",
+            "aa.filter",
+            "--input",
+            r#"{"order": 0, "kernel": "gauss", "texture": {"checker": 4}}"#,
+        ],
+        "`order`",
+    ),
+    (
+        &[
+            "run",
+            "aa.stochastic",
+            "--input",
+            r#"{"cells": 16, "alpha": 1, "r": 0, "gap_share": 0.5, "seed": 1}"#,
+        ],
+        "`r`",
+    ),
     (
         &[
             "run",

@@ -21,6 +21,60 @@ const STAR: &str = r#"{"vertices": [[8, 15], [11.5, 1], [1, 10], [15, 10], [4.5,
 
 const CASES: &[(&str, &str, &str, usize)] = &[
     (
+        "aliasing-zone-plate",
+        "sampling.aliasing",
+        r#"{"view": "zone_plate", "frequencies": [1], "rate": 2, "filter": "sinc", "pixels": 64}"#,
+        1000,
+    ),
+    (
+        "aliasing-checkerboard",
+        "sampling.aliasing",
+        r#"{"view": "checkerboard", "frequencies": [1], "rate": 2, "filter": "sinc", "pixels": 64}"#,
+        1000,
+    ),
+    (
+        "aliasing-two-cosines-tent",
+        "sampling.aliasing",
+        r#"{"frequencies": [0.5, 1.5], "rate": 4, "filter": "tent"}"#,
+        1000,
+    ),
+    (
+        "filter-gauss-beside-order-4",
+        "aa.filter",
+        r#"{"order": 4, "kernel": "box", "texture": {"checker": 4}}"#,
+        5,
+    ),
+    (
+        "filter-bilinear-end",
+        "aa.filter",
+        r#"{"order": 2, "kernel": "bilinear", "texture": {"lines": 32}}"#,
+        100_000,
+    ),
+    (
+        "aliasing-above-nyquist-sinc",
+        "sampling.aliasing",
+        r#"{"frequencies": [1.25], "rate": 4, "filter": "sinc"}"#,
+        1000,
+    ),
+    (
+        "filter-box-bricks",
+        "aa.filter",
+        r#"{"order": 1, "kernel": "box", "texture": {"bricks": 2}}"#,
+        100_000,
+    ),
+    (
+        "stochastic-ffrns-05",
+        "aa.stochastic",
+        r#"{"cells": 16, "alpha": 1, "r": 0.75, "gap_share": 0.5, "seed": 7}"#,
+        1000,
+    ),
+    (
+        "stochastic-ffrns-095",
+        "aa.stochastic",
+        r#"{"cells": 16, "alpha": 0.5, "r": 0.75, "gap_share": 0.95, "seed": 7}"#,
+        1000,
+    ),
+    (
         "dda-decision",
         "line.dda",
         r#"{"from": [0, 0], "to": [9, 4]}"#,

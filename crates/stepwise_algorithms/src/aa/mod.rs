@@ -2,6 +2,8 @@
 //! the picture needs them.
 
 pub mod adaptive;
+pub mod filter;
+pub mod stochastic;
 pub mod supersample;
 
 use crate::ray::world::{World, clamped};

@@ -2,6 +2,7 @@
 //! periodogram shows whether it aliases (spikes away from the centre) or trades aliasing for noise
 //! (a dark disc around the centre, a flat field beyond it).
 
+pub mod aliasing;
 pub mod jitter;
 pub mod periodogram;
 pub mod poisson_disk;

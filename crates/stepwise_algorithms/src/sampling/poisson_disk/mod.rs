@@ -29,7 +29,8 @@ use stepwise_core::edit::{Editor, Field, Number};
 use stepwise_core::{AlgorithmSpec, Edit, InputError, Listing, Meta};
 
 use crate::trace::TraceStepper;
-pub use run::{Line, PoissonDiskState, Written, run};
+pub(crate) use run::analyse;
+pub use run::{Analysis, Line, PoissonDiskState, Written, run};
 
 /// The registry entry.
 pub struct PoissonDisk;

@@ -311,7 +311,7 @@ fn panels(scene: &mut Scene, st: &PoissonDiskState, analysis: &Analysis) {
 }
 
 /// The periodogram and the diagrams of the finished set.
-fn analyse(input: &PoissonDiskInput, points: &[[f64; 2]]) -> Analysis {
+pub(crate) fn analyse(input: &PoissonDiskInput, points: &[[f64; 2]]) -> Analysis {
     let power = periodogram(points, input.width, input.height, PERIODOGRAM_SIZE);
     let mut delaunay = Vec::new();
     let mut voronoi = Vec::new();
