@@ -2,6 +2,8 @@
 //   node e2e.mjs http://127.0.0.1:PORT/
 // Drives Debian's Chromium (never a downloaded browser) with playwright-core. Prints one line per
 // check and a closing "N passed, N failed" line; exits non-zero when anything failed.
+// STEPWISE_CHECKS=<regular expression> runs only the checks whose names match it (to repeat a
+// measurement such as the cold loads; later checks may rely on the page earlier ones left).
 
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
@@ -31,7 +33,9 @@ const FLAGS = [
 
 let passed = 0;
 let failed = 0;
+const only = process.env.STEPWISE_CHECKS ? new RegExp(process.env.STEPWISE_CHECKS) : null;
 async function check(name, body) {
+  if (only && !only.test(name)) return;
   try {
     const detail = await body();
     passed += 1;

@@ -44,27 +44,29 @@ fn a_frequency_and_its_alias_give_the_same_samples() {
 
 #[test]
 fn the_filters_responses_are_their_fourier_integrals() {
-    // G(u) = ∫ h(t) cos(2π u t / rate) dt / rate over t in sample spacings, the kernels even;
-    // summed finely here, with the rate 1.
-    for filter in [
-        Reconstruction::Box,
-        Reconstruction::Tent,
-        Reconstruction::Gaussian,
-    ] {
-        for m in 0..=40 {
-            let u = f64::from(m) * 0.05;
-            let dt = 1e-3;
-            let integral: f64 = (-6000..=6000)
-                .map(|k| {
-                    let t = f64::from(k) * dt;
-                    filter.weight(t) * (std::f64::consts::TAU * u * t).cos() * dt
-                })
-                .sum();
-            assert!(
-                (integral - filter.response(u, 1.0)).abs() < 2e-3,
-                "{filter:?} at u = {u}: {integral} against {}",
-                filter.response(u, 1.0)
-            );
+    // G(u) = ∫ h(t) cos(2π u t / rate) dt over t in sample spacings (h(x / Δx) / Δx in x), the
+    // kernels even; summed finely here at three rates.
+    for rate in [0.5, 1.0, 4.0] {
+        for filter in [
+            Reconstruction::Box,
+            Reconstruction::Tent,
+            Reconstruction::Gaussian,
+        ] {
+            for m in 0..=40 {
+                let u = f64::from(m) * 0.05 * rate;
+                let dt = 1e-3;
+                let integral: f64 = (-6000..=6000)
+                    .map(|k| {
+                        let t = f64::from(k) * dt;
+                        filter.weight(t) * (std::f64::consts::TAU * u * t / rate).cos() * dt
+                    })
+                    .sum();
+                assert!(
+                    (integral - filter.response(u, rate)).abs() < 2e-3,
+                    "{filter:?} at u = {u}, rate {rate}: {integral} against {}",
+                    filter.response(u, rate)
+                );
+            }
         }
     }
 }
@@ -202,7 +204,10 @@ fn bad_inputs_name_their_field() {
             .and_then(|input| input.start())
             .err()
             .unwrap_or_else(|| panic!("{input} was accepted"));
-        assert!(error.to_string().contains(field), "{input}: {error}");
+        assert!(
+            error.to_string().contains(&format!("field `{field}`")),
+            "{input}: {error}"
+        );
     }
     // NaN cannot be written in JSON; a string in its place is refused by the parser.
     assert!(

@@ -216,6 +216,9 @@ fn bad_inputs_name_their_field() {
             .and_then(|input| input.start())
             .err()
             .unwrap_or_else(|| panic!("{input} was accepted"));
-        assert!(error.to_string().contains(field), "{input}: {error}");
+        assert!(
+            error.to_string().contains(&format!("field `{field}")),
+            "{input}: {error}"
+        );
     }
 }

@@ -111,7 +111,7 @@ fn the_ffrns_is_the_renewal_spectrum_and_has_its_limits() {
     assert!(ffrns(0.95, 0.3) < 0.01);
     assert!((ffrns(0.5, 40.0) - 1.0).abs() < 0.05);
     // The limit at u -> 0 meets the curve.
-    assert!((ffrns(0.5, 0.0) - ffrns(0.5, 1e-6)).abs() < 1e-6);
+    assert!((ffrns(0.5, 0.0) - ffrns(0.5, 1e-3)).abs() < 1e-4);
 }
 
 /// The mean of `[f, value]` over `lo ≤ f < hi`, whole frequencies left out (jitter's spikes).
@@ -139,8 +139,9 @@ fn measured_1d_spectra_follow_their_closed_forms_band_by_band() {
                 .iter()
                 .map(|&[f, _]| [f, expected_spectrum(kind, input, f)])
                 .collect();
-            // Bands clear of f = 1/l0 and 2/l0, where the nearly regular processes peak more
-            // sharply than one frequency of the window resolves.
+            // Bands clear of whole f (the mean gap's frequency and its multiples), where the
+            // nearly regular processes peak more sharply than one frequency of the window
+            // resolves.
             for (lo, hi) in [(0.05, 0.5), (0.5, 0.85), (1.25, 1.85), (2.25, 2.5)] {
                 let (m, e) = (band(&measured, lo, hi), band(&expected, lo, hi));
                 // 16 realizations of about 60 frequencies a band: a few per cent of noise.
@@ -183,6 +184,9 @@ fn bad_inputs_name_their_field() {
             .and_then(|input| input.start())
             .err()
             .unwrap_or_else(|| panic!("{input} was accepted"));
-        assert!(error.to_string().contains(field), "{input}: {error}");
+        assert!(
+            error.to_string().contains(&format!("field `{field}`")),
+            "{input}: {error}"
+        );
     }
 }

@@ -395,6 +395,43 @@ fn every_algorithm_has_a_golden_from_its_presets() {
     );
 }
 
+/// Chapter 11's algorithms have a golden of every preset, not only the first: each preset shows a
+/// different figure of the chapter (a filter, a pattern, an aliasing case).
+#[test]
+fn every_antialiasing_preset_has_a_golden() {
+    let mut failures = Vec::new();
+    let options = RenderOptions {
+        scale: 12.0,
+        palette: Palette::LIGHT,
+        caption: true,
+    };
+    let mut checked = 0;
+    for algorithm in stepwise_algorithms::registry() {
+        let meta = algorithm.meta();
+        if meta.chapter.number != 11 {
+            continue;
+        }
+        // The first preset is `preset-{id}`, checked above.
+        for (index, (_, input)) in algorithm.presets().into_iter().enumerate().skip(1) {
+            let mut run = input.start().expect("presets start");
+            run.seek(run.total_steps() / 2);
+            check(
+                &format!("preset-{}-{index}", meta.id),
+                &run.scene(),
+                &options,
+                &mut failures,
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 30, "only {checked} presets of chapter 11");
+    assert!(
+        failures.is_empty(),
+        "golden mismatches:\n{}",
+        failures.join("\n")
+    );
+}
+
 #[test]
 fn a_changed_colour_fails_the_comparison() {
     let scene = |role| {

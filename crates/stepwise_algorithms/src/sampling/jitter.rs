@@ -30,6 +30,7 @@ use stepwise_core::{
 use crate::color::num;
 use crate::sampling::outline;
 use crate::sampling::periodogram::{add_panels, periodogram, radial_average};
+use crate::signal::sinc;
 use crate::trace::{Recorder, Snapshot, TraceStepper};
 
 /// The registry entry.
@@ -152,15 +153,6 @@ pub fn jittered(input: &JitterInput) -> Vec<[f64; 2]> {
         }
     }
     points
-}
-
-/// `sin(πt) / (πt)`.
-fn sinc(t: f64) -> f64 {
-    if t.abs() < 1e-12 {
-        1.0
-    } else {
-        (std::f64::consts::PI * t).sin() / (std::f64::consts::PI * t)
-    }
 }
 
 /// The expected periodogram of jittered samples on the same frequencies as [`periodogram`]:

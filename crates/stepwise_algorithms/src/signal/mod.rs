@@ -6,3 +6,13 @@
 pub mod convolution;
 pub mod fourier;
 pub mod stems;
+
+/// The normalized sinc, `sin(πt) / (πt)` (1 at 0): the box's spectrum (11.26), shared by every
+/// filter and pattern of chapter 11.
+pub fn sinc(t: f64) -> f64 {
+    if t.abs() < 1e-12 {
+        1.0
+    } else {
+        (std::f64::consts::PI * t).sin() / (std::f64::consts::PI * t)
+    }
+}

@@ -34,6 +34,7 @@ use stepwise_core::edit::{Choice, Editor, Field, Number};
 use stepwise_core::{AlgorithmSpec, Edit, InputError, Listing, Meta};
 
 use crate::signal::convolution::convolve;
+pub use crate::signal::sinc;
 use crate::texture::{TEXTURE_FIELDS, Texels, Texture};
 use crate::trace::TraceStepper;
 pub use run::{FilterState, Line, Written, run};
@@ -277,15 +278,6 @@ pub fn gaussian(variance: f64, reach: f64) -> Sampled {
                 (-x * x / (2.0 * variance)).exp() / (sigma * std::f64::consts::TAU.sqrt())
             })
             .collect(),
-    }
-}
-
-/// `sin(πt) / (πt)`.
-pub fn sinc(t: f64) -> f64 {
-    if t.abs() < 1e-12 {
-        1.0
-    } else {
-        (std::f64::consts::PI * t).sin() / (std::f64::consts::PI * t)
     }
 }
 

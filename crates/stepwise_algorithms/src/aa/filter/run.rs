@@ -173,8 +173,9 @@ impl Snapshot for FilterState {
             .iter()
             .enumerate()
             .map(|(row, line)| {
-                // Row 0 of the weights is n = -3, drawn at the top as the script prints it.
-                let mut cells = vec![format!("{}", 3 - row as i64)];
+                // Row 0 of the weights is n = -3 (`filtered_at` reads it below the pixel),
+                // listed first as the script prints it.
+                let mut cells = vec![format!("{}", row as i64 - 3)];
                 cells.extend(line.iter().map(u32::to_string));
                 cells
             })

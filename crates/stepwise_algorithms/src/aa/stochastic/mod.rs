@@ -18,8 +18,8 @@
 //! - Minimum-distance Poisson ((11.36)-(11.37)): gaps `l0 + exponential(β_y)`. Its noise spectrum
 //!   (the FFRNS) is `1 / [1 + 2 (β_y/u) sin(l0 u) + 2 (β_y/u)² (1 - cos(l0 u))]`, derived here for
 //!   a renewal process (`Re[(1 + φ)/(1 - φ)]` with the gaps' characteristic function
-//!   `φ(u) = e^{i u l0} β_y / (β_y - i u)`); the script prints (11.38) with the terms inverted and
-//!   two signs changed (see the errata).
+//!   `φ(u) = e^{i u l0} β_y / (β_y - i u)`); the script prints (11.38) inverted, with every sign
+//!   of the bracket's β_y terms changed and β_y in place of β_y/u (see the errata).
 //! - Jitter: `1 - sinc²(α f)` (11.43), plus spikes at whole `f` for α < 1.
 //!
 //! ```
@@ -45,6 +45,7 @@ use stepwise_core::{AlgorithmSpec, Edit, InputError, Listing, Meta};
 
 use crate::sampling::jitter::{JitterInput, jittered};
 use crate::sampling::poisson_disk::{PoissonDiskInput, bridson};
+use crate::signal::sinc;
 use crate::trace::TraceStepper;
 pub use run::{Line, StochasticState, Written, run};
 
@@ -152,9 +153,13 @@ impl StochasticInput {
                 ),
             ));
         }
+        // The Poisson-disk pattern's own limit (how many samples fit), named as this input's `r`.
         self.poisson_disk()
             .validated()
-            .map_err(|error| InputError::field("r", error.to_string()))?;
+            .map_err(|error| match error {
+                InputError::Field { problem, .. } => InputError::field("r", problem),
+                other => other,
+            })?;
         if !self.gap_share.is_finite() || !(0.0..=MAX_GAP_SHARE).contains(&self.gap_share) {
             return Err(InputError::field(
                 "gap_share",
@@ -255,7 +260,7 @@ pub enum Process {
     Poisson,
     /// Gaps `l0 + exponential(β_y)`.
     MinimumDistance,
-    /// `k + α (u - 1/2)`.
+    /// `k + 1/2 + α (u - 1/2)`.
     Jitter,
 }
 
@@ -362,15 +367,6 @@ pub fn ffrns(gap_share: f64, f: f64) -> f64 {
     let b_over_u = 1.0 / ((1.0 - gap_share) * u);
     let l0u = gap_share * u;
     1.0 / (1.0 + 2.0 * b_over_u * l0u.sin() + 2.0 * b_over_u * b_over_u * (1.0 - l0u.cos()))
-}
-
-/// `sin(πt) / (πt)`.
-pub fn sinc(t: f64) -> f64 {
-    if t.abs() < 1e-12 {
-        1.0
-    } else {
-        (std::f64::consts::PI * t).sin() / (std::f64::consts::PI * t)
-    }
 }
 
 /// The closed form of a 1D process's noise spectrum at `f` (β = 1).

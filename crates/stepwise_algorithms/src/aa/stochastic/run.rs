@@ -211,7 +211,11 @@ fn radial_panel(scene: &mut Scene, st: &StochasticState) {
     }];
     if st.analysed >= 2 {
         series.push(Series {
-            name: "jitter: 1 - |γ|² (11.43)".to_owned(),
+            name: if st.input.alpha < 1.0 {
+                "jitter: 1 - |γ|², spikes n |γ|² (11.43)".to_owned()
+            } else {
+                "jitter: 1 - |γ|² (11.43)".to_owned()
+            },
             points: st.study.jitter_expected.clone(),
             role: Role::Series(1),
             filled: false,
@@ -453,6 +457,31 @@ fn analysis_text(input: &StochasticInput, kind: Pattern, low: f64) -> String {
     format!("{head} {tail}")
 }
 
+/// Where the FFRNS is low and where it peaks, found on a fine grid.
+fn ffrns_shape(gap_share: f64) -> String {
+    if gap_share < 1e-9 {
+        return "with l0 = 0 it is the Poisson process: the FFRNS is flat at 1.".to_owned();
+    }
+    let grid = (1..=1000).map(|m| f64::from(m) * 0.0025);
+    let half = grid
+        .clone()
+        .find(|&f| super::ffrns(gap_share, f) >= 0.5)
+        .unwrap_or(2.5);
+    let (peak_f, peak) =
+        grid.map(|f| (f, super::ffrns(gap_share, f)))
+            .fold(
+                (0.0, 0.0),
+                |best, next| if next.1 > best.1 { next } else { best },
+            );
+    format!(
+        "the FFRNS stays below 1/2 up to f = {}, peaks at {} near f = {} and tends to 1 far \
+         above.",
+        num(half),
+        num(peak),
+        num(peak_f)
+    )
+}
+
 fn process_text(input: &StochasticInput, kind: Process, measured: f64, expected: f64) -> String {
     let band = format!(
         "Below f = 1/2, {} realizations of {} samples average {} against {} from the closed form.",
@@ -467,9 +496,10 @@ fn process_text(input: &StochasticInput, kind: Process, measured: f64, expected:
             .to_owned(),
         Process::MinimumDistance => format!(
             "Minimum-distance Poisson (11.36, 11.37 corrected): gaps l0 + exponential with l0 = {}, \
-             β_y = {}; the FFRNS is low below f ≈ 1 and ripples around 1 above it.",
+             β_y = {}; {}",
             num(input.gap_share),
-            num(1.0 / (1.0 - input.gap_share))
+            num(1.0 / (1.0 - input.gap_share)),
+            ffrns_shape(input.gap_share)
         ),
         Process::Jitter => format!(
             "Jitter on the unit grid over α = {}: 1 - sinc²(α f) (11.43){}.",

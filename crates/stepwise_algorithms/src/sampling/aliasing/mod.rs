@@ -27,6 +27,7 @@ use serde_json::{Value, json};
 use stepwise_core::edit::{Choice, Editor, Field, Lines, Number, real_text};
 use stepwise_core::{AlgorithmSpec, Edit, InputError, Listing, Meta};
 
+pub use crate::signal::sinc;
 use crate::trace::TraceStepper;
 pub use moire::{MAX_PIXELS, MIN_PIXELS, SUPERSAMPLES, pattern_value};
 pub use run::{AliasingState, Line, Written, run};
@@ -95,15 +96,6 @@ impl Choice for Reconstruction {
 
 /// The Gaussian's σ in sample spacings.
 const SIGMA: f64 = 0.5;
-
-/// `sin(πt) / (πt)`.
-pub fn sinc(t: f64) -> f64 {
-    if t.abs() < 1e-12 {
-        1.0
-    } else {
-        (std::f64::consts::PI * t).sin() / (std::f64::consts::PI * t)
-    }
-}
 
 impl Reconstruction {
     /// Its weight at `t` sample spacings from a sample.

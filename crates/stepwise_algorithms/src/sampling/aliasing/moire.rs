@@ -240,6 +240,7 @@ pub(super) fn draw(st: &AliasingState) -> Scene {
     scene
 }
 
+/// The 2D run's variables: the picture's size and the row sampled last.
 pub(super) fn vars(st: &AliasingState, info: StepInfo) -> StepInfo {
     let text = |s: String| VarValue::Text(s);
     let info = info.var("pixels", text(format!("{0} x {0}", st.input.pixels)));
@@ -265,8 +266,8 @@ pub(super) fn run(input: &AliasingInput) -> TraceStepper<AliasingState> {
     };
     let what = match view {
         View::ZonePlate => format!(
-            "a zone plate, (1 + cos(π k r²)) / 2 with k = 2/{n}: its rings are k r cycles per \
-             pixel apart at a distance r from the centre"
+            "a zone plate, (1 + cos(π k r²)) / 2 with k = 2/{n}: at a distance r from the centre \
+             its local frequency is k r cycles per pixel, the rings 1/(k r) pixels apart"
         ),
         View::Checkerboard | View::Signal => {
             "a checkerboard on the ground, seen towards the horizon: its squares shrink with the \

@@ -419,7 +419,8 @@ fn start_text(input: &AliasingInput) -> String {
     let verdict = if rate > 2.0 * w {
         "above it: the samples hold the signal"
     } else if (rate - 2.0 * w).abs() < 1e-9 {
-        "exactly at it: the samples may fall on the zeros of the highest cosine"
+        "exactly at it: these cosines are sampled at their peaks, but a sine of the same \
+         frequency would be sampled at its zeros; the theorem needs more than 2W"
     } else {
         "below it: the copies of the spectrum will overlap"
     };
