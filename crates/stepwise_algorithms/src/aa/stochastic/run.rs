@@ -148,8 +148,14 @@ fn draw(st: &StochasticState) -> Scene {
         }
         let (points, analysis) = &st.study.patterns[index];
         if index < st.analysed {
-            for [a, b] in &analysis.delaunay {
-                scene.dashed(*a + offset, *b + offset, Role::Guide);
+            // The triangulation only while its pattern is the one just analysed: three of them
+            // with the three Voronoi diagrams are over 4,000 segments, more than a frame's budget
+            // of drawing (the frame benchmark measured 3.7-4.7 ms for them).
+            if index + 1 == st.analysed && st.measured == 0 {
+                // Solid and faint rather than dashed: dashes split every edge into pieces.
+                for [a, b] in &analysis.delaunay {
+                    scene.segment(*a + offset, *b + offset, Role::Grid);
+                }
             }
             for [a, b] in &analysis.voronoi {
                 scene.segment(*a + offset, *b + offset, Role::Series(1));
