@@ -219,28 +219,27 @@ impl Edit for AliasingInput {
             &Field::new("view", "what is sampled").omit_first(),
             &mut self.view,
         );
-        if self.view == View::Signal {
-            e.lines(
-                &Field::new("frequencies", "cosines, cycles per unit"),
-                &mut FrequencyList(&mut self.frequencies),
-            );
-            e.real(
-                &Field::new("rate", "samples per unit"),
-                &mut self.rate,
-                &Number {
-                    decimals: 2,
-                    slider: true,
-                    ..Number::range(RATES.0, RATES.1)
-                },
-            );
-            e.choose(&Field::new("filter", "reconstruction"), &mut self.filter);
-        } else {
-            e.size(
-                &Field::new("pixels", "pixels per side"),
-                &mut self.pixels,
-                &Number::range(f64::from(MIN_PIXELS), f64::from(MAX_PIXELS)),
-            );
-        }
+        // Every field in every view, so that a link carries the whole input (a 2D view does not
+        // use the 1D fields, but a link that dropped them would read back another input).
+        e.lines(
+            &Field::new("frequencies", "cosines, cycles per unit"),
+            &mut FrequencyList(&mut self.frequencies),
+        );
+        e.real(
+            &Field::new("rate", "samples per unit"),
+            &mut self.rate,
+            &Number {
+                decimals: 2,
+                slider: true,
+                ..Number::range(RATES.0, RATES.1)
+            },
+        );
+        e.choose(&Field::new("filter", "reconstruction"), &mut self.filter);
+        e.size(
+            &Field::new("pixels", "pixels per side"),
+            &mut self.pixels,
+            &Number::range(f64::from(MIN_PIXELS), f64::from(MAX_PIXELS)),
+        );
     }
 }
 
