@@ -136,7 +136,8 @@ fn main() {
 
     let (plain_time, plain_spans) = best_of(RUNS, || plain_fill(&exact[0]));
     let (timeline_time, timeline) = best_of(RUNS, || {
-        Timeline::new(ScanlineStepper::new(exact.clone())).expect("within the step limit")
+        Timeline::new(ScanlineStepper::new(exact.clone()).expect("within the bounds"))
+            .expect("within the step limit")
     });
     let timeline_spans: Vec<(i64, i64, i64)> = timeline
         .all_items()
@@ -156,6 +157,11 @@ fn main() {
 
     let mut timeline = timeline;
     let total = timeline.total_steps();
+    println!(
+        "keyframes: {} ({} steps apart on average)",
+        timeline.keyframe_count(),
+        total / timeline.keyframe_count().max(1)
+    );
     let mut state = 0x5eed_u64;
     let mut times = Vec::with_capacity(SEEKS);
     let mut seek_only = Vec::with_capacity(SEEKS);

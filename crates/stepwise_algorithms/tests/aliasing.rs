@@ -3,22 +3,16 @@
 //! reconstruction above and below the Nyquist rate, and the 2D pictures' moiré where theory puts
 //! it.
 
+mod common;
+
+use common::{assert_refusals_name_fields, run_json};
 use serde_json::{Value, json};
-use stepwise_algorithms::find;
 use stepwise_algorithms::sampling::aliasing::{
     AliasingInput, Reconstruction, View, alias_of, pattern_value, presets, reconstructed,
 };
 
-fn run_to_end(input: &Value) -> (Value, usize) {
-    let algorithm = find("sampling.aliasing").expect("registered");
-    let mut run = algorithm
-        .input(input)
-        .and_then(|input| input.start())
-        .expect("a valid input");
-    let steps = run.total_steps();
-    run.seek(steps);
-    (run.output(), steps)
-}
+/// The algorithm these tests run.
+const ID: &str = "sampling.aliasing";
 
 #[test]
 fn a_frequency_and_its_alias_give_the_same_samples() {
@@ -95,8 +89,10 @@ fn middle_distance(input: &AliasingInput, samples: &[[f64; 2]], other: impl Fn(f
 
 #[test]
 fn above_nyquist_sinc_recovers_the_signal_below_it_the_alias() {
-    let (output, steps) =
-        run_to_end(&serde_json::to_value(presets::above_nyquist()).expect("json"));
+    let (output, steps) = run_json(
+        ID,
+        &serde_json::to_value(presets::above_nyquist()).expect("json"),
+    );
     let samples: Vec<[f64; 2]> =
         serde_json::from_value(output["samples"].clone()).expect("samples");
     assert_eq!(samples.len(), 17);
@@ -106,7 +102,7 @@ fn above_nyquist_sinc_recovers_the_signal_below_it_the_alias() {
     assert_eq!(output["aliases"][0]["appears_at"].as_f64(), Some(1.25));
 
     let low = presets::aliased();
-    let (output, _) = run_to_end(&serde_json::to_value(&low).expect("json"));
+    let (output, _) = run_json(ID, &serde_json::to_value(&low).expect("json"));
     assert_eq!(output["aliases"][0]["appears_at"].as_f64(), Some(0.75));
     let samples: Vec<[f64; 2]> =
         serde_json::from_value(output["samples"].clone()).expect("samples");
@@ -144,7 +140,8 @@ fn mean_difference(output: &Value, view: View, n: u32, inside: impl Fn(f64, f64)
 #[test]
 fn the_moire_lies_beyond_half_a_cycle_per_pixel() {
     let n = 64;
-    let (output, steps) = run_to_end(
+    let (output, steps) = run_json(
+        ID,
         &json!({"view": "zone_plate", "frequencies": [1], "rate": 2, "filter": "sinc", "pixels": n}),
     );
     assert_eq!(steps, 1 + 64 + 3);
@@ -159,7 +156,8 @@ fn the_moire_lies_beyond_half_a_cycle_per_pixel() {
         "inside {inner}, outside {outer}"
     );
 
-    let (output, _) = run_to_end(
+    let (output, _) = run_json(
+        ID,
         &json!({"view": "checkerboard", "frequencies": [1], "rate": 2, "filter": "sinc", "pixels": n}),
     );
     // Aliasing starts √(h F Q) = 16 rows below the horizon at 0.85 · 64 = 54.4.
@@ -172,47 +170,33 @@ fn the_moire_lies_beyond_half_a_cycle_per_pixel() {
 
 #[test]
 fn bad_inputs_name_their_field() {
-    let algorithm = find("sampling.aliasing").expect("registered");
-    for (input, field) in [
-        (
-            json!({"frequencies": [], "rate": 2, "filter": "box"}),
-            "frequencies",
-        ),
-        (
-            json!({"frequencies": [0.5, 1, 2, 3, 4], "rate": 2, "filter": "box"}),
-            "frequencies",
-        ),
-        (
-            json!({"frequencies": [9], "rate": 2, "filter": "box"}),
-            "frequencies[0]",
-        ),
-        (
-            json!({"frequencies": [1], "rate": 0.1, "filter": "box"}),
-            "rate",
-        ),
-        (
-            json!({"frequencies": [1], "rate": 2, "filter": "lanczos"}),
-            "filter",
-        ),
-        (
-            json!({"view": "zone_plate", "frequencies": [1], "rate": 2, "filter": "box", "pixels": 500}),
-            "pixels",
-        ),
-    ] {
-        let error = algorithm
-            .input(&input)
-            .and_then(|input| input.start())
-            .err()
-            .unwrap_or_else(|| panic!("{input} was accepted"));
-        assert!(
-            error.to_string().contains(&format!("field `{field}`")),
-            "{input}: {error}"
-        );
-    }
-    // NaN cannot be written in JSON; a string in its place is refused by the parser.
-    assert!(
-        algorithm
-            .input(&json!({"frequencies": ["NaN"], "rate": 2, "filter": "box"}))
-            .is_err()
+    assert_refusals_name_fields(
+        ID,
+        &[
+            (
+                json!({"frequencies": [], "rate": 2, "filter": "box"}),
+                "frequencies",
+            ),
+            (
+                json!({"frequencies": [0.5, 1, 2, 3, 4], "rate": 2, "filter": "box"}),
+                "frequencies",
+            ),
+            (
+                json!({"frequencies": [9], "rate": 2, "filter": "box"}),
+                "frequencies[0]",
+            ),
+            (
+                json!({"frequencies": [1], "rate": 0.1, "filter": "box"}),
+                "rate",
+            ),
+            (
+                json!({"frequencies": [1], "rate": 2, "filter": "lanczos"}),
+                "filter",
+            ),
+            (
+                json!({"view": "zone_plate", "frequencies": [1], "rate": 2, "filter": "box", "pixels": 500}),
+                "pixels",
+            ),
+        ],
     );
 }

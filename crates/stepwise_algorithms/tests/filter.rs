@@ -8,23 +8,17 @@
     reason = "the kernel's indices m, n and the pixel's i, j as the script writes them"
 )]
 
-use serde_json::{Value, json};
+mod common;
+
+use common::{assert_refusals_name_fields, run_json};
+use serde_json::json;
 use stepwise_algorithms::aa::filter::{
     DX, Kernel, MAX_FREQUENCY, bands, bspline, gaussian, response, sinc, spectrum,
 };
-use stepwise_algorithms::find;
 use stepwise_algorithms::texture::Texture;
 
-fn run_to_end(input: &Value) -> (Value, usize) {
-    let algorithm = find("aa.filter").expect("registered");
-    let mut run = algorithm
-        .input(input)
-        .and_then(|input| input.start())
-        .expect("a valid input");
-    let steps = run.total_steps();
-    run.seek(steps);
-    (run.output(), steps)
-}
+/// The algorithm these tests run.
+const ID: &str = "aa.filter";
 
 #[test]
 fn b_splines_by_convolution_are_the_piecewise_polynomials_and_integrate_to_one() {
@@ -153,8 +147,10 @@ fn the_scripts_kernels_sum_as_printed_and_are_symmetric() {
 fn the_filtered_image_is_the_direct_sum_with_edges_clamped() {
     let texture = Texture::Lines(16);
     let texels = texture.texels();
-    let (output, steps) =
-        run_to_end(&json!({"order": 2, "kernel": "gauss", "texture": {"lines": 16}}));
+    let (output, steps) = run_json(
+        ID,
+        &json!({"order": 2, "kernel": "gauss", "texture": {"lines": 16}}),
+    );
     // Box, g2, Gauss, low pass, the kernel, 256 pixels, the return.
     assert_eq!(steps, 2 + 2 + 1 + 256 + 1);
     assert_eq!(
@@ -181,44 +177,39 @@ fn the_filtered_image_is_the_direct_sum_with_edges_clamped() {
         }
     }
     // A flat image stays flat.
-    let (flat, _) = run_to_end(&json!({"order": 1, "kernel": "box", "texture": {"checker": 1}}));
+    let (flat, _) = run_json(
+        ID,
+        &json!({"order": 1, "kernel": "box", "texture": {"checker": 1}}),
+    );
     let pixels: Vec<[f64; 3]> = serde_json::from_value(flat["filtered"].clone()).expect("rgb");
     assert!(pixels.iter().all(|p| (p[0] - pixels[0][0]).abs() < 1e-6));
 }
 
 #[test]
 fn bad_inputs_name_their_field() {
-    let algorithm = find("aa.filter").expect("registered");
-    for (input, field) in [
-        (
-            json!({"order": 0, "kernel": "box", "texture": {"checker": 4}}),
-            "order",
-        ),
-        (
-            json!({"order": 9, "kernel": "box", "texture": {"checker": 4}}),
-            "order",
-        ),
-        (
-            json!({"order": 2, "kernel": "box", "texture": {"lines": 200}}),
-            "texture",
-        ),
-        (
-            json!({"order": 2, "kernel": "box", "texture": {"image": "nowhere.png"}}),
-            "texture",
-        ),
-        (
-            json!({"order": 2, "kernel": "lanczos", "texture": {"checker": 4}}),
-            "kernel",
-        ),
-    ] {
-        let error = algorithm
-            .input(&input)
-            .and_then(|input| input.start())
-            .err()
-            .unwrap_or_else(|| panic!("{input} was accepted"));
-        assert!(
-            error.to_string().contains(&format!("field `{field}")),
-            "{input}: {error}"
-        );
-    }
+    assert_refusals_name_fields(
+        ID,
+        &[
+            (
+                json!({"order": 0, "kernel": "box", "texture": {"checker": 4}}),
+                "order",
+            ),
+            (
+                json!({"order": 9, "kernel": "box", "texture": {"checker": 4}}),
+                "order",
+            ),
+            (
+                json!({"order": 2, "kernel": "box", "texture": {"lines": 200}}),
+                "texture",
+            ),
+            (
+                json!({"order": 2, "kernel": "box", "texture": {"image": "nowhere.png"}}),
+                "texture",
+            ),
+            (
+                json!({"order": 2, "kernel": "lanczos", "texture": {"checker": 4}}),
+                "kernel",
+            ),
+        ],
+    );
 }

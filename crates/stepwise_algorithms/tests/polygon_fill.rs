@@ -15,7 +15,7 @@ fn scanline_fill(polygons: &[Vec<[f64; 2]>]) -> Vec<Span> {
         vertices: None,
         polygons: Some(polygons.to_vec()),
     };
-    let mut stepper = ScanlineStepper::new(input.to_exact().expect("valid"));
+    let mut stepper = ScanlineStepper::new(input.to_exact().expect("valid")).expect("in bounds");
     let mut spans = Vec::new();
     while stepper.step(&mut spans).is_some() {
         let (y, entries) = stepper.aet_state();
@@ -201,6 +201,74 @@ fn several_polygons_accumulate() {
         "the overlap is filled, not cancelled"
     );
     assert_eq!(both, classify(&[a, b]));
+}
+
+/// Slivers reaching the edges of the coordinate bound: the AET keeps its numbers in 64 bits, and
+/// these take them to their largest (the longest edges, the steepest and the flattest slopes). The
+/// spans must be the parity fill's, whose arithmetic is 128-bit, and each span's ends are checked
+/// against the crossings computed here in 128 bits.
+#[test]
+fn slivers_at_the_coordinate_bound_fill_exactly() {
+    let bound = stepwise_algorithms::polygon::POLYGON_BOUND;
+    // The fill limit allows a bounding box of 2^24 pixels: 131,072 x 127 at most across.
+    let slivers = [
+        vec![
+            [-bound, -bound],
+            [bound, -bound + 127.0],
+            [bound - 0.25, -bound + 127.0],
+        ],
+        vec![[-bound, 0.0], [bound, 0.25], [bound, 1.75]],
+        vec![
+            [bound, -bound],
+            [bound - 127.0, bound],
+            [bound - 127.0, bound - 0.75],
+        ],
+        vec![
+            [bound, bound],
+            [bound - 0.5, bound],
+            [-bound, bound - 127.0],
+        ],
+    ];
+    for sliver in slivers {
+        let polygons = [sliver.clone()];
+        let spans = scanline_fill(&polygons);
+        assert!(!spans.is_empty(), "{sliver:?} fills some pixels");
+        assert_eq!(
+            sorted(&spans),
+            sorted(&parity_fill(&polygons)),
+            "{sliver:?}"
+        );
+        let scale = i128::from(SCALE);
+        let points: Vec<[i128; 2]> = sliver
+            .iter()
+            .map(|p| [(p[0] * SCALE as f64) as i128, (p[1] * SCALE as f64) as i128])
+            .collect();
+        for span in &spans {
+            // The crossings of scanline y, as exact fractions num / den.
+            let ys = i128::from(span.y) * scale;
+            let mut crossings: Vec<(i128, i128)> = (0..points.len())
+                .filter_map(|i| {
+                    let (a, b) = (points[i], points[(i + 1) % points.len()]);
+                    let (low, high) = if a[1] <= b[1] { (a, b) } else { (b, a) };
+                    (low[1] <= ys && ys < high[1]).then(|| {
+                        let dy = high[1] - low[1];
+                        (low[0] * dy + (ys - low[1]) * (high[0] - low[0]), dy)
+                    })
+                })
+                .collect();
+            crossings.sort_by(|a, b| (a.0 * b.1).cmp(&(b.0 * a.1)));
+            let ceil_pixel = |(num, den): (i128, i128)| {
+                i64::try_from(-((-num).div_euclid(den * scale))).expect("within the bound")
+            };
+            assert_eq!(crossings.len(), 2, "a sliver crosses a scanline twice");
+            assert_eq!(
+                (span.x_start, span.x_end),
+                (ceil_pixel(crossings[0]), ceil_pixel(crossings[1]) - 1),
+                "{sliver:?} at y = {}",
+                span.y
+            );
+        }
+    }
 }
 
 fn coordinate(quarters: bool) -> impl Strategy<Value = f64> {

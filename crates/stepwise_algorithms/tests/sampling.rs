@@ -3,23 +3,13 @@
 //! against a direct sum of cosines and sines, a regular grid's spikes where theory puts them, and
 //! the mean periodogram of jittered sets against `1 - sinc²` (11.43).
 
+mod common;
+
+use common::run_json;
 use serde_json::{Value, json};
-use stepwise_algorithms::find;
 use stepwise_algorithms::sampling::jitter::{self, JitterInput, jittered};
 use stepwise_algorithms::sampling::periodogram::{periodogram, radial_average};
 use stepwise_algorithms::sampling::poisson_disk::{PoissonDiskInput, bridson};
-
-/// Runs algorithm `id` on `input` to its end: the output and the number of steps.
-fn run_to_end(id: &str, input: &Value) -> (Value, usize) {
-    let algorithm = find(id).expect("registered");
-    let mut run = algorithm
-        .input(input)
-        .and_then(|input| input.start())
-        .expect("a valid input");
-    let steps = run.total_steps();
-    run.seek(steps);
-    (run.output(), steps)
-}
 
 fn points(output: &Value) -> Vec<[f64; 2]> {
     serde_json::from_value(output["points"].clone()).expect("[[x, y], ...]")
@@ -39,11 +29,11 @@ fn poisson_disk_sets_keep_r_apart_leave_no_hole_of_2r_and_repeat_per_seed() {
         (5, (5.0, 5.0, 2.0)),
     ] {
         let input = json!({"width": width, "height": height, "r": r, "k": 30, "seed": seed});
-        let (output, _) = run_to_end("sampling.poisson_disk", &input);
+        let (output, _) = run_json("sampling.poisson_disk", &input);
         let samples = points(&output);
         assert_eq!(
             samples,
-            points(&run_to_end("sampling.poisson_disk", &input).0)
+            points(&run_json("sampling.poisson_disk", &input).0)
         );
         for (i, a) in samples.iter().enumerate() {
             assert!((0.0..width).contains(&a[0]) && (0.0..height).contains(&a[1]));
@@ -75,8 +65,8 @@ fn poisson_disk_sets_keep_r_apart_leave_no_hole_of_2r_and_repeat_per_seed() {
     let other_seed = json!({"width": 6, "height": 4, "r": 1, "k": 30, "seed": 99});
     let one = json!({"width": 6, "height": 4, "r": 1, "k": 30, "seed": 1});
     assert_ne!(
-        points(&run_to_end("sampling.poisson_disk", &other_seed).0),
-        points(&run_to_end("sampling.poisson_disk", &one).0)
+        points(&run_json("sampling.poisson_disk", &other_seed).0),
+        points(&run_json("sampling.poisson_disk", &one).0)
     );
 }
 
@@ -90,7 +80,7 @@ fn poisson_disk_steps_are_a_pick_each_candidate_and_each_retirement() {
         seed: 5,
     };
     let record = bridson(&input);
-    let (output, steps) = run_to_end(
+    let (output, steps) = run_json(
         "sampling.poisson_disk",
         &serde_json::to_value(&input).expect("json"),
     );
@@ -122,7 +112,7 @@ fn jittered_samples_stay_in_their_cells_and_alpha_zero_is_the_grid() {
             alpha,
             seed: 8,
         };
-        let (output, steps) = run_to_end(
+        let (output, steps) = run_json(
             "sampling.jitter",
             &serde_json::to_value(&input).expect("json"),
         );
@@ -175,7 +165,7 @@ fn the_periodogram_is_the_direct_sum_with_dc_at_the_centre() {
         }
         assert!((power[size / 2][size / 2] - 24.0).abs() < 1e-9, "DC is n");
     }
-    let cli = run_to_end(
+    let cli = run_json(
         "sampling.periodogram",
         &json!({"points": samples, "width": 3.0, "height": 2.0, "size": 16}),
     )

@@ -10,6 +10,9 @@
     reason = "sums of small integers are exact in binary"
 )]
 
+mod common;
+
+use common::{refusal, run_json};
 use serde_json::{Value, json};
 use stepwise_algorithms::find;
 use stepwise_algorithms::signal::convolution::{convolve, presets};
@@ -47,32 +50,9 @@ fn outer_sum(f: &[f64], g: &[f64]) -> Vec<f64> {
     h
 }
 
-/// Runs algorithm `id` on `input` to its end: the output and the number of steps.
-fn run_to_end(id: &str, input: &Value) -> (Value, usize) {
-    let algorithm = find(id).expect("registered");
-    let mut run = algorithm
-        .input(input)
-        .and_then(|input| input.start())
-        .expect("a valid input");
-    let steps = run.total_steps();
-    run.seek(steps);
-    (run.output(), steps)
-}
-
-/// The message algorithm `id` refuses `input` with (empty if it takes it).
-fn refusal(id: &str, input: &Value) -> String {
-    find(id)
-        .expect("registered")
-        .input(input)
-        .and_then(|input| input.start())
-        .err()
-        .map(|error| error.to_string())
-        .unwrap_or_default()
-}
-
 /// Runs `signal.convolution` on `input` to its end: the output and the number of steps.
 fn run(input: &Value) -> (Value, usize) {
-    run_to_end("signal.convolution", input)
+    run_json("signal.convolution", input)
 }
 
 fn result(output: &Value) -> Vec<f64> {
@@ -161,7 +141,7 @@ fn bad_signals_are_refused_naming_the_field() {
 
 /// Runs `signal.fourier` on `input` to its end: the output and the number of steps.
 fn fourier_run(input: &Value) -> (Value, usize) {
-    run_to_end("signal.fourier", input)
+    run_json("signal.fourier", input)
 }
 
 /// `[re, im]` pairs from the output field `field`.

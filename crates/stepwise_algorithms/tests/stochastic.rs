@@ -3,23 +3,17 @@
 //! spectra against the closed forms, the FFRNS among them against its renewal-process definition
 //! computed here with complex numbers.
 
+mod common;
+
+use common::{assert_refusals_name_fields, run_json};
 use serde_json::{Value, json};
 use stepwise_algorithms::aa::stochastic::{
     Process, StochasticInput, expected_spectrum, ffrns, measured_spectrum, presets,
 };
-use stepwise_algorithms::find;
 use stepwise_algorithms::sampling::periodogram::{periodogram, radial_average};
 
-fn run_to_end(input: &Value) -> (Value, usize) {
-    let algorithm = find("aa.stochastic").expect("registered");
-    let mut run = algorithm
-        .input(input)
-        .and_then(|input| input.start())
-        .expect("a valid input");
-    let steps = run.total_steps();
-    run.seek(steps);
-    (run.output(), steps)
-}
+/// The algorithm these tests run.
+const ID: &str = "aa.stochastic";
 
 fn points(output: &Value, name: &str) -> Vec<[f64; 2]> {
     serde_json::from_value(output[name].clone()).expect("[[x, y], ...]")
@@ -28,8 +22,8 @@ fn points(output: &Value, name: &str) -> Vec<[f64; 2]> {
 #[test]
 fn the_three_patterns_keep_to_their_definitions_and_repeat_per_seed() {
     let input = json!({"cells": 12, "alpha": 0.8, "r": 0.8, "gap_share": 0.5, "seed": 3});
-    let (output, steps) = run_to_end(&input);
-    assert_eq!(output, run_to_end(&input).0);
+    let (output, steps) = run_json(ID, &input);
+    assert_eq!(output, run_json(ID, &input).0);
     // Start, three patterns and their analyses, three processes, the return.
     assert_eq!(steps, 1 + 6 + 3 + 1);
     let side = 12.0;
@@ -55,8 +49,11 @@ fn the_three_patterns_keep_to_their_definitions_and_repeat_per_seed() {
             assert!((a[0] - b[0]).hypot(a[1] - b[1]) >= 0.8);
         }
     }
-    let other =
-        run_to_end(&json!({"cells": 12, "alpha": 0.8, "r": 0.8, "gap_share": 0.5, "seed": 4})).0;
+    let other = run_json(
+        ID,
+        &json!({"cells": 12, "alpha": 0.8, "r": 0.8, "gap_share": 0.5, "seed": 4}),
+    )
+    .0;
     assert_ne!(points(&other, "uniform"), uniform);
 }
 
@@ -70,7 +67,7 @@ fn low_power(samples: &[[f64; 2]]) -> f64 {
 fn uniform_samples_are_noisy_at_low_frequencies_jitter_and_poisson_disk_are_not() {
     for seed in [1, 2, 3] {
         let input = json!({"cells": 16, "alpha": 1.0, "r": 0.75, "gap_share": 0.75, "seed": seed});
-        let output = run_to_end(&input).0;
+        let output = run_json(ID, &input).0;
         let uniform = low_power(&points(&output, "uniform"));
         let jittered = low_power(&points(&output, "jittered"));
         let disk = low_power(&points(&output, "poisson_disk"));
@@ -156,37 +153,29 @@ fn measured_1d_spectra_follow_their_closed_forms_band_by_band() {
 
 #[test]
 fn bad_inputs_name_their_field() {
-    let algorithm = find("aa.stochastic").expect("registered");
-    for (input, field) in [
-        (
-            json!({"cells": 2, "alpha": 1, "r": 0.75, "gap_share": 0.5, "seed": 1}),
-            "cells",
-        ),
-        (
-            json!({"cells": 16, "alpha": 1.5, "r": 0.75, "gap_share": 0.5, "seed": 1}),
-            "alpha",
-        ),
-        (
-            json!({"cells": 16, "alpha": 1, "r": 0.1, "gap_share": 0.5, "seed": 1}),
-            "r",
-        ),
-        (
-            json!({"cells": 32, "alpha": 1, "r": 0.5, "gap_share": 0.5, "seed": 1}),
-            "r",
-        ),
-        (
-            json!({"cells": 16, "alpha": 1, "r": 0.75, "gap_share": 1.0, "seed": 1}),
-            "gap_share",
-        ),
-    ] {
-        let error = algorithm
-            .input(&input)
-            .and_then(|input| input.start())
-            .err()
-            .unwrap_or_else(|| panic!("{input} was accepted"));
-        assert!(
-            error.to_string().contains(&format!("field `{field}`")),
-            "{input}: {error}"
-        );
-    }
+    assert_refusals_name_fields(
+        ID,
+        &[
+            (
+                json!({"cells": 2, "alpha": 1, "r": 0.75, "gap_share": 0.5, "seed": 1}),
+                "cells",
+            ),
+            (
+                json!({"cells": 16, "alpha": 1.5, "r": 0.75, "gap_share": 0.5, "seed": 1}),
+                "alpha",
+            ),
+            (
+                json!({"cells": 16, "alpha": 1, "r": 0.1, "gap_share": 0.5, "seed": 1}),
+                "r",
+            ),
+            (
+                json!({"cells": 32, "alpha": 1, "r": 0.5, "gap_share": 0.5, "seed": 1}),
+                "r",
+            ),
+            (
+                json!({"cells": 16, "alpha": 1, "r": 0.75, "gap_share": 1.0, "seed": 1}),
+                "gap_share",
+            ),
+        ],
+    );
 }

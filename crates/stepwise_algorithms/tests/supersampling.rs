@@ -12,31 +12,17 @@
     reason = "a channel index runs over several colours at once"
 )]
 
+mod common;
+
+use common::{refusal, run_json};
 use serde_json::{Value, json};
 use stepwise_algorithms::aa::adaptive::{
     AdaptiveInput, CORNERS, Event, SCRIPT_RAYS, formula, walk, weights,
 };
 use stepwise_algorithms::find;
 
-fn run_to_end(input: &Value) -> Value {
-    let algorithm = find("aa.adaptive").expect("registered");
-    let mut run = algorithm
-        .input(input)
-        .and_then(|input| input.start())
-        .expect("a valid input");
-    run.seek(run.total_steps());
-    run.output()
-}
-
-fn refusal(input: &Value) -> String {
-    find("aa.adaptive")
-        .expect("registered")
-        .input(input)
-        .and_then(|input| input.start())
-        .err()
-        .map(|error| error.to_string())
-        .unwrap_or_default()
-}
+/// The algorithm these tests run.
+const ID: &str = "aa.adaptive";
 
 /// The script's rays in the pixel (x to the right, y down as the figure is drawn).
 const FIGURE: [(&str, [f64; 2]); 16] = [
@@ -125,7 +111,11 @@ fn the_scripts_walk_traces_a_to_r_compares_its_pairs_and_gives_its_formula() {
     let bg = (pair_mean("F", "G") + pair_mean("B", "G") + pair_mean("H", "G") + jk) / 4.0;
     let cm = (pair_mean("E", "M") + pair_mean("H", "M") + pair_mean("N", "M") + mq) / 4.0;
     let pixel = (pair_mean("A", "E") + pair_mean("D", "E") + bg + cm) / 4.0;
-    let output = run_to_end(&serde_json::to_value(AdaptiveInput::script()).expect("json"));
+    let output = run_json(
+        ID,
+        &serde_json::to_value(AdaptiveInput::script()).expect("json"),
+    )
+    .0;
     let color: Vec<f64> = serde_json::from_value(output["color"].clone()).expect("rgb");
     for channel in color {
         assert!((channel - pixel).abs() < 1e-12, "{channel} against {pixel}");
@@ -208,18 +198,18 @@ fn bad_inputs_name_their_field() {
         input[key] = value;
         input
     };
-    assert!(refusal(&with("threshold", json!(2))).contains("`threshold`"));
-    assert!(refusal(&with("max_depth", json!(9))).contains("`max_depth`"));
-    assert!(refusal(&with("pixel", json!([1, 0]))).contains("`pixel`"));
+    assert!(refusal(ID, &with("threshold", json!(2))).contains("`threshold`"));
+    assert!(refusal(ID, &with("max_depth", json!(9))).contains("`max_depth`"));
+    assert!(refusal(ID, &with("pixel", json!([1, 0]))).contains("`pixel`"));
     let mut neither = script.clone();
     neither.as_object_mut().expect("an object").remove("preset");
-    assert!(refusal(&neither).contains("`scene`"));
+    assert!(refusal(ID, &neither).contains("`scene`"));
     let both = with(
         "scene",
         serde_json::to_value(stepwise_algorithms::ray::world::scenes::spheres_on_a_floor())
             .expect("json"),
     );
-    assert!(refusal(&both).contains("`preset`"));
+    assert!(refusal(ID, &both).contains("`preset`"));
 }
 
 #[test]

@@ -1,7 +1,7 @@
 //! The CPU time of one frame while the view is panned, egui's layout and tessellation included
 //! (no GPU upload): a
 //! 512 x 512 image panel, a 256 x 256 grid with every cell written, and, for each chapter, the
-//! preset whose last step draws the most, opened in the whole app. Prints the median and the
+//! preset and step that draw the most (of 17 steps of each run), opened in the whole app. Prints the median and the
 //! slowest of 100 frames after a warm-up frame, and fails when a median is over the budget.
 
 use std::time::{Duration, Instant};
@@ -103,8 +103,24 @@ fn grid_scene(side: i64) -> Scene {
     scene
 }
 
-/// Per chapter, the link of the preset (or example) whose last step's scene has the most shapes
-/// and cells.
+/// Steps apart, as a fraction of the run, at which each run's scene is weighed.
+const SAMPLED_STEPS: usize = 16;
+
+/// A scene's weight: its shapes, each cell counted. An image counts as one shape: it becomes one
+/// texture, uploaded once, and the 512 x 512 case above measures it.
+fn scene_size(scene: &Scene) -> usize {
+    scene
+        .shapes
+        .iter()
+        .map(|shape| match shape {
+            Shape::Cells { cells, .. } => cells.len(),
+            _ => 1,
+        })
+        .sum()
+}
+
+/// Per chapter, the link of the preset (or example) and step whose scene has the most shapes and
+/// cells.
 fn largest_presets() -> Vec<(String, String)> {
     let mut best: Vec<(String, usize, String)> = Vec::new();
     for algorithm in stepwise_algorithms::registry() {
@@ -113,19 +129,21 @@ fn largest_presets() -> Vec<(String, String)> {
         inputs.push(("example", algorithm.example()));
         for (_, mut input) in inputs {
             let Ok(mut run) = input.start() else { continue };
-            run.seek(run.total_steps());
-            let scene = run.scene();
-            let size: usize = scene
-                .shapes
-                .iter()
-                .map(|shape| match shape {
-                    Shape::Cells { cells, .. } => cells.len(),
-                    Shape::Image(image) => image.width * image.height,
-                    _ => 1,
+            // The heaviest of 17 evenly spaced steps, the last included: a run's heaviest picture
+            // need not be its last (the stochastic patterns draw most while one is analysed).
+            let total = run.total_steps();
+            let Some((size, step)) = (0..=SAMPLED_STEPS)
+                .map(|k| total * k / SAMPLED_STEPS)
+                .map(|step| {
+                    run.seek(step);
+                    (scene_size(&run.scene()), step)
                 })
-                .sum();
+                .max()
+            else {
+                continue;
+            };
             let chapter = meta.chapter.to_string();
-            let link = Link::of(meta.id, &mut *input, Some(run.total_steps())).to_hash();
+            let link = Link::of(meta.id, &mut *input, Some(step)).to_hash();
             match best.iter_mut().find(|(c, _, _)| *c == chapter) {
                 Some(entry) if entry.1 < size => *entry = (chapter, size, link),
                 Some(_) => {}

@@ -63,7 +63,7 @@ pub use scene::{
 };
 pub use sort::sort_by_number;
 pub use step::{Milestone, Plot, Series, StepEvent, StepInfo, Table, Var, VarValue};
-pub use stepper::{DynStepper, ItemLog, Stepper};
+pub use stepper::{DynStepper, ItemLog, Replayed, Stepper};
 pub use timeline::{AnyTimeline, DEFAULT_KEYFRAME_INTERVAL, DEFAULT_MAX_STEPS, Timeline};
 
 /// Re-exported so that algorithm crates build scenes with the same vector type.

@@ -112,6 +112,17 @@ impl<T: Clone + 'static> ItemLog for Vec<T> {
     }
 }
 
+/// What [`DynStepper::replay_dyn`] replayed.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Replayed {
+    /// Steps that ran.
+    pub steps: usize,
+    /// Items they wrote.
+    pub items: usize,
+    /// The event of the last of them (`None` when none ran).
+    pub event: Option<StepEvent>,
+}
+
 /// A [`Stepper`] behind a trait object: what a [`crate::Timeline`] needs of it. Every
 /// `Stepper + 'static` is one; the methods take the item log erased and find their `Vec` by a
 /// downcast (an item log of another type counts as a finished run: no step runs, no item shows).
@@ -126,6 +137,10 @@ pub trait DynStepper: Any {
         milestones: &mut Milestones,
         first: usize,
     ) -> usize;
+    /// Runs up to `max_steps` steps, dropping the items they write (a seek's replay): how many
+    /// steps ran, how many items they wrote and the last step's event. One call replays a whole
+    /// stretch in the stepper's own loop, without a virtual call per step.
+    fn replay_dyn(&mut self, max_steps: usize) -> Replayed;
     /// [`Stepper::info`].
     fn info_dyn(&self) -> StepInfo;
     /// [`Stepper::tables`].
@@ -169,6 +184,21 @@ impl<S: Stepper + 'static> DynStepper for S {
             counted += 1;
             milestones.mark(first + counted, level);
         })
+    }
+
+    fn replay_dyn(&mut self, max_steps: usize) -> Replayed {
+        let mut replayed = Replayed::default();
+        let mut scratch = Vec::new();
+        while replayed.steps < max_steps {
+            let Some(event) = self.step(&mut scratch) else {
+                break;
+            };
+            replayed.steps += 1;
+            replayed.items += scratch.len();
+            replayed.event = Some(event);
+            scratch.clear();
+        }
+        replayed
     }
 
     fn info_dyn(&self) -> StepInfo {

@@ -198,13 +198,16 @@ impl AnyTimeline {
             left = left.saturating_sub(ran);
             state.since_keyframe += ran;
             if state.since_keyframe >= interval {
+                let stepper = state.running.boxed_clone();
+                // The clone's own size: the running state's buffers may have grown beyond their
+                // length, and a clone allocates only the length.
+                state.keyframe_bytes += stepper.state_bytes_dyn();
                 keyframes.push(Keyframe {
                     step: *total_steps,
-                    stepper: state.running.boxed_clone(),
+                    stepper,
                     items_len: items.len(),
                 });
                 state.since_keyframe = 0;
-                state.keyframe_bytes += state.running.state_bytes_dyn();
                 if state.keyframe_bytes > state.keyframe_budget && keyframes.len() > 2 {
                     thin(keyframes, state, *total_steps);
                 }
@@ -291,6 +294,18 @@ impl AnyTimeline {
         // and at least the previous one.
         let keep = (BACK_BUDGET_BYTES / self.cursor.stepper.state_bytes_dyn().max(1))
             .clamp(1, MAX_BACK_STATES);
+        // The steps too far from the target to be kept run in one replay.
+        let unkept = target.saturating_sub(keep + self.cursor.step_index);
+        if unkept > 0 {
+            self.back.clear();
+            let replayed = self.cursor.stepper.replay_dyn(unkept);
+            self.cursor.step_index += replayed.steps;
+            self.cursor.items_len += replayed.items;
+            self.cursor.event = replayed.event.or(self.cursor.event);
+            if replayed.steps < unkept {
+                return;
+            }
+        }
         let mut scratch = self.cursor.stepper.new_log();
         while self.cursor.step_index < target {
             if self.cursor.step_index + keep >= target {

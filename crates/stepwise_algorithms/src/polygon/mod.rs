@@ -254,12 +254,18 @@ impl std::fmt::Display for Fraction {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         let sign = if self.num < 0 { "-" } else { "" };
         let magnitude = self.num.abs();
-        let (whole, rest) = match (u64::try_from(magnitude), u64::try_from(self.den)) {
-            (Ok(m), Ok(d)) => (i128::from(m / d), i128::from(m % d)),
-            _ => (magnitude / self.den, magnitude % self.den),
+        let (whole, rest, den) = match (u64::try_from(magnitude), u64::try_from(self.den)) {
+            (Ok(m), Ok(d)) if d > 0 => {
+                let (whole, rest) = (m / d, m % d);
+                let g = gcd_u64(rest, d);
+                (i128::from(whole), i128::from(rest / g), i128::from(d / g))
+            }
+            _ => {
+                let (whole, rest) = (magnitude / self.den, magnitude % self.den);
+                let g = gcd(rest, self.den);
+                (whole, rest / g, self.den / g)
+            }
         };
-        let g = gcd(rest, self.den);
-        let (rest, den) = (rest / g, self.den / g);
         match (whole, rest) {
             (_, 0) => write!(f, "{sign}{whole}"),
             (0, _) => write!(f, "{sign}{rest}/{den}"),
@@ -268,14 +274,30 @@ impl std::fmt::Display for Fraction {
     }
 }
 
-fn gcd(a: i128, b: i128) -> i128 {
-    // Remainders and denominators fit 64 bits for coordinates within the bound; 64-bit division is
-    // many times faster than 128-bit, and tables format hundreds of fractions per step shown.
-    if let (Ok(mut a), Ok(mut b)) = (u64::try_from(a.abs()), u64::try_from(b.abs())) {
-        while b != 0 {
-            (a, b) = (b, a % b);
+/// The greatest common divisor, at least 1. Remainders and denominators fit 64 bits for
+/// coordinates within the bound, and tables format hundreds of fractions per step shown: the
+/// binary algorithm (shifts and subtractions) takes a fraction of the time of Euclid's divisions.
+fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
+    if a == 0 || b == 0 {
+        return (a | b).max(1);
+    }
+    let shift = (a | b).trailing_zeros();
+    a >>= a.trailing_zeros();
+    loop {
+        b >>= b.trailing_zeros();
+        if a > b {
+            std::mem::swap(&mut a, &mut b);
         }
-        return i128::from(a.max(1));
+        b -= a;
+        if b == 0 {
+            return a << shift;
+        }
+    }
+}
+
+fn gcd(a: i128, b: i128) -> i128 {
+    if let (Ok(a), Ok(b)) = (u64::try_from(a.abs()), u64::try_from(b.abs())) {
+        return i128::from(gcd_u64(a, b));
     }
     let (mut a, mut b) = (a.abs(), b.abs());
     while b != 0 {
@@ -501,5 +523,58 @@ pub mod presets {
             [15.0, 10.0],
             [4.5, 1.0],
         ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Fraction, gcd_u64};
+
+    /// Euclid's algorithm, the reference for the binary one.
+    fn euclid(mut a: u64, mut b: u64) -> u64 {
+        while b != 0 {
+            (a, b) = (b, a % b);
+        }
+        a.max(1)
+    }
+
+    #[test]
+    fn binary_gcd_matches_euclid() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let edges = [0, 1, 2, 3, 1 << 37, (1 << 37) - 1, u64::MAX, u64::MAX - 1];
+        for &a in &edges {
+            for &b in &edges {
+                assert_eq!(gcd_u64(a, b), euclid(a, b), "gcd({a}, {b})");
+            }
+        }
+        for _ in 0..10_000 {
+            // Shared powers of two and shared odd factors, as in scaled fractions.
+            let common = (next() % 4096) << (next() % 12);
+            let (a, b) = (
+                (next() >> 24) * common.max(1),
+                (next() >> 24) * common.max(1),
+            );
+            assert_eq!(gcd_u64(a, b), euclid(a, b), "gcd({a}, {b})");
+        }
+    }
+
+    #[test]
+    fn fractions_print_reduced_in_mixed_form() {
+        let cases = [
+            (9, 2, "4 1/2"),
+            (-7, 3, "-2 1/3"),
+            (6, 8, "3/4"),
+            (1024 * 3, 1024, "3"),
+            (0, 5, "0"),
+        ];
+        for (num, den, text) in cases {
+            assert_eq!(Fraction { num, den }.to_string(), text);
+        }
     }
 }

@@ -57,11 +57,68 @@ pub struct EtEntry {
     pub inc: Fraction,
 }
 
-/// An AET entry: which ET entry, and its `x` now.
+/// An AET entry: which ET entry, its `x` now, and copies of what each step reads of its ET entry
+/// (`1/m`, `ymax`, the polygon), so that a step touches only the AET. A seek replays thousands of
+/// steps over an AET of thousands of entries; reading the ET (an entry with its edge's name) for
+/// each of them was most of a step's time.
+///
+/// The numbers fit `i64`: vertices lie within ±2^16 pixels, so a scaled coordinate is below 2^26 in
+/// magnitude, a difference below 2^27, the denominator `SCALE * dy` below 2^37, and `x` stays within
+/// one increment of the edge's x range: its numerator stays below 2^16 * 2^37 + 2^27 * 2^10 < 2^55.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 struct Active {
-    et: usize,
-    x: Fraction,
+    /// Numerator of `x` now, over `den`.
+    x_num: i64,
+    /// Numerator of `1/m`, over `den`.
+    inc_num: i64,
+    /// The common denominator, positive.
+    den: i64,
+    /// The scanline where the edge ends (its `ymax`).
+    end_y: i32,
+    /// Index of the ET entry.
+    et: u32,
+    /// The polygon of the edge.
+    polygon: u32,
+}
+
+impl Active {
+    /// The AET entry of ET entry `et` at its first scanline; `None` if a number does not fit
+    /// (never for validated input, see the bounds above).
+    fn new(et: usize, entry: &EtEntry) -> Option<Self> {
+        // `x` and `1/m` are built over the same denominator (`Edge::x_at`, `Edge::increment`).
+        (entry.x.den == entry.inc.den).then_some(())?;
+        Some(Self {
+            x_num: i64::try_from(entry.x.num).ok()?,
+            inc_num: i64::try_from(entry.inc.num).ok()?,
+            den: i64::try_from(entry.x.den).ok()?,
+            end_y: i32::try_from(entry.edge.end_y).ok()?,
+            et: u32::try_from(et).ok()?,
+            polygon: u32::try_from(entry.edge.polygon).ok()?,
+        })
+    }
+
+    /// The smallest integer not below `x` (the first pixel centre at or right of it).
+    fn ceil(self) -> i64 {
+        -((-self.x_num).div_euclid(self.den))
+    }
+
+    fn x(self) -> Fraction {
+        Fraction {
+            num: i128::from(self.x_num),
+            den: i128::from(self.den),
+        }
+    }
+
+    fn inc(self) -> Fraction {
+        Fraction {
+            num: i128::from(self.inc_num),
+            den: i128::from(self.den),
+        }
+    }
+
+    fn et(self) -> usize {
+        self.et as usize
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -81,32 +138,15 @@ enum Next {
 #[derive(Debug, Clone, PartialEq, Eq)]
 enum Last {
     Nothing,
-    Built {
-        input: usize,
-    },
+    Built { input: usize },
     Start,
-    Test {
-        more: bool,
-    },
-    Moved {
-        aet: Option<usize>,
-    },
-    Removed {
-        name: Option<String>,
-    },
-    Filled {
-        pair: usize,
-        span: Option<Span>,
-        xl: Fraction,
-        xr: Fraction,
-    },
+    Test { more: bool },
+    Moved { aet: Option<usize> },
+    Removed { name: Option<String> },
+    Filled { pair: usize, span: Option<Span> },
     NextY,
-    Incremented {
-        aet: Option<usize>,
-    },
-    Swapped {
-        at: Option<usize>,
-    },
+    Incremented { aet: Option<usize> },
+    Swapped { at: Option<usize> },
 }
 
 /// Everything computed once at the start and shared by all clones.
@@ -119,6 +159,8 @@ struct Fixed {
     et: Vec<EtEntry>,
     /// For each ET entry, its edge's index in the input.
     et_input: Vec<usize>,
+    /// For each ET entry, its AET entry at its first scanline.
+    active: Vec<Active>,
 }
 
 /// The state of an ET/AET run.
@@ -134,7 +176,7 @@ pub struct ScanlineStepper {
     /// Index within the current phase's loop (pair, entry, removal scan).
     cursor: usize,
     /// The AET index pairs to fill on this scanline, per polygon in x order.
-    pairs: Vec<(usize, usize)>,
+    pairs: Vec<(u32, u32)>,
     /// Insertion sort position: element `sort_i`, currently at `sort_j`.
     sort_i: usize,
     sort_j: usize,
@@ -143,8 +185,9 @@ pub struct ScanlineStepper {
 }
 
 impl ScanlineStepper {
-    /// A stepper at step 0 for validated polygons (scaled by [`super::SCALE`]).
-    pub fn new(polygons: Vec<Vec<[i64; 2]>>) -> Self {
+    /// A stepper at step 0 for validated polygons (scaled by [`super::SCALE`]); an error for
+    /// coordinates beyond [`super::POLYGON_BOUND`], whose numbers the AET does not hold.
+    pub fn new(polygons: Vec<Vec<[i64; 2]>>) -> Result<Self, InputError> {
         let all = edges(&polygons);
         let mut et: Vec<(usize, EtEntry)> = all
             .iter()
@@ -179,12 +222,25 @@ impl ScanlineStepper {
             .zip(position)
             .collect();
         let et_input = et.iter().map(|(input, _)| *input).collect();
-        Self {
+        let et: Vec<EtEntry> = et.into_iter().map(|(_, entry)| entry).collect();
+        let active = et
+            .iter()
+            .enumerate()
+            .map(|(i, entry)| Active::new(i, entry))
+            .collect::<Option<Vec<Active>>>()
+            .ok_or_else(|| {
+                InputError::field(
+                    "polygons",
+                    format!("coordinates must lie within ±{}", super::POLYGON_BOUND),
+                )
+            })?;
+        Ok(Self {
             fixed: Rc::new(Fixed {
                 polygons: Rc::new(polygons),
                 input_edges,
-                et: et.into_iter().map(|(_, entry)| entry).collect(),
+                et,
                 et_input,
+                active,
             }),
             built: 0,
             et_next: 0,
@@ -196,7 +252,7 @@ impl ScanlineStepper {
             sort_j: 1,
             next: Next::Build,
             last: Last::Nothing,
-        }
+        })
     }
 
     fn et(&self) -> &[EtEntry] {
@@ -211,30 +267,37 @@ impl ScanlineStepper {
             .is_some_and(|input| *input < self.built)
     }
 
-    /// The position in the AET where an entry with `x` and `inc` belongs (after equal ones).
-    fn insertion_point(&self, x: Fraction, inc: Fraction) -> usize {
-        self.aet.partition_point(|a| {
-            let other = &self.et()[a.et];
-            a.x.cmp_exact(x).then(other.inc.cmp_exact(inc)).is_le()
-        })
+    /// The position in the AET where `entry` belongs (after equal ones, by `x`, then `1/m`).
+    fn insertion_point(&self, entry: Active) -> usize {
+        let (x, inc) = (entry.x(), entry.inc());
+        self.aet
+            .partition_point(|a| a.x().cmp_exact(x).then(a.inc().cmp_exact(inc)).is_le())
     }
 
     /// Consecutive pairs of AET entries of the same polygon: each polygon fills by its own parity,
     /// and the spans of several polygons accumulate.
-    fn fill_pairs(&self) -> Vec<(usize, usize)> {
-        let fixed = &self.fixed;
-        super::pairs_by_polygon(
-            self.aet
-                .iter()
-                .enumerate()
-                .map(|(i, active)| (fixed.et[active.et].edge.polygon, i)),
-        )
+    fn fill_pairs(&mut self) {
+        self.pairs.clear();
+        let first = self.aet.first().map(|a| a.polygon);
+        if self.aet.iter().all(|a| Some(a.polygon) == first) {
+            // One polygon (the common case, once per scanline): consecutive entries, no sort.
+            let entries = u32::try_from(self.aet.len()).unwrap_or(u32::MAX);
+            self.pairs
+                .extend((0..entries / 2).map(|k| (2 * k, 2 * k + 1)));
+        } else {
+            self.pairs.extend(super::pairs_by_polygon(
+                self.aet
+                    .iter()
+                    .zip(0..)
+                    .map(|(active, i)| (active.polygon as usize, i)),
+            ));
+        }
     }
 
     /// Whether a later AET entry is left of an earlier one at `j - 1`, `j`.
     fn out_of_order(&self, j: usize) -> bool {
         match (self.aet.get(j - 1), self.aet.get(j)) {
-            (Some(a), Some(b)) => a.x.cmp_exact(b.x).is_gt(),
+            (Some(a), Some(b)) => a.x().cmp_exact(b.x()).is_gt(),
             _ => false,
         }
     }
@@ -242,7 +305,7 @@ impl ScanlineStepper {
     fn name(&self, aet_index: usize) -> String {
         self.aet
             .get(aet_index)
-            .map_or_else(String::new, |a| self.et()[a.et].edge.name.clone())
+            .map_or_else(String::new, |a| self.et()[a.et()].edge.name.clone())
     }
 }
 
@@ -288,17 +351,9 @@ impl Stepper for ScanlineStepper {
                     .et()
                     .get(self.et_next)
                     .is_some_and(|e| e.edge.first_y == self.y);
-                if due {
-                    let entry = &self.et()[self.et_next];
-                    let (x, inc) = (entry.x, entry.inc);
-                    let at = self.insertion_point(x, inc);
-                    self.aet.insert(
-                        at,
-                        Active {
-                            et: self.et_next,
-                            x,
-                        },
-                    );
+                if let Some(entry) = self.fixed.active.get(self.et_next).copied().filter(|_| due) {
+                    let at = self.insertion_point(entry);
+                    self.aet.insert(at, entry);
                     self.et_next += 1;
                     self.last = Last::Moved { aet: Some(at) };
                 } else {
@@ -317,21 +372,24 @@ impl Stepper for ScanlineStepper {
             }
             Next::Remove => {
                 let y = self.y;
-                let fixed = Rc::clone(&self.fixed);
-                let found = self.aet.iter().position(|a| fixed.et[a.et].edge.end_y == y);
+                let ends_here = |a: &Active| i64::from(a.end_y) == y;
+                let found = self.aet.iter().position(ends_here);
                 if let Some(at) = found {
                     let removed = self.aet.remove(at);
                     self.last = Last::Removed {
-                        name: Some(self.et()[removed.et].edge.name.clone()),
+                        name: Some(self.et()[removed.et()].edge.name.clone()),
                     };
                 } else {
                     self.last = Last::Removed { name: None };
                 }
-                let more = self.aet.iter().any(|a| fixed.et[a.et].edge.end_y == y);
+                // Entries before the removed one were scanned already.
+                let more = self.aet[found.unwrap_or(self.aet.len())..]
+                    .iter()
+                    .any(ends_here);
                 if !more {
                     self.next = Next::Fill;
                     self.cursor = 0;
-                    self.pairs = self.fill_pairs();
+                    self.fill_pairs();
                 }
                 (Line::Remove, Milestone::Line)
             }
@@ -340,17 +398,13 @@ impl Stepper for ScanlineStepper {
                 let Some(&(left, right)) = self.pairs.get(pair) else {
                     // Nothing to pair (an empty AET): go on to the next scanline.
                     self.next = Next::NextY;
-                    let zero = Fraction { num: 0, den: 1 };
-                    self.last = Last::Filled {
-                        pair,
-                        span: None,
-                        xl: zero,
-                        xr: zero,
-                    };
+                    self.last = Last::Filled { pair, span: None };
                     return Some(StepEvent::new(Line::Fill, Milestone::Line));
                 };
-                let (xl, xr) = (self.aet[left].x, self.aet[right].x);
-                let (start, end) = (xl.ceil(), xr.ceil() - 1);
+                let (start, end) = (
+                    self.aet[left as usize].ceil(),
+                    self.aet[right as usize].ceil() - 1,
+                );
                 let span = (start <= end).then_some(Span {
                     y: self.y,
                     x_start: start,
@@ -363,7 +417,7 @@ impl Stepper for ScanlineStepper {
                 if self.cursor >= self.pairs.len() {
                     self.next = Next::NextY;
                 }
-                self.last = Last::Filled { pair, span, xl, xr };
+                self.last = Last::Filled { pair, span };
                 (
                     Line::Fill,
                     if span.is_some() {
@@ -382,12 +436,8 @@ impl Stepper for ScanlineStepper {
             }
             Next::Increment => {
                 let at = self.cursor;
-                if let Some(active) = self.aet.get(at).copied() {
-                    let inc = self.et()[active.et].inc;
-                    self.aet[at].x = Fraction {
-                        num: active.x.num + inc.num,
-                        den: active.x.den,
-                    };
+                if let Some(active) = self.aet.get_mut(at) {
+                    active.x_num += active.inc_num;
                     self.last = Last::Incremented { aet: Some(at) };
                 } else {
                     self.last = Last::Incremented { aet: None };
@@ -440,7 +490,7 @@ impl Stepper for ScanlineStepper {
     fn state_bytes(&self) -> usize {
         size_of::<Self>()
             + self.aet.capacity() * size_of::<Active>()
-            + self.pairs.capacity() * size_of::<(usize, usize)>()
+            + self.pairs.capacity() * size_of::<(u32, u32)>()
     }
 
     fn scene(&self, items: &[Span]) -> Scene {
@@ -465,8 +515,8 @@ impl Stepper for ScanlineStepper {
                 Role::Guide,
             );
             for active in &self.aet {
-                let label = format!("x = {}", active.x);
-                scene.point(DVec2::new(active.x.to_f64(), y), label, Role::Midpoint);
+                let label = format!("x = {}", active.x());
+                scene.point(DVec2::new(active.x().to_f64(), y), label, Role::Midpoint);
             }
         }
         if let Last::Filled {
@@ -521,30 +571,33 @@ impl ScanlineStepper {
                 format!("{name} ends at ymax = {}: removed from the AET.", self.y)
             }
             Last::Removed { name: None } => format!("No AET entry ends at y = {}.", self.y),
-            Last::Filled {
-                span: Some(span),
-                xl,
-                xr,
-                ..
-            } => format!(
-                "Span between x = {xl} and x = {xr}: pixels {}..{} on y = {}.",
-                span.x_start, span.x_end, span.y
-            ),
-            Last::Filled {
-                span: None,
-                xl,
-                xr,
-                pair,
-            } if *pair < self.pairs.len() => {
-                format!("Span between x = {xl} and x = {xr} holds no pixel centre.")
+            Last::Filled { pair, span } => {
+                // The AET is the same during the whole fill, so the pair's x values are still there.
+                let xs = self.pairs.get(*pair).and_then(|&(left, right)| {
+                    Some((
+                        self.aet.get(left as usize)?.x(),
+                        self.aet.get(right as usize)?.x(),
+                    ))
+                });
+                match (xs, span) {
+                    (Some((xl, xr)), Some(span)) => format!(
+                        "Span between x = {xl} and x = {xr}: pixels {}..{} on y = {}.",
+                        span.x_start, span.x_end, span.y
+                    ),
+                    (Some((xl, xr)), None) => {
+                        format!("Span between x = {xl} and x = {xr} holds no pixel centre.")
+                    }
+                    (None, _) => "No pair of AET entries to fill.".to_owned(),
+                }
             }
-            Last::Filled { span: None, .. } => "No pair of AET entries to fill.".to_owned(),
             Last::NextY => format!("Next scanline: y = {}.", self.y),
             Last::Incremented { aet: Some(at) } => {
-                let entry = &self.et()[self.aet[*at].et];
+                let active = self.aet[*at];
                 format!(
                     "{}: x += {} gives x = {}.",
-                    entry.edge.name, entry.inc, self.aet[*at].x
+                    self.et()[active.et()].edge.name,
+                    active.inc(),
+                    active.x()
                 )
             }
             Last::Incremented { aet: None } => "The AET is empty: nothing to increment.".to_owned(),
@@ -562,14 +615,18 @@ impl ScanlineStepper {
             Last::Built { input } => self.fixed.input_edges.get(input).and_then(|(_, at)| *at),
             _ => None,
         };
-        let waiting: Vec<usize> = (self.et_next..self.et().len())
-            .filter(|&i| self.inserted(i))
-            .collect();
-        let highlight = current.and_then(|c| waiting.iter().position(|&i| i == c));
+        let waiting = (self.et_next..self.et().len()).filter(|&i| self.inserted(i));
+        // Once every edge is built, all entries from `et_next` on are waiting: no need to test
+        // each of them (10,000 for a large polygon) at every step shown.
+        let waiting_count = if self.built >= self.fixed.input_edges.len() {
+            self.et().len() - self.et_next
+        } else {
+            waiting.clone().count()
+        };
+        let highlight = current.and_then(|c| waiting.clone().take(MAX_ROWS).position(|i| i == c));
         let rows = waiting
-            .iter()
             .take(MAX_ROWS)
-            .map(|&i| {
+            .map(|i| {
                 let entry = &self.et()[i];
                 vec![
                     entry.edge.first_y.to_string(),
@@ -583,8 +640,8 @@ impl ScanlineStepper {
         Table {
             title: "ET (bucket = first scanline)".to_owned(),
             columns: vec!["bucket", "edge", "ymax", "x at bucket", "1/m"],
-            rows: Table::capped(rows, waiting.len()),
-            highlight: highlight.filter(|h| *h < MAX_ROWS),
+            rows: Table::capped(rows, waiting_count),
+            highlight,
         }
     }
 
@@ -596,7 +653,7 @@ impl ScanlineStepper {
                 pair,
                 span: Some(_),
                 ..
-            } => self.pairs.get(*pair).map(|p| p.0),
+            } => self.pairs.get(*pair).map(|p| p.0 as usize),
             _ => None,
         };
         let rows = self
@@ -604,12 +661,11 @@ impl ScanlineStepper {
             .iter()
             .take(MAX_ROWS)
             .map(|a| {
-                let entry = &self.et()[a.et];
                 vec![
-                    entry.edge.name.clone(),
-                    entry.edge.end_y.to_string(),
-                    a.x.to_string(),
-                    entry.inc.to_string(),
+                    self.et()[a.et()].edge.name.clone(),
+                    a.end_y.to_string(),
+                    a.x().to_string(),
+                    a.inc().to_string(),
                 ]
             })
             .collect();
@@ -623,7 +679,7 @@ impl ScanlineStepper {
 
     /// The AET's `x` values now (for the invariant tests).
     pub fn aet_xs(&self) -> Vec<Fraction> {
-        self.aet.iter().map(|a| a.x).collect()
+        self.aet.iter().map(|a| a.x()).collect()
     }
 
     /// The AET's entries as (ymax, x) pairs with the current scanline (for the invariant tests).
@@ -632,7 +688,7 @@ impl ScanlineStepper {
             self.y,
             self.aet
                 .iter()
-                .map(|a| (self.et()[a.et].edge.end_y, a.x))
+                .map(|a| (i64::from(a.end_y), a.x()))
                 .collect(),
         )
     }
@@ -670,7 +726,7 @@ impl AlgorithmSpec for PolygonScanline {
     }
 
     fn stepper(input: &PolygonInput) -> Result<ScanlineStepper, InputError> {
-        Ok(ScanlineStepper::new(input.to_exact()?))
+        ScanlineStepper::new(input.to_exact()?)
     }
 
     fn output(_input: &PolygonInput, items: &[Span]) -> Value {

@@ -9,8 +9,46 @@ pub mod bounds;
 pub mod heap;
 pub mod visible;
 
+use serde_json::Value;
+use stepwise_algorithms::find;
 use stepwise_algorithms::raster::Pixel;
 use stepwise_core::Stepper;
+
+/// Runs registered algorithm `id` on JSON `input` to its end: its output and its number of steps.
+pub fn run_json(id: &str, input: &Value) -> (Value, usize) {
+    let algorithm = find(id).expect("registered");
+    let mut run = algorithm
+        .input(input)
+        .and_then(|input| input.start())
+        .expect("a valid input");
+    let steps = run.total_steps();
+    run.seek(steps);
+    (run.output(), steps)
+}
+
+/// The message algorithm `id` refuses JSON `input` with (read or started), empty if it takes it.
+pub fn refusal(id: &str, input: &Value) -> String {
+    find(id)
+        .expect("registered")
+        .input(input)
+        .and_then(|input| input.start())
+        .err()
+        .map(|error| error.to_string())
+        .unwrap_or_default()
+}
+
+/// Checks that algorithm `id` refuses each input with a message naming its field: the field
+/// itself (``field `rate` ``) or a part of it (``field `texture.lines` ``, ``field `v[2]` ``).
+pub fn assert_refusals_name_fields(id: &str, cases: &[(Value, &str)]) {
+    for (input, field) in cases {
+        let message = refusal(id, input);
+        assert!(!message.is_empty(), "{id}: {input} was accepted");
+        let named = ['`', '.', '[']
+            .iter()
+            .any(|next| message.contains(&format!("field `{field}{next}")));
+        assert!(named, "{id}: {input}: {message} (expected field `{field}`)");
+    }
+}
 
 /// Runs a stepper to the end and returns everything it wrote.
 pub fn run_to_end<S: Stepper<Item = Pixel>>(mut stepper: S) -> Vec<Pixel> {

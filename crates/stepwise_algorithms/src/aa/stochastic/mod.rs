@@ -137,12 +137,9 @@ impl StochasticInput {
                 ),
             ));
         }
-        if !self.alpha.is_finite() || !(0.0..=1.0).contains(&self.alpha) {
-            return Err(InputError::field(
-                "alpha",
-                format!("{} is not a jitter interval from 0 to 1", self.alpha),
-            ));
-        }
+        // The jittered pattern's own checks: α under the same name; its cells and sides hold for
+        // every count of cells above.
+        self.jitter().validated()?;
         if !self.r.is_finite() || !(0.5..=1.2).contains(&self.r) {
             return Err(InputError::field(
                 "r",
