@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{assert_refusals_name_fields, run_json};
+use common::{assert_refusals_name_fields, refusal, run_json};
 use serde_json::{Value, json};
 use stepwise_algorithms::sampling::aliasing::{
     AliasingInput, Reconstruction, View, alias_of, pattern_value, presets, reconstructed,
@@ -198,5 +198,13 @@ fn bad_inputs_name_their_field() {
                 "pixels",
             ),
         ],
+    );
+    // NaN cannot be written in JSON; a string in its place is refused by the parser.
+    assert!(
+        !refusal(
+            ID,
+            &json!({"frequencies": ["NaN"], "rate": 2, "filter": "box"})
+        )
+        .is_empty()
     );
 }

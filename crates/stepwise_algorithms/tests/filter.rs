@@ -204,7 +204,7 @@ fn bad_inputs_name_their_field() {
             ),
             (
                 json!({"order": 2, "kernel": "box", "texture": {"image": "nowhere.png"}}),
-                "texture",
+                "texture.image",
             ),
             (
                 json!({"order": 2, "kernel": "lanczos", "texture": {"checker": 4}}),

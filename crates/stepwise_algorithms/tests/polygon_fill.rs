@@ -210,7 +210,7 @@ fn several_polygons_accumulate() {
 #[test]
 fn slivers_at_the_coordinate_bound_fill_exactly() {
     let bound = stepwise_algorithms::polygon::POLYGON_BOUND;
-    // The fill limit allows a bounding box of 2^24 pixels: 131,072 x 127 at most across.
+    // The fill limit allows a bounding box of 2^24 pixels: 131,072 x 128 at most across.
     let slivers = [
         vec![
             [-bound, -bound],
@@ -269,6 +269,19 @@ fn slivers_at_the_coordinate_bound_fill_exactly() {
             );
         }
     }
+}
+
+/// The stepper's constructor is public and takes scaled coordinates unchecked: numbers that would
+/// leave 64 bits anywhere in an edge's run are refused, not wrapped.
+#[test]
+fn coordinates_beyond_64_bit_runs_are_refused() {
+    // The numerator of 1/m is SCALE * 2^52 = 2^62, which fits, and x starts at 0; x after its second
+    // increment (of ten) would not fit.
+    let steep = vec![vec![[0, 0], [1 << 52, 10 * SCALE], [0, 10 * SCALE]]];
+    let error = ScanlineStepper::new(steep).expect_err("refused");
+    assert!(error.to_string().contains("field `polygons`"), "{error}");
+    let within = vec![vec![[0, 0], [1 << 36, 10 * SCALE], [0, 10 * SCALE]]];
+    assert!(ScanlineStepper::new(within).is_ok());
 }
 
 fn coordinate(quarters: bool) -> impl Strategy<Value = f64> {

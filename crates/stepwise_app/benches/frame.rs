@@ -1,7 +1,7 @@
 //! The CPU time of one frame while the view is panned, egui's layout and tessellation included
-//! (no GPU upload): a
-//! 512 x 512 image panel, a 256 x 256 grid with every cell written, and, for each chapter, the
-//! preset and step that draw the most (of 17 steps of each run), opened in the whole app. Prints the median and the
+//! (no GPU upload): a 512 x 512 image panel, a 256 x 256 grid with every cell written, and, for each
+//! chapter, the preset and step that draw the most (of 17 steps of each run), opened in the whole
+//! app. Prints the median and the
 //! slowest of 100 frames after a warm-up frame, and fails when a median is over the budget.
 
 use std::time::{Duration, Instant};
@@ -103,8 +103,9 @@ fn grid_scene(side: i64) -> Scene {
     scene
 }
 
-/// Steps apart, as a fraction of the run, at which each run's scene is weighed.
-const SAMPLED_STEPS: usize = 16;
+/// Each run's scene is weighed at its start, its end and the `STEP_INTERVALS - 1` steps that cut it
+/// into equal parts.
+const STEP_INTERVALS: usize = 16;
 
 /// A scene's weight: its shapes, each cell counted. An image counts as one shape: it becomes one
 /// texture, uploaded once, and the 512 x 512 case above measures it.
@@ -132,8 +133,8 @@ fn largest_presets() -> Vec<(String, String)> {
             // The heaviest of 17 evenly spaced steps, the last included: a run's heaviest picture
             // need not be its last (the stochastic patterns draw most while one is analysed).
             let total = run.total_steps();
-            let Some((size, step)) = (0..=SAMPLED_STEPS)
-                .map(|k| total * k / SAMPLED_STEPS)
+            let Some((size, step)) = (0..=STEP_INTERVALS)
+                .map(|k| total * k / STEP_INTERVALS)
                 .map(|step| {
                     run.seek(step);
                     (scene_size(&run.scene()), step)

@@ -166,6 +166,16 @@ impl StepwiseApp {
         app
     }
 
+    /// Keeps the desktop's file dialogs inside `folder`: they open there, and a file chosen
+    /// elsewhere is neither read nor written (the event fuzz test, which clicks and types at
+    /// random, saves its exports into a scratch folder this way).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn confine_files_to(&mut self, folder: std::path::PathBuf) {
+        let dialogs = crate::files::Dialogs::confined_to(folder);
+        self.images.dialogs = dialogs.clone();
+        self.export.dialogs = dialogs;
+    }
+
     /// A sender for commands from outside the UI; each send should be followed by a repaint request.
     pub fn command_sender(&self) -> std::sync::mpsc::Sender<Command> {
         self.sender.clone()

@@ -59,6 +59,9 @@ pub struct Export {
     tables: bool,
     #[cfg(not(target_arch = "wasm32"))]
     dialog: Option<(egui_file::FileDialog, Vec<u8>)>,
+    /// How the save dialog is made (and where it may save).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub dialogs: crate::files::Dialogs,
     /// The export running in the browser.
     #[cfg(target_arch = "wasm32")]
     progress: browser::Shared,
@@ -79,6 +82,8 @@ impl Default for Export {
             tables: false,
             #[cfg(not(target_arch = "wasm32"))]
             dialog: None,
+            #[cfg(not(target_arch = "wasm32"))]
+            dialogs: crate::files::Dialogs::default(),
             #[cfg(target_arch = "wasm32")]
             progress: browser::Shared::default(),
             #[cfg(target_arch = "wasm32")]
@@ -171,9 +176,13 @@ impl Export {
         if let Some((dialog, bytes)) = &mut self.dialog {
             if dialog.show(ctx).selected() {
                 if let Some(path) = dialog.path() {
-                    notice = Some(match std::fs::write(path, &bytes[..]) {
-                        Ok(()) => format!("Saved {}", path.display()),
-                        Err(error) => format!("Could not save {}: {error}", path.display()),
+                    notice = Some(if self.dialogs.allows(path) {
+                        match std::fs::write(path, &bytes[..]) {
+                            Ok(()) => format!("Saved {}", path.display()),
+                            Err(error) => format!("Could not save {}: {error}", path.display()),
+                        }
+                    } else {
+                        format!("Not saved: {}", self.dialogs.refusal(path))
                     });
                 }
                 self.dialog = None;
@@ -336,8 +345,7 @@ impl Export {
     #[cfg(not(target_arch = "wasm32"))]
     fn deliver(&mut self, run: &dyn Run, bytes: Vec<u8>) -> String {
         let name = self.file_name(run);
-        let mut dialog =
-            egui_file::FileDialog::save_file(std::env::current_dir().ok()).default_filename(&name);
+        let mut dialog = self.dialogs.save_file(&name);
         dialog.open();
         self.dialog = Some((dialog, bytes));
         format!("Choose where to save {name}")

@@ -15,6 +15,9 @@ use stepwise_core::edit::{ChoiceOption, Editor, Field, Lines, Number, Polygons};
 pub struct ImageOpener {
     #[cfg(not(target_arch = "wasm32"))]
     dialog: Option<egui_file::FileDialog>,
+    /// How the "Open image" dialog is made (and where it may open files).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub dialogs: crate::files::Dialogs,
     /// Images the browser has decoded, left here by their decoding tasks (the page has one
     /// thread: a shared list costs the module less than a channel).
     #[cfg(target_arch = "wasm32")]
@@ -65,8 +68,7 @@ impl ImageOpener {
                     .and_then(|e| e.to_str())
                     .is_some_and(|e| ["png", "jpg", "jpeg"].contains(&e.to_lowercase().as_str()))
             });
-            let mut dialog = egui_file::FileDialog::open_file(std::env::current_dir().ok())
-                .show_files_filter(filter);
+            let mut dialog = self.dialogs.open_file(filter);
             dialog.open();
             self.dialog = Some(dialog);
         }
@@ -157,10 +159,12 @@ impl ImageOpener {
                         || "the image".to_owned(),
                         |n| n.to_string_lossy().into_owned(),
                     );
-                    files.push(ImageFile {
-                        name,
-                        contents: read(path),
-                    });
+                    let contents = if self.dialogs.allows(path) {
+                        read(path)
+                    } else {
+                        Contents::Failed(self.dialogs.refusal(path))
+                    };
+                    files.push(ImageFile { name, contents });
                 }
                 self.dialog = None;
             } else if !dialog.visible() {

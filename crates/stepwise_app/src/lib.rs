@@ -5,6 +5,8 @@ mod app;
 mod canvas;
 mod editor;
 pub mod export;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod files;
 mod fill;
 mod images;
 pub mod panels;

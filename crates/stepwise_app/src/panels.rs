@@ -245,22 +245,58 @@ fn table_grid_ui(ui: &mut Ui, table: &Table, highlight: Color32) {
         });
 }
 
+/// The colour of a plotted series, as on the canvas.
+fn series_color(series: &stepwise_core::Series, palette: Palette) -> Color32 {
+    let [r, g, b, _] = palette.color(series.role);
+    Color32::from_rgb(r, g, b)
+}
+
+/// The plot's legend as a line of swatches above it: `egui_plot`'s legend sits over the curves, and
+/// a narrow plot's top right corner is often where they are.
+fn plot_legend_ui(ui: &mut Ui, plot: &Plot, palette: Palette) {
+    ui.horizontal_wrapped(|ui| {
+        for series in &plot.series {
+            let color = series_color(series, palette);
+            let height = ui.text_style_height(&egui::TextStyle::Body);
+            let (rect, _) =
+                ui.allocate_exact_size(egui::vec2(2.0 * height, height), egui::Sense::hover());
+            let (left, right) = (rect.left_center(), rect.right_center());
+            let stroke = egui::Stroke::new(2.0, color);
+            if series.filled {
+                ui.painter().rect_filled(
+                    egui::Rect::from_min_max(rect.left_center(), rect.right_bottom()),
+                    0.0,
+                    color.gamma_multiply(0.4),
+                );
+            }
+            if series.dashed {
+                ui.painter()
+                    .extend(egui::Shape::dashed_line(&[left, right], stroke, 4.0, 3.0));
+            } else {
+                ui.painter().line_segment([left, right], stroke);
+            }
+            ui.label(&series.name);
+            ui.add_space(height * 0.5);
+        }
+    });
+}
+
 /// A plot of the algorithm's curves with `egui_plot`, coloured like the canvas.
 fn plot_ui(ui: &mut Ui, index: usize, plot: &Plot, palette: Palette) {
     ui.label(RichText::new(&plot.title).strong());
+    plot_legend_ui(ui, plot, palette);
     egui_plot::Plot::new(("algorithm_plot", index))
         .x_axis_label(plot.x_label.clone())
         .y_axis_label(plot.y_label.clone())
-        .legend(egui_plot::Legend::default())
         .allow_scroll(false)
         .show(ui, |plot_ui| {
             for series in &plot.series {
-                let [r, g, b, _] = palette.color(series.role);
+                let color = series_color(series, palette);
                 let mut line = egui_plot::Line::new(
                     series.name.clone(),
                     egui_plot::PlotPoints::from(series.points.clone()),
                 )
-                .color(Color32::from_rgb(r, g, b))
+                .color(color)
                 .width(2.0);
                 if series.filled {
                     line = line.fill(0.0);

@@ -3,10 +3,14 @@
 //! every algorithm, driven through `egui_kittest` frame by frame. No event sequence may panic, no
 //! frame may take over 1 s (10 s unoptimized), and the player must stay within its run.
 //!
+//! The app's file dialogs are confined to a scratch folder (an early long run renamed a folder of
+//! this crate through the dialog), and the crate's files must be the same before and after.
+//!
 //! `STEPWISE_FUZZ=<events>` sets the count (default 2,000, the short run of `cargo test`);
 //! `cargo xtask fuzz` runs 1,000,000 in release. `STEPWISE_FUZZ_SEED` picks the seed.
 
 use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use egui::{Event, Key, Modifiers, PointerButton, Pos2, Vec2};
@@ -145,8 +149,29 @@ fn action(rng: &mut Rng, app: &StepwiseApp, size: Vec2) -> Vec<Event> {
     }
 }
 
+/// Every path under `folder` (its `target` folder left out), sorted.
+fn tree(folder: &Path) -> Vec<PathBuf> {
+    let mut paths = Vec::new();
+    let mut folders = vec![folder.to_path_buf()];
+    while let Some(folder) = folders.pop() {
+        for entry in std::fs::read_dir(&folder).expect("readable").flatten() {
+            let path = entry.path();
+            if path.is_dir() && path.file_name().is_some_and(|name| name != "target") {
+                folders.push(path.clone());
+            }
+            paths.push(path);
+        }
+    }
+    paths.sort();
+    paths
+}
+
 #[test]
 fn random_event_sequences_never_break_the_app() {
+    let crate_folder = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let files_before = tree(crate_folder);
+    let scratch = std::env::temp_dir().join(format!("stepwise-fuzz-events-{}", std::process::id()));
+    std::fs::create_dir_all(&scratch).expect("a scratch folder");
     let count: usize = std::env::var("STEPWISE_FUZZ")
         .ok()
         .and_then(|n| n.replace('_', "").parse().ok())
@@ -170,7 +195,8 @@ fn random_event_sequences_never_break_the_app() {
             [1280.0, 1024.0, 800.0, 390.0][rng.below(4)],
             [800.0, 768.0, 600.0, 844.0][rng.below(4)],
         );
-        let app = StepwiseApp::new(Settings::default(), Some(&format!("#{id}")));
+        let mut app = StepwiseApp::new(Settings::default(), Some(&format!("#{id}")));
+        app.confine_files_to(scratch.clone());
         let mut harness = Harness::builder()
             .with_size(size)
             .build_state(|ctx, app: &mut StepwiseApp| app.ui(ctx), app);
@@ -210,8 +236,15 @@ fn random_event_sequences_never_break_the_app() {
             );
         }
     }
+    let saved = std::fs::read_dir(&scratch).map_or(0, Iterator::count);
+    let _ = std::fs::remove_dir_all(&scratch);
+    assert_eq!(
+        tree(crate_folder),
+        files_before,
+        "the crate's files changed during the fuzz"
+    );
     println!(
-        "fuzz events: {events} actions in {frames} frames over {episode} episodes, slowest frame {} ms, 0 failures",
+        "fuzz events: {events} actions in {frames} frames over {episode} episodes, slowest frame {} ms, {saved} files saved in the scratch folder, 0 failures",
         slowest.as_millis()
     );
 }

@@ -62,9 +62,11 @@ pub struct EtEntry {
 /// steps over an AET of thousands of entries; reading the ET (an entry with its edge's name) for
 /// each of them was most of a step's time.
 ///
-/// The numbers fit `i64`: vertices lie within ±2^16 pixels, so a scaled coordinate is below 2^26 in
-/// magnitude, a difference below 2^27, the denominator `SCALE * dy` below 2^37, and `x` stays within
-/// one increment of the edge's x range: its numerator stays below 2^16 * 2^37 + 2^27 * 2^10 < 2^55.
+/// The numbers fit `i64`: vertices lie within ±2^16 pixels, so a scaled coordinate is at most 2^26
+/// in magnitude, a difference at most 2^27, the denominator `SCALE * dy` at most 2^37, and `x` stays
+/// within one increment of the edge's x range: its numerator stays within 2^16 * 2^37 + 2^10 * 2^27
+/// < 2^54. [`Active::new`] checks both ends of each edge's run all the same, since the stepper's
+/// constructor is public.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 struct Active {
     /// Numerator of `x` now, over `den`.
@@ -82,11 +84,20 @@ struct Active {
 }
 
 impl Active {
-    /// The AET entry of ET entry `et` at its first scanline; `None` if a number does not fit
-    /// (never for validated input, see the bounds above).
+    /// The AET entry of ET entry `et` at its first scanline; `None` if a number of its run does not
+    /// fit (never for validated input, see the bounds above).
     fn new(et: usize, entry: &EtEntry) -> Option<Self> {
         // `x` and `1/m` are built over the same denominator (`Edge::x_at`, `Edge::increment`).
         (entry.x.den == entry.inc.den).then_some(())?;
+        // `x` moves one way, so its value after the last increment (at `ymax`) bounds the rest.
+        let increments = i128::from(entry.edge.end_y - entry.edge.first_y);
+        i64::try_from(
+            entry
+                .x
+                .num
+                .checked_add(increments.checked_mul(entry.inc.num)?)?,
+        )
+        .ok()?;
         Some(Self {
             x_num: i64::try_from(entry.x.num).ok()?,
             inc_num: i64::try_from(entry.inc.num).ok()?,
@@ -186,7 +197,7 @@ pub struct ScanlineStepper {
 
 impl ScanlineStepper {
     /// A stepper at step 0 for validated polygons (scaled by [`super::SCALE`]); an error for
-    /// coordinates beyond [`super::POLYGON_BOUND`], whose numbers the AET does not hold.
+    /// coordinates far beyond [`super::POLYGON_BOUND`], whose numbers the AET does not hold.
     pub fn new(polygons: Vec<Vec<[i64; 2]>>) -> Result<Self, InputError> {
         let all = edges(&polygons);
         let mut et: Vec<(usize, EtEntry)> = all
@@ -274,8 +285,8 @@ impl ScanlineStepper {
             .partition_point(|a| a.x().cmp_exact(x).then(a.inc().cmp_exact(inc)).is_le())
     }
 
-    /// Consecutive pairs of AET entries of the same polygon: each polygon fills by its own parity,
-    /// and the spans of several polygons accumulate.
+    /// Sets `pairs` to consecutive pairs of AET entries of the same polygon: each polygon fills by
+    /// its own parity, and the spans of several polygons accumulate.
     fn fill_pairs(&mut self) {
         self.pairs.clear();
         let first = self.aet.first().map(|a| a.polygon);
@@ -383,9 +394,10 @@ impl Stepper for ScanlineStepper {
                     self.last = Last::Removed { name: None };
                 }
                 // Entries before the removed one were scanned already.
-                let more = self.aet[found.unwrap_or(self.aet.len())..]
-                    .iter()
-                    .any(ends_here);
+                let more = self
+                    .aet
+                    .get(found.unwrap_or(self.aet.len())..)
+                    .is_some_and(|rest| rest.iter().any(ends_here));
                 if !more {
                     self.next = Next::Fill;
                     self.cursor = 0;

@@ -37,16 +37,16 @@ pub fn refusal(id: &str, input: &Value) -> String {
         .unwrap_or_default()
 }
 
-/// Checks that algorithm `id` refuses each input with a message naming its field: the field
-/// itself (``field `rate` ``) or a part of it (``field `texture.lines` ``, ``field `v[2]` ``).
+/// Checks that algorithm `id` refuses each input with a message naming exactly its field
+/// (``field `rate` ``, ``field `frequencies[0]` ``).
 pub fn assert_refusals_name_fields(id: &str, cases: &[(Value, &str)]) {
     for (input, field) in cases {
         let message = refusal(id, input);
         assert!(!message.is_empty(), "{id}: {input} was accepted");
-        let named = ['`', '.', '[']
-            .iter()
-            .any(|next| message.contains(&format!("field `{field}{next}")));
-        assert!(named, "{id}: {input}: {message} (expected field `{field}`)");
+        assert!(
+            message.contains(&format!("field `{field}`")),
+            "{id}: {input}: {message} (expected field `{field}`)"
+        );
     }
 }
 
