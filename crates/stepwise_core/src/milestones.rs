@@ -25,19 +25,108 @@ impl Milestones {
 
     /// Records the level of `step`; steps must come in ascending order, and after a
     /// [`Milestones::reserve_through`] that covers them.
-    #[inline]
+    #[cfg(test)]
     pub(crate) fn mark(&mut self, step: usize, level: Milestone) {
+        let marked = self.mark_uncounted(step, level);
+        self.add_to_count(usize::from(marked));
+    }
+
+    /// [`Milestones::mark`] without counting: returns whether the step's bit was set.
+    #[cfg(test)]
+    fn mark_uncounted(&mut self, step: usize, level: Milestone) -> bool {
+        let mut marked = false;
         if level >= Milestone::Write {
             if let Some(bits) = self.bits.get_mut(step / 64) {
                 *bits |= 1 << (step % 64);
-                self.count += 1;
+                marked = true;
             }
             if level == Milestone::Phase {
                 self.phases.push(step);
             }
         }
+        marked
     }
 
+    /// Adds `marked` bits set by [`Milestones::mark_uncounted`] to the count.
+    #[cfg(test)]
+    fn add_to_count(&mut self, marked: usize) {
+        self.count += marked;
+    }
+
+    /// Marks the steps after `first` as `run` runs them, one call of the recorder it is given per
+    /// step, in order; returns what `run` returns. The step and its word of bits stay in locals
+    /// (registers), and the word is stored once per 64 steps: a run of a million pixels marks a
+    /// million steps, and with the word and the count in memory each mark waited for the store of
+    /// the one before it.
+    #[inline]
+    pub(crate) fn record<R>(
+        &mut self,
+        first: usize,
+        run: impl FnOnce(&mut Recorder<'_>) -> R,
+    ) -> R {
+        let word_index = (first + 1) / 64;
+        let word = self.bits.get(word_index).copied().unwrap_or(0);
+        let mut recorder = Recorder {
+            milestones: self,
+            step: first,
+            word_index,
+            word,
+        };
+        let result = run(&mut recorder);
+        recorder.store();
+        result
+    }
+
+    /// Stores `word` as the bits of word `index`, counting the bits it adds (it holds the stored
+    /// ones too); a word past the reserved ones is dropped, as [`Milestones::mark`] drops its marks.
+    #[inline]
+    fn store_word(&mut self, index: usize, word: u64) {
+        if let Some(stored) = self.bits.get_mut(index) {
+            self.count += (word.count_ones().saturating_sub(stored.count_ones())) as usize;
+            *stored |= word;
+        }
+    }
+}
+
+/// Marks consecutive steps for [`Milestones::record`].
+pub(crate) struct Recorder<'a> {
+    milestones: &'a mut Milestones,
+    /// The last step marked.
+    step: usize,
+    /// The word the next step's bit goes to, and its bits so far.
+    word_index: usize,
+    word: u64,
+}
+
+impl Recorder<'_> {
+    /// Records the level of the next step.
+    #[inline]
+    pub(crate) fn mark_next(&mut self, level: Milestone) {
+        self.step += 1;
+        if self.step.is_multiple_of(64) {
+            self.milestones.store_word(self.word_index, self.word);
+            self.word_index = self.step / 64;
+            self.word = self
+                .milestones
+                .bits
+                .get(self.word_index)
+                .copied()
+                .unwrap_or(0);
+        }
+        if level >= Milestone::Write {
+            self.word |= 1 << (self.step % 64);
+            if level == Milestone::Phase {
+                self.milestones.phases.push(self.step);
+            }
+        }
+    }
+
+    fn store(&mut self) {
+        self.milestones.store_word(self.word_index, self.word);
+    }
+}
+
+impl Milestones {
     /// Drops the room reserved past `last_step`.
     pub(crate) fn finish(&mut self, last_step: usize) {
         self.bits.truncate(last_step / 64 + 1);
@@ -152,6 +241,49 @@ impl Milestones {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Recording in runs of any length, starting at any step (word boundaries included), sets the
+    /// same bits, phases and count as marking step by step.
+    #[test]
+    fn recorded_runs_match_steps_marked_one_by_one() {
+        let mut state = 0x2545_f491_u64;
+        let mut next = |below: u64| {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 33) % below
+        };
+        for _ in 0..200 {
+            let total = 1 + usize::try_from(next(700)).expect("small");
+            let levels: Vec<Milestone> = (0..total)
+                .map(|_| match next(10) {
+                    0 => Milestone::Phase,
+                    1..=3 => Milestone::Write,
+                    _ => Milestone::Line,
+                })
+                .collect();
+            let mut one_by_one = Milestones::default();
+            one_by_one.reserve_through(total);
+            for (k, level) in levels.iter().enumerate() {
+                one_by_one.mark(k + 1, *level);
+            }
+            let mut recorded = Milestones::default();
+            let mut done = 0;
+            while done < total {
+                let length = usize::try_from(next(140)).expect("small").min(total - done);
+                recorded.reserve_through(done + length);
+                recorded.record(done, |recorder| {
+                    for level in &levels[done..done + length] {
+                        recorder.mark_next(*level);
+                    }
+                });
+                done += length;
+            }
+            assert_eq!(recorded.bits, one_by_one.bits);
+            assert_eq!(recorded.phases, one_by_one.phases);
+            assert_eq!(recorded.count, one_by_one.count);
+        }
+    }
 
     #[test]
     fn navigation_matches_a_plain_list() {

@@ -178,11 +178,8 @@ impl<S: Stepper + 'static> DynStepper for S {
         let Some(out) = out.downcast_mut() else {
             return 0;
         };
-        // Steps are counted in a local, which the optimizer keeps in a register.
-        let mut counted = 0;
-        self.run(out, max_steps, &mut |level| {
-            counted += 1;
-            milestones.mark(first + counted, level);
+        milestones.record(first, |recorder| {
+            self.run(out, max_steps, &mut |level| recorder.mark_next(level))
         })
     }
 
