@@ -23,34 +23,20 @@ impl Milestones {
         }
     }
 
-    /// Records the level of `step`; steps must come in ascending order, and after a
-    /// [`Milestones::reserve_through`] that covers them.
+    /// Records the level of `step`, counting it; steps must come in ascending order, and after a
+    /// [`Milestones::reserve_through`] that covers them. Runs are built through
+    /// [`Milestones::record`]; the tests mark single steps with this as its reference.
     #[cfg(test)]
     pub(crate) fn mark(&mut self, step: usize, level: Milestone) {
-        let marked = self.mark_uncounted(step, level);
-        self.add_to_count(usize::from(marked));
-    }
-
-    /// [`Milestones::mark`] without counting: returns whether the step's bit was set.
-    #[cfg(test)]
-    fn mark_uncounted(&mut self, step: usize, level: Milestone) -> bool {
-        let mut marked = false;
         if level >= Milestone::Write {
             if let Some(bits) = self.bits.get_mut(step / 64) {
                 *bits |= 1 << (step % 64);
-                marked = true;
+                self.count += 1;
             }
             if level == Milestone::Phase {
                 self.phases.push(step);
             }
         }
-        marked
-    }
-
-    /// Adds `marked` bits set by [`Milestones::mark_uncounted`] to the count.
-    #[cfg(test)]
-    fn add_to_count(&mut self, marked: usize) {
-        self.count += marked;
     }
 
     /// Marks the steps after `first` as `run` runs them, one call of the recorder it is given per
@@ -78,7 +64,7 @@ impl Milestones {
     }
 
     /// Stores `word` as the bits of word `index`, counting the bits it adds (it holds the stored
-    /// ones too); a word past the reserved ones is dropped, as [`Milestones::mark`] drops its marks.
+    /// ones too); a word past the reserved ones is dropped, like a single mark past them.
     #[inline]
     fn store_word(&mut self, index: usize, word: u64) {
         if let Some(stored) = self.bits.get_mut(index) {
@@ -86,47 +72,7 @@ impl Milestones {
             *stored |= word;
         }
     }
-}
 
-/// Marks consecutive steps for [`Milestones::record`].
-pub(crate) struct Recorder<'a> {
-    milestones: &'a mut Milestones,
-    /// The last step marked.
-    step: usize,
-    /// The word the next step's bit goes to, and its bits so far.
-    word_index: usize,
-    word: u64,
-}
-
-impl Recorder<'_> {
-    /// Records the level of the next step.
-    #[inline]
-    pub(crate) fn mark_next(&mut self, level: Milestone) {
-        self.step += 1;
-        if self.step.is_multiple_of(64) {
-            self.milestones.store_word(self.word_index, self.word);
-            self.word_index = self.step / 64;
-            self.word = self
-                .milestones
-                .bits
-                .get(self.word_index)
-                .copied()
-                .unwrap_or(0);
-        }
-        if level >= Milestone::Write {
-            self.word |= 1 << (self.step % 64);
-            if level == Milestone::Phase {
-                self.milestones.phases.push(self.step);
-            }
-        }
-    }
-
-    fn store(&mut self) {
-        self.milestones.store_word(self.word_index, self.word);
-    }
-}
-
-impl Milestones {
     /// Drops the room reserved past `last_step`.
     pub(crate) fn finish(&mut self, last_step: usize) {
         self.bits.truncate(last_step / 64 + 1);
@@ -235,6 +181,44 @@ impl Milestones {
     /// Heap bytes held.
     pub fn heap_bytes(&self) -> usize {
         self.bits.capacity() * size_of::<u64>() + self.phases.capacity() * size_of::<usize>()
+    }
+}
+
+/// Marks consecutive steps for [`Milestones::record`].
+pub(crate) struct Recorder<'a> {
+    milestones: &'a mut Milestones,
+    /// The last step marked.
+    step: usize,
+    /// The word the next step's bit goes to, and its bits so far.
+    word_index: usize,
+    word: u64,
+}
+
+impl Recorder<'_> {
+    /// Records the level of the next step.
+    #[inline]
+    pub(crate) fn mark_next(&mut self, level: Milestone) {
+        self.step += 1;
+        if self.step.is_multiple_of(64) {
+            self.milestones.store_word(self.word_index, self.word);
+            self.word_index = self.step / 64;
+            self.word = self
+                .milestones
+                .bits
+                .get(self.word_index)
+                .copied()
+                .unwrap_or(0);
+        }
+        if level >= Milestone::Write {
+            self.word |= 1 << (self.step % 64);
+            if level == Milestone::Phase {
+                self.milestones.phases.push(self.step);
+            }
+        }
+    }
+
+    fn store(&mut self) {
+        self.milestones.store_word(self.word_index, self.word);
     }
 }
 
