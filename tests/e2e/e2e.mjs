@@ -8,7 +8,7 @@
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
 import { execFileSync } from "node:child_process";
-import { cpSync, existsSync, mkdirSync, mkdtempSync, readFileSync, writeFileSync } from "node:fs";
+import { cpSync, existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from "node:fs";
 import { createServer } from "node:http";
 import { tmpdir } from "node:os";
 import { dirname, join } from "node:path";
@@ -467,35 +467,40 @@ await check("the app's canvas shows every scene colour of the export of the same
   // cover at least a third of that share of the app's canvas (a missing shape leaves only its
   // label, a few pixels).
   const ids = stepwise("list").trim().split("\n").map((line) => line.split("\t")[0]);
+  // Two exports per algorithm, 20 to 30 MB a run: removed afterwards, so that runs do not fill the disk.
   const dir = mkdtempSync(join(tmpdir(), "stepwise-compare-"));
   let compared = 0;
   const misses = [];
-  for (const id of ids) {
-    const described = JSON.parse(stepwise("describe", id));
-    const input = JSON.stringify(described.example_input);
-    const total = JSON.parse(stepwise("run", id, "--input", input, "--step", "0")).total_steps;
-    for (const step of [Math.floor(total / 2), total]) {
-      const hash = stepwise("link", id, "--input", input, "--step", String(step)).trim();
-      const file = join(dir, `${id}-${step}.png`);
-      stepwise("export", "--link", hash, "--out", file);
-      const exported = readFileSync(file);
-      const { width, height } = PNG.sync.read(exported);
-      const wanted = hueShares(exported, [0, 0, width, height]);
-      const view = await open(context, `${base}?nosw${hash}`);
-      await view.waitForTimeout(200);
-      const shot = await view.screenshot();
-      await view.close();
-      // The canvas lies between the algorithm list and the right panel.
-      const present = hueShares(shot, [215, 30, 805, 740]);
-      for (const [bin, share] of wanted) {
-        if (share < 0.002) continue;
-        const shown = [-1, 0, 1].reduce((sum, d) => sum + (present.get((bin + d + BINS) % BINS) ?? 0), 0);
-        if (shown < share / 3) {
-          misses.push(`${id} step ${step}: hue ${bin * (360 / BINS)}-${(bin + 1) * (360 / BINS)} covers ${(100 * share).toFixed(1)} % of the export, ${(100 * shown).toFixed(1)} % of the canvas`);
+  try {
+    for (const id of ids) {
+      const described = JSON.parse(stepwise("describe", id));
+      const input = JSON.stringify(described.example_input);
+      const total = JSON.parse(stepwise("run", id, "--input", input, "--step", "0")).total_steps;
+      for (const step of [Math.floor(total / 2), total]) {
+        const hash = stepwise("link", id, "--input", input, "--step", String(step)).trim();
+        const file = join(dir, `${id}-${step}.png`);
+        stepwise("export", "--link", hash, "--out", file);
+        const exported = readFileSync(file);
+        const { width, height } = PNG.sync.read(exported);
+        const wanted = hueShares(exported, [0, 0, width, height]);
+        const view = await open(context, `${base}?nosw${hash}`);
+        await view.waitForTimeout(200);
+        const shot = await view.screenshot();
+        await view.close();
+        // The canvas lies between the algorithm list and the right panel.
+        const present = hueShares(shot, [215, 30, 805, 740]);
+        for (const [bin, share] of wanted) {
+          if (share < 0.002) continue;
+          const shown = [-1, 0, 1].reduce((sum, d) => sum + (present.get((bin + d + BINS) % BINS) ?? 0), 0);
+          if (shown < share / 3) {
+            misses.push(`${id} step ${step}: hue ${bin * (360 / BINS)}-${(bin + 1) * (360 / BINS)} covers ${(100 * share).toFixed(1)} % of the export, ${(100 * shown).toFixed(1)} % of the canvas`);
+          }
         }
+        compared += 1;
       }
-      compared += 1;
     }
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
   }
   assert(misses.length === 0, `colours of the export missing on the canvas: ${misses.join("; ")}`);
   return `${compared} steps of ${ids.length} algorithms compared`;
@@ -729,6 +734,7 @@ await check("a new build on the server is noticed by a page opened from the offl
   } finally {
     await versions.close();
     server.close();
+    rmSync(second, { recursive: true, force: true });
   }
 });
 

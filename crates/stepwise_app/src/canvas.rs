@@ -754,8 +754,8 @@ impl Draw<'_> {
         for label in stepwise_core::place_labels(scene, &space) {
             let at = pos2(label.at.x as f32, label.at.y as f32);
             let rgba = self.palette.color(label.role);
-            if label.names_point {
-                self.label(at, &label.text, Align2::LEFT_CENTER, rgba);
+            if let Some(alpha) = label.backing_alpha() {
+                self.label(at, &label.text, Align2::LEFT_CENTER, rgba, alpha);
             } else {
                 self.painter.text(
                     at,
@@ -768,8 +768,8 @@ impl Draw<'_> {
         }
     }
 
-    /// Text on a translucent backing, so it stays readable over lines and cells.
-    fn label(&self, at: Pos2, text: &str, align: Align2, rgba: Rgba) {
+    /// Text on a translucent backing of opacity `alpha`, so it stays readable over lines and cells.
+    fn label(&self, at: Pos2, text: &str, align: Align2, rgba: Rgba, alpha: u8) {
         let galley = self
             .painter
             .layout_no_wrap(text.to_owned(), self.font.clone(), color(rgba));
@@ -778,7 +778,7 @@ impl Draw<'_> {
         self.painter.rect_filled(
             rect.expand(2.0),
             3.0,
-            Color32::from_rgba_unmultiplied(r, g, b, 200),
+            Color32::from_rgba_unmultiplied(r, g, b, alpha),
         );
         self.painter.galley(rect.min, galley, color(rgba));
     }

@@ -255,11 +255,24 @@ fn series_color(series: &stepwise_core::Series, palette: Palette) -> Color32 {
 /// a narrow plot's top right corner is often where they are.
 fn plot_legend_ui(ui: &mut Ui, plot: &Plot, palette: Palette) {
     ui.horizontal_wrapped(|ui| {
+        let height = ui.text_style_height(&egui::TextStyle::Body);
+        let swatch = egui::vec2(2.0 * height, height);
         for series in &plot.series {
+            let name = egui::WidgetText::from(series.name.as_str()).into_galley(
+                ui,
+                Some(egui::TextWrapMode::Extend),
+                f32::INFINITY,
+                egui::TextStyle::Body,
+            );
+            // A swatch and its name move to the next row together: a name wrapped away from its
+            // swatch reads as the next series' label.
+            let entry_width = swatch.x + ui.spacing().item_spacing.x + name.size().x;
+            let row_started = ui.cursor().min.x > ui.max_rect().min.x + 0.5;
+            if row_started && entry_width > ui.available_size_before_wrap().x {
+                ui.end_row();
+            }
             let color = series_color(series, palette);
-            let height = ui.text_style_height(&egui::TextStyle::Body);
-            let (rect, _) =
-                ui.allocate_exact_size(egui::vec2(2.0 * height, height), egui::Sense::hover());
+            let (rect, _) = ui.allocate_exact_size(swatch, egui::Sense::hover());
             let (left, right) = (rect.left_center(), rect.right_center());
             let stroke = egui::Stroke::new(2.0, color);
             if series.filled {
@@ -275,7 +288,7 @@ fn plot_legend_ui(ui: &mut Ui, plot: &Plot, palette: Palette) {
             } else {
                 ui.painter().line_segment([left, right], stroke);
             }
-            ui.label(&series.name);
+            ui.add(egui::Label::new(name));
             ui.add_space(height * 0.5);
         }
     });

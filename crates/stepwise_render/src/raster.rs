@@ -85,6 +85,11 @@ fn render_panel(scene: &Scene, options: &RenderOptions) -> Result<Pixmap, Render
     // Labels last, placed so that none overlaps another.
     let labels = layout.labels(scene, &|text| canvas.text.width(text, layout.font_px));
     for label in &labels {
+        // Only a text over an image gets its backing here; point names are drawn bare in the
+        // raster pictures, as they always were (the SVG and the app back them too).
+        if label.over_image {
+            canvas.backing(label);
+        }
         canvas.text(
             &label.text,
             label.at,
@@ -352,6 +357,27 @@ impl Canvas<'_> {
         let outline = builder.clone();
         self.fill_path(builder, fill);
         self.stroke_path(outline, rgba, stroke_px(self.layout.scale), false);
+    }
+
+    /// A translucent box of the background colour under a label that lies on an image (as the
+    /// SVG and the app draw it).
+    fn backing(&mut self, label: &stepwise_core::PlacedLabel) {
+        let (lo, hi) = label.bounds();
+        if let Some(rect) = Rect::from_ltrb(
+            (lo.x - 2.0) as f32,
+            lo.y as f32,
+            (hi.x + 2.0) as f32,
+            hi.y as f32,
+        ) {
+            let [r, g, b, _] = self.palette.background;
+            self.pixmap.fill_path(
+                &PathBuilder::from_rect(rect),
+                &paint([r, g, b, label.backing_alpha().unwrap_or(u8::MAX)]),
+                FillRule::Winding,
+                Transform::identity(),
+                None,
+            );
+        }
     }
 
     fn text(&mut self, text: &str, at: DVec2, anchor: Anchor, size_px: f64, role: Role) {

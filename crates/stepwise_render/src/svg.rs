@@ -317,17 +317,19 @@ impl SvgWriter<'_> {
         );
     }
 
-    /// A placed label; a point's name on a backing, so that it reads over lines.
+    /// A placed label; a point's name, or a text over an image, on a backing, so that it reads
+    /// over lines and pixels.
     fn label(&mut self, label: &stepwise_core::PlacedLabel) {
-        if label.names_point {
+        if let Some(alpha) = label.backing_alpha() {
             let _ = writeln!(
                 self.out,
-                r#"<rect x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" fill="{}" fill-opacity="0.78"/>"#,
+                r#"<rect x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" fill="{}" fill-opacity="{:.2}"/>"#,
                 label.at.x - 2.0,
                 label.at.y - label.size.y / 2.0,
                 label.size.x + 4.0,
                 label.size.y,
-                css(self.palette.background)
+                css(self.palette.background),
+                f64::from(alpha) / 255.0
             );
         }
         self.text(

@@ -21,9 +21,25 @@ pub struct PlacedLabel {
     /// Whether it names a point (drawn on a backing, so that it reads over lines) rather than
     /// being free text of the scene.
     pub names_point: bool,
+    /// Whether it lies on one of the scene's images: drawn on a backing too, since any colour of
+    /// the image may be under it (an orange text on a black and white zone plate does not read).
+    pub over_image: bool,
 }
 
 impl PlacedLabel {
+    /// The opacity of the background-coloured box it is drawn on, if any: a point's name on a
+    /// light one, so that lines show through; a text over an image on a nearly opaque one, since
+    /// a black and white pattern under it (a zone plate, a checkerboard) hides any thin glyph.
+    pub fn backing_alpha(&self) -> Option<u8> {
+        if self.over_image {
+            Some(235)
+        } else if self.names_point {
+            Some(200)
+        } else {
+            None
+        }
+    }
+
     /// The label's box: top-left and bottom-right corners.
     pub fn bounds(&self) -> (DVec2, DVec2) {
         let half = DVec2::new(0.0, self.size.y / 2.0);
@@ -58,6 +74,25 @@ pub struct LabelSpace<'a> {
 /// points' names, beside their points.
 pub fn place_labels(scene: &Scene, space: &LabelSpace<'_>) -> Vec<PlacedLabel> {
     let mut placed: Vec<PlacedLabel> = Vec::new();
+    let images: Vec<(DVec2, DVec2)> = scene
+        .shapes
+        .iter()
+        .filter_map(|shape| match shape {
+            Shape::Image(image) => {
+                let bounds = image.bounds();
+                let (a, b) = ((space.to_screen)(bounds.min), (space.to_screen)(bounds.max));
+                Some((a.min(b), a.max(b)))
+            }
+            _ => None,
+        })
+        .collect();
+    let over_image = |at: DVec2, size: DVec2| {
+        let half = DVec2::new(0.0, size.y / 2.0);
+        let (lo, hi) = (at - half, at + DVec2::new(size.x, 0.0) + half);
+        images
+            .iter()
+            .any(|(ilo, ihi)| lo.x < ihi.x && ilo.x < hi.x && lo.y < ihi.y && ilo.y < hi.y)
+    };
     for shape in &scene.shapes {
         if let Shape::Text {
             at,
@@ -85,6 +120,7 @@ pub fn place_labels(scene: &Scene, space: &LabelSpace<'_>) -> Vec<PlacedLabel> {
                 at: chosen,
                 size,
                 names_point: false,
+                over_image: over_image(chosen, size),
             });
         }
     }
@@ -121,6 +157,7 @@ pub fn place_labels(scene: &Scene, space: &LabelSpace<'_>) -> Vec<PlacedLabel> {
             at: chosen,
             size,
             names_point: true,
+            over_image: over_image(chosen, size),
         });
     }
     placed
@@ -284,5 +321,40 @@ mod tests {
         assert!((labels[1].at.x - 100.0).abs() < 1e-9);
         assert!((labels[1].at.y - 100.0).abs() >= 14.0);
         assert_eq!(overlapping(&labels), None);
+    }
+
+    #[test]
+    fn texts_and_names_on_an_image_get_an_opaque_backing() {
+        // A 10 x 10 image on (-0.5, -0.5)..(9.5, 9.5), drawn at 10 pixels per unit, y down.
+        let mut scene = Scene::default();
+        scene.push(Shape::Image(crate::Image::new(
+            DVec2::ZERO,
+            10,
+            10,
+            crate::Pixels::Colors(vec![[0, 0, 0, 255]; 100]),
+        )));
+        scene.text(DVec2::new(5.0, 5.0), "on it", Anchor::Center, Role::Chosen);
+        scene.text(
+            DVec2::new(20.0, 5.0),
+            "beside it",
+            Anchor::Left,
+            Role::Chosen,
+        );
+        scene.point(DVec2::new(8.0, 1.0), "corner", Role::Label);
+        scene.point(DVec2::new(20.0, 12.0), "away", Role::Label);
+        let to_screen = |p: DVec2| DVec2::new(20.0 + p.x * 10.0, 200.0 - p.y * 10.0);
+        let measure = |text: &str| DVec2::new(8.0 * text.chars().count() as f64, 14.0);
+        let labels = place_labels(&scene, &space(&to_screen, &measure));
+        let alpha = |text: &str| {
+            labels
+                .iter()
+                .find(|label| label.text == text)
+                .map(PlacedLabel::backing_alpha)
+        };
+        assert_eq!(alpha("on it"), Some(Some(235)));
+        assert_eq!(alpha("beside it"), Some(None));
+        // The corner's name, placed beside it to the right, reaches over the image's edge.
+        assert_eq!(alpha("corner"), Some(Some(235)));
+        assert_eq!(alpha("away"), Some(Some(200)));
     }
 }
