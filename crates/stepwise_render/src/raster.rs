@@ -87,8 +87,10 @@ fn render_panel(scene: &Scene, options: &RenderOptions) -> Result<Pixmap, Render
     for label in &labels {
         // Only a text over an image gets its backing here; point names are drawn bare in the
         // raster pictures, as they always were (the SVG and the app back them too).
-        if label.over_image {
-            canvas.backing(label);
+        if label.over_image
+            && let Some(alpha) = label.backing_alpha()
+        {
+            canvas.backing(label, alpha);
         }
         canvas.text(
             &label.text,
@@ -359,9 +361,9 @@ impl Canvas<'_> {
         self.stroke_path(outline, rgba, stroke_px(self.layout.scale), false);
     }
 
-    /// A translucent box of the background colour under a label that lies on an image (as the
-    /// SVG and the app draw it).
-    fn backing(&mut self, label: &stepwise_core::PlacedLabel) {
+    /// A box of the background colour at opacity `alpha` under a label that lies on an image (as
+    /// the SVG and the app draw it).
+    fn backing(&mut self, label: &stepwise_core::PlacedLabel, alpha: u8) {
         let (lo, hi) = label.bounds();
         if let Some(rect) = Rect::from_ltrb(
             (lo.x - 2.0) as f32,
@@ -372,7 +374,7 @@ impl Canvas<'_> {
             let [r, g, b, _] = self.palette.background;
             self.pixmap.fill_path(
                 &PathBuilder::from_rect(rect),
-                &paint([r, g, b, label.backing_alpha().unwrap_or(u8::MAX)]),
+                &paint([r, g, b, alpha]),
                 FillRule::Winding,
                 Transform::identity(),
                 None,

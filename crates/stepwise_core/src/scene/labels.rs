@@ -74,25 +74,6 @@ pub struct LabelSpace<'a> {
 /// points' names, beside their points.
 pub fn place_labels(scene: &Scene, space: &LabelSpace<'_>) -> Vec<PlacedLabel> {
     let mut placed: Vec<PlacedLabel> = Vec::new();
-    let images: Vec<(DVec2, DVec2)> = scene
-        .shapes
-        .iter()
-        .filter_map(|shape| match shape {
-            Shape::Image(image) => {
-                let bounds = image.bounds();
-                let (a, b) = ((space.to_screen)(bounds.min), (space.to_screen)(bounds.max));
-                Some((a.min(b), a.max(b)))
-            }
-            _ => None,
-        })
-        .collect();
-    let over_image = |at: DVec2, size: DVec2| {
-        let half = DVec2::new(0.0, size.y / 2.0);
-        let (lo, hi) = (at - half, at + DVec2::new(size.x, 0.0) + half);
-        images
-            .iter()
-            .any(|(ilo, ihi)| lo.x < ihi.x && ilo.x < hi.x && lo.y < ihi.y && ilo.y < hi.y)
-    };
     for shape in &scene.shapes {
         if let Shape::Text {
             at,
@@ -120,7 +101,7 @@ pub fn place_labels(scene: &Scene, space: &LabelSpace<'_>) -> Vec<PlacedLabel> {
                 at: chosen,
                 size,
                 names_point: false,
-                over_image: over_image(chosen, size),
+                over_image: false,
             });
         }
     }
@@ -157,10 +138,36 @@ pub fn place_labels(scene: &Scene, space: &LabelSpace<'_>) -> Vec<PlacedLabel> {
             at: chosen,
             size,
             names_point: true,
-            over_image: over_image(chosen, size),
+            over_image: false,
         });
     }
+    mark_labels_over_images(scene, space, &mut placed);
     placed
+}
+
+/// Sets `over_image` on each label whose box overlaps one of the scene's images on screen.
+fn mark_labels_over_images(scene: &Scene, space: &LabelSpace<'_>, placed: &mut [PlacedLabel]) {
+    let images: Vec<(DVec2, DVec2)> = scene
+        .shapes
+        .iter()
+        .filter_map(|shape| match shape {
+            Shape::Image(image) => {
+                let bounds = image.bounds();
+                let (a, b) = ((space.to_screen)(bounds.min), (space.to_screen)(bounds.max));
+                Some((a.min(b), a.max(b)))
+            }
+            _ => None,
+        })
+        .collect();
+    if images.is_empty() {
+        return;
+    }
+    for label in placed {
+        let (lo, hi) = label.bounds();
+        label.over_image = images
+            .iter()
+            .any(|(ilo, ihi)| lo.x < ihi.x && ilo.x < hi.x && lo.y < ihi.y && ilo.y < hi.y);
+    }
 }
 
 /// The named points on screen, coinciding ones merged: centre, names, the first one's role.
