@@ -187,7 +187,8 @@ fn mark(scene: &mut Scene, view: View, n: u32) {
             );
             scene.text(
                 DVec2::new(side / 2.0, edge - side * 0.04),
-                "a pair of squares under 2 pixel rows above this",
+                // Short enough for a panel a third of a 1366 px window wide.
+                "above: square pairs < 2 pixel rows",
                 stepwise_core::Anchor::Center,
                 Role::Chosen,
             );
